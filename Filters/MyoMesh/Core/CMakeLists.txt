@@ -1,0 +1,22 @@
+# The meshing core: plain C++ in namespace myomesh, no vtkObject. CGAL stays inside these sources.
+add_library(MyoMeshCore STATIC
+  AdvancingFront.cxx
+  Cavity.cxx
+  LeftVentricleGeometry.cxx
+  MeshValidation.cxx
+  Predicates.cxx
+  Quality.cxx
+  ShellPreparation.cxx
+  TetComplex.cxx
+  Types.cxx)
+set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(MyoMeshCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/myomesh/core>")
+target_link_libraries(MyoMeshCore PRIVATE CGAL::CGAL)
+target_compile_features(MyoMeshCore PUBLIC cxx_std_17)
+install(TARGETS MyoMeshCore EXPORT MyoMesh ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

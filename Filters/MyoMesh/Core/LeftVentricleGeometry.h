@@ -1,0 +1,29 @@
+// Idealised left-ventricle surfaces (the built-in phantom), no VTK.
+#pragma once
+
+#include "Types.h"
+
+namespace myomesh
+{
+// Land et al. 2015 truncated prolate ellipsoid:
+//   x = rs sin(u) cos(v), y = rs sin(u) sin(v), z = rl cos(u), u in [-pi, -acos(zBase / rl)], v in [-pi, pi)
+// Open at the flat base z = zBase; the apex at (0, 0, -rl). Normals point out of the ellipsoid.
+struct TruncatedEllipsoidParameters
+{
+  double shortRadius = 7.0;  // rs (mm)
+  double longRadius = 17.0;  // rl (mm)
+  double baseHeight = 5.0;   // zBase (mm)
+  int circumferentialResolution = 32; // points per ring
+  int longitudinalResolution = 16;    // rings from apex to base
+};
+TriangleSurface MakeTruncatedEllipsoid(const TruncatedEllipsoidParameters& parameters);
+
+// Closed ellipsoid (the paper's quadrics), UV-sphere style, centred at the origin.
+struct EllipsoidParameters
+{
+  Vec3 radii = { 15.0, 15.0, 30.0 };
+  int thetaResolution = 16; // around the long (z) axis
+  int phiResolution = 9;    // pole to pole
+};
+TriangleSurface MakeEllipsoid(const EllipsoidParameters& parameters);
+}

@@ -1,0 +1,74 @@
+// The narrow interface of the meshing core: a prepared shell in, a tetrahedral mesh out.
+#pragma once
+
+#include "ShellPreparation.h"
+#include "Types.h"
+
+#include <functional>
+
+namespace myomesh
+{
+// The node-selection criterion of the advancing front; the smallest value wins.
+enum class Objective : std::uint8_t
+{
+  DistanceOverRadiusRatioSquared = 0, // the paper's: DistPlane / RadiusRatio^2
+  InverseRadiusRatio = 1              // scale-invariant: 1 / RadiusRatio
+};
+
+struct MesherOptions
+{
+  Objective objective = Objective::DistanceOverRadiusRatioSquared;
+  // Picks the epicardial triangle of the initial tetrahedron (deterministically).
+  std::uint64_t seed = 0;
+  // Stop after this many tetrahedra (< 0: no limit). The result is then a partial mesh.
+  Id maximumNumberOfSteps = -1;
+  // Record the front (and the active face with its candidates) when stopping early.
+  bool recordFront = false;
+  // How many times a cavity may be grown by absorbing neighbouring tetrahedra before giving up.
+  int maximumCavityGrowth = 8;
+};
+
+struct MesherStats
+{
+  Id tets = 0;
+  Id points = 0;
+  Id steinerPoints = 0;
+  Id auxiliaryFrontFaces = 0;  // faces that found no skirt candidate on the main front
+  Id cavities = 0;             // connected regions left after the fronts
+  Id cavitiesClosedDirectly = 0;
+  Id cavitiesClosedByFlip = 0;
+  Id cavitiesClosedBySteiner = 0;
+  Id cavityGrowths = 0;
+  Id candidateTests = 0;
+};
+
+// The front as it was when the mesher stopped early (for construction-step pictures).
+struct FrontSnapshot
+{
+  std::vector<Tri> faces; // oriented towards the unmeshed region
+  Id activeFace = -1;     // index into faces
+  std::vector<Id> candidates;      // point ids of the active face's candidate nodes
+  std::vector<bool> candidateValid; // whether each passed the four restrictions
+};
+
+struct MeshResult
+{
+  std::vector<Vec3> points;
+  std::vector<PointLabel> pointLabels;
+  std::vector<Tet> tets; // positively oriented (VTK_TETRA order)
+  std::vector<TetOrigin> tetOrigins;
+  MesherStats stats;
+  bool complete = false; // false when stopped by maximumNumberOfSteps or abort
+  FrontSnapshot front;
+};
+
+struct MesherCallbacks
+{
+  std::function<void(double)> progress; // fraction in [0,1]
+  std::function<bool()> abort;          // polled; true stops the run
+};
+
+// Fills the shell. Returns false with `error` naming the problem (e.g. a cavity that could not be closed).
+bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& result, std::string& error,
+  const MesherCallbacks& callbacks = {});
+}

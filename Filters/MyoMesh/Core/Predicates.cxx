@@ -1,0 +1,141 @@
+#include "Predicates.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
+namespace myomesh
+{
+namespace exact
+{
+namespace
+{
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P = K::Point_3;
+
+inline P ToCGAL(const Vec3& v)
+{
+  return P(v[0], v[1], v[2]);
+}
+
+inline int Sign(CGAL::Orientation o)
+{
+  return o == CGAL::POSITIVE ? 1 : (o == CGAL::NEGATIVE ? -1 : 0);
+}
+}
+
+int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  // CGAL's orientation(p,q,r,s) is the sign of det(q-p, r-p, s-p).
+  return Sign(CGAL::orientation(ToCGAL(a), ToCGAL(b), ToCGAL(c), ToCGAL(d)));
+}
+
+bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return CGAL::collinear(ToCGAL(a), ToCGAL(b), ToCGAL(c));
+}
+
+int CoplanarOrientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  return Sign(CGAL::coplanar_orientation(ToCGAL(a), ToCGAL(b), ToCGAL(c), ToCGAL(d)));
+}
+
+bool SegmentTriangleIntersect(
+  const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return CGAL::do_intersect(
+    K::Segment_3(ToCGAL(p), ToCGAL(q)), K::Triangle_3(ToCGAL(a), ToCGAL(b), ToCGAL(c)));
+}
+
+bool TrianglesIntersect(
+  const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q, const Vec3& r)
+{
+  return CGAL::do_intersect(K::Triangle_3(ToCGAL(a), ToCGAL(b), ToCGAL(c)),
+    K::Triangle_3(ToCGAL(p), ToCGAL(q), ToCGAL(r)));
+}
+
+bool TrianglesConflict(const std::vector<Vec3>& points, const Tri& t, const Tri& u)
+{
+  // Find the vertices the two triangles share by id.
+  int shared = 0;
+  int tShared[3] = { 0, 0, 0 };
+  int uShared[3] = { 0, 0, 0 };
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      if (t[i] == u[j])
+      {
+        tShared[i] = 1;
+        uShared[j] = 1;
+        ++shared;
+      }
+    }
+  }
+  const auto& X = points;
+  if (shared == 3)
+  {
+    return false;
+  }
+  if (shared == 0)
+  {
+    return TrianglesIntersect(X[t[0]], X[t[1]], X[t[2]], X[u[0]], X[u[1]], X[u[2]]);
+  }
+  if (shared == 2)
+  {
+    // Sharing an edge, the triangles overlap only when coplanar with the third vertices on the
+    // same side of the edge (otherwise their intersection is the edge itself).
+    int e[2], k = 0, tThird = 0, uThird = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      if (tShared[i])
+      {
+        e[k++] = i;
+      }
+      else
+      {
+        tThird = i;
+      }
+      if (!uShared[i])
+      {
+        uThird = i;
+      }
+    }
+    const Vec3& a = X[t[e[0]]];
+    const Vec3& b = X[t[e[1]]];
+    const Vec3& p = X[t[tThird]];
+    const Vec3& q = X[u[uThird]];
+    if (Orient3D(a, b, p, q) != 0)
+    {
+      return false;
+    }
+    return CoplanarOrientation(a, b, p, q) >= 0;
+  }
+  // One shared vertex s: the triangles meet beyond s exactly when the edge opposite s in one
+  // meets the other triangle (see the argument in the mesher's design notes).
+  int ts = 0, us = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (tShared[i])
+    {
+      ts = i;
+    }
+    if (uShared[i])
+    {
+      us = i;
+    }
+  }
+  const Vec3& t1 = X[t[(ts + 1) % 3]];
+  const Vec3& t2 = X[t[(ts + 2) % 3]];
+  const Vec3& u1 = X[u[(us + 1) % 3]];
+  const Vec3& u2 = X[u[(us + 2) % 3]];
+  const Vec3& s = X[t[ts]];
+  return SegmentTriangleIntersect(t1, t2, s, u1, u2) || SegmentTriangleIntersect(u1, u2, s, t1, t2);
+}
+
+bool StrictlyInsideTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& p)
+{
+  return Orient3D(a, b, c, p) > 0 && Orient3D(a, d, b, p) > 0 && Orient3D(b, d, c, p) > 0 &&
+    Orient3D(a, c, d, p) > 0;
+}
+}
+}

@@ -1,0 +1,52 @@
+// Plain data shared by the meshing core and its adapters. No VTK, no CGAL.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace myomesh
+{
+using Vec3 = std::array<double, 3>;
+using Id = std::int64_t;
+using Tri = std::array<Id, 3>;
+using Tet = std::array<Id, 4>;
+
+// A triangle surface as it arrives from the user: possibly soup, any orientation.
+struct TriangleSurface
+{
+  std::vector<Vec3> points;
+  std::vector<Tri> triangles;
+};
+
+// What a point of the output mesh lies on (the SurfaceLabel point array).
+enum class PointLabel : std::uint8_t
+{
+  Interior = 0, // a Steiner point
+  Endocardium = 1,
+  Epicardium = 2,
+  BaseRing = 3 // a vertex of a base loop (on a wall and on the base ring)
+};
+
+// Which part of the myocardium boundary a boundary face belongs to.
+enum class FaceLabel : std::uint8_t
+{
+  Endocardium = 1,
+  Epicardium = 2,
+  BaseRing = 3
+};
+
+// How a tetrahedron was made (the Origin cell array).
+enum class TetOrigin : std::uint8_t
+{
+  Front = 0,          // main advancing front, skirt candidates
+  AuxiliaryFront = 1, // retry of an auxiliary-front face with a wider candidate search
+  Cavity = 2,         // closing a cavity from its own vertices
+  Flip = 3,           // closing a cavity after flipping/re-meshing neighbouring tets
+  Steiner = 4,        // cone from a Steiner point in the cavity's kernel
+  Refined = 5         // made by a later subdivision step
+};
+
+const char* ToString(TetOrigin origin);
+}
