@@ -1,1 +1,830 @@
-int main() { return 0; }
+// myomesh: the command-line front end of vtkMyocardiumMesher.
+//
+//   myomesh --endo FILE --epi FILE [--perfusion FILE.vti] -o OUT.vtu [options]
+//   myomesh --phantom [--phantom-shape ...] -o OUT.vtu [options]
+//
+// Exit status: 0 success, 1 the run failed (unreadable or bad input, mesher error, write error),
+// 2 bad command line. Diagnostics go to stderr; stdout carries only the summary (JSON with --json).
+#include "vtkLeftVentricleSource.h"
+#include "vtkMyocardiumMesher.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkAlgorithm.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDataWriter.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkLogger.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkOutputWindow.h"
+#include "vtkPLYReader.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkPolyDataWriter.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridWriter.h"
+#include "vtkVariant.h"
+#include "vtkVersion.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+#include "vtkXMLWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#ifndef MYOMESH_VERSION
+#define MYOMESH_VERSION "unknown"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace
+{
+constexpr const char* Usage = R"(Usage:
+  myomesh --endo FILE --epi FILE [--perfusion FILE.vti] -o OUT.vtu [options]
+  myomesh --phantom [phantom options] -o OUT.vtu [options]
+
+Builds a tetrahedral mesh of the left-ventricle myocardium between the endocardium (inner wall)
+and the epicardium (outer wall). Both surfaces are triangle surfaces, closed or each open at the
+base with one boundary loop; polygons with more than three vertices are triangulated.
+
+Input:
+  --endo FILE            endocardial surface: .vtp, .vtk (legacy polydata), .stl, .ply or .obj
+  --epi FILE             epicardial surface, same formats
+  --perfusion FILE       perfusion image (.vti), in the surfaces' world frame (optional)
+  --phantom              mesh the built-in idealised ventricle (vtkLeftVentricleSource) instead
+                         of --endo/--epi
+Output:
+  -o, --output FILE      the mesh: .vtu (XML) or .vtk (legacy); not written when the run fails
+  --front FILE           when --max-steps stops the run early, write the front (output port 1)
+                         to FILE (.vtp or .vtk); nothing is written for a complete run
+  --json                 print a JSON summary on stdout: every single-tuple field-data array of
+                         the mesh (name -> value), "output", "seconds" (wall time of meshing)
+Mesher options (vtkMyocardiumMesher):
+  --objective NAME       node-selection criterion: paper (DistPlane / RadiusRatio^2, default)
+                         or inverse-radius-ratio (1 / RadiusRatio, scale invariant)
+  --seed N               seed choosing the first epicardial triangle (default 0)
+  --max-steps N          stop after N tetrahedra (default -1: no limit); the partial mesh is
+                         still written
+  --max-cavity-growth N  times a cavity may absorb neighbouring tetrahedra (0..1000, default 8)
+Phantom options (with --phantom):
+  --phantom-shape NAME   truncated (Land et al. 2015, open at the base; default) or ellipsoid
+                         (two closed ellipsoids)
+  --phantom-scale S      multiplies every length (default 1; about 2.5 for a human ventricle)
+  --phantom-resolution N one knob for both surfaces: N points around the endocardium; the
+                         other three resolutions (endocardial rings, epicardial points and rings)
+                         keep the proportions of the source's defaults (24, 10, 32, 12)
+  --write-surfaces DIR   also write the phantom's surfaces as DIR/endo.vtp and DIR/epi.vtp
+Other:
+  -h, --help             show this help and exit
+  --version              show the version and exit
+
+Exit status: 0 success, 1 failure (bad input, mesher error, write error), 2 bad command line.
+)";
+
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+struct RunError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct Options
+{
+  bool help = false;
+  bool version = false;
+  std::string endocardium, epicardium, perfusion, output, front, surfacesDirectory;
+  bool phantom = false;
+  bool json = false;
+  // Unset mesher options keep the filter's own defaults.
+  std::optional<int> objective;
+  std::optional<vtkTypeUInt64> seed;
+  std::optional<vtkIdType> maximumNumberOfSteps;
+  std::optional<int> maximumCavityGrowth;
+  std::optional<int> phantomShape;
+  std::optional<double> phantomScale;
+  std::optional<int> phantomResolution;
+};
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string Extension(const std::string& path)
+{
+  return Lower(fs::path(path).extension().string());
+}
+
+template <typename T>
+T ParseInteger(const std::string& option, const std::string& text, T minimum, T maximum)
+{
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end || value < minimum || value > maximum)
+  {
+    std::ostringstream message;
+    message << "invalid value '" << text << "' for " << option << " (expected an integer in ["
+            << minimum << ", " << maximum << "])";
+    throw UsageError(message.str());
+  }
+  return value;
+}
+
+double ParsePositive(const std::string& option, const std::string& text, double minimum, double maximum)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value) ||
+    value < minimum || value > maximum)
+  {
+    std::ostringstream message;
+    message << "invalid value '" << text << "' for " << option << " (expected a number in ["
+            << minimum << ", " << maximum << "])";
+    throw UsageError(message.str());
+  }
+  return value;
+}
+
+Options ParseCommandLine(int argc, char* argv[])
+{
+  Options o;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    std::string name = args[i];
+    std::optional<std::string> inlineValue; // --name=value
+    if (name.rfind("--", 0) == 0 && name.find('=') != std::string::npos)
+    {
+      inlineValue = name.substr(name.find('=') + 1);
+      name = name.substr(0, name.find('='));
+    }
+    auto value = [&]() -> std::string {
+      if (inlineValue)
+      {
+        return *inlineValue;
+      }
+      if (i + 1 >= args.size())
+      {
+        throw UsageError("option " + name + " needs a value");
+      }
+      return args[++i];
+    };
+    auto flag = [&]() {
+      if (inlineValue)
+      {
+        throw UsageError("option " + name + " takes no value");
+      }
+      return true;
+    };
+
+    if (name == "-h" || name == "--help")
+      o.help = flag();
+    else if (name == "--version")
+      o.version = flag();
+    else if (name == "--endo")
+      o.endocardium = value();
+    else if (name == "--epi")
+      o.epicardium = value();
+    else if (name == "--perfusion")
+      o.perfusion = value();
+    else if (name == "-o" || name == "--output")
+      o.output = value();
+    else if (name == "--front")
+      o.front = value();
+    else if (name == "--json")
+      o.json = flag();
+    else if (name == "--phantom")
+      o.phantom = flag();
+    else if (name == "--write-surfaces")
+      o.surfacesDirectory = value();
+    else if (name == "--objective")
+    {
+      const std::string v = value();
+      if (v == "paper")
+        o.objective = vtkMyocardiumMesher::DISTANCE_OVER_RADIUS_RATIO_SQUARED;
+      else if (v == "inverse-radius-ratio")
+        o.objective = vtkMyocardiumMesher::INVERSE_RADIUS_RATIO;
+      else
+        throw UsageError("invalid value '" + v + "' for --objective (expected paper or inverse-radius-ratio)");
+    }
+    else if (name == "--seed")
+      o.seed = ParseInteger<vtkTypeUInt64>(name, value(), 0, std::numeric_limits<vtkTypeUInt64>::max());
+    else if (name == "--max-steps")
+      o.maximumNumberOfSteps = ParseInteger<vtkIdType>(name, value(),
+        std::numeric_limits<vtkIdType>::min(), std::numeric_limits<vtkIdType>::max());
+    else if (name == "--max-cavity-growth")
+      o.maximumCavityGrowth = ParseInteger<int>(name, value(), 0, 1000);
+    else if (name == "--phantom-shape")
+    {
+      const std::string v = value();
+      if (v == "truncated")
+        o.phantomShape = vtkLeftVentricleSource::TRUNCATED_ELLIPSOID;
+      else if (v == "ellipsoid")
+        o.phantomShape = vtkLeftVentricleSource::ELLIPSOID;
+      else
+        throw UsageError("invalid value '" + v + "' for --phantom-shape (expected truncated or ellipsoid)");
+    }
+    else if (name == "--phantom-scale")
+      o.phantomScale = ParsePositive(name, value(), 1e-9, 1e9); // the source's clamp range
+    else if (name == "--phantom-resolution")
+      o.phantomResolution = ParseInteger<int>(name, value(), 3, 100000);
+    else if (!name.empty() && name[0] == '-')
+      throw UsageError("unknown option '" + args[i] + "'");
+    else
+      throw UsageError("unexpected argument '" + args[i] + "'");
+  }
+  if (o.help || o.version)
+  {
+    return o;
+  }
+
+  // Consistency, checked before anything is read so that a typo costs no meshing time.
+  const bool anyPhantomOption = o.phantomShape || o.phantomScale || o.phantomResolution ||
+    !o.surfacesDirectory.empty();
+  if (o.phantom)
+  {
+    if (!o.endocardium.empty() || !o.epicardium.empty())
+      throw UsageError("--phantom replaces --endo/--epi: give one or the other");
+  }
+  else
+  {
+    if (anyPhantomOption)
+      throw UsageError("--phantom-shape, --phantom-scale, --phantom-resolution and --write-surfaces need --phantom");
+    if (o.endocardium.empty() || o.epicardium.empty())
+      throw UsageError("both --endo and --epi are required (or --phantom)");
+  }
+  if (o.output.empty())
+    throw UsageError("the output file is required (-o OUT.vtu)");
+  const std::string outputExtension = Extension(o.output);
+  if (outputExtension != ".vtu" && outputExtension != ".vtk")
+    throw UsageError("unsupported output extension for '" + o.output + "' (expected .vtu or .vtk)");
+  if (!o.front.empty() && Extension(o.front) != ".vtp" && Extension(o.front) != ".vtk")
+    throw UsageError("unsupported extension for --front '" + o.front + "' (expected .vtp or .vtk)");
+  for (const std::string* surface : { &o.endocardium, &o.epicardium })
+  {
+    const std::string e = Extension(*surface);
+    if (!surface->empty() && e != ".vtp" && e != ".vtk" && e != ".stl" && e != ".ply" && e != ".obj")
+      throw UsageError("unsupported surface format '" + *surface +
+        "' (expected .vtp, .vtk, .stl, .ply or .obj)");
+  }
+  if (!o.perfusion.empty() && Extension(o.perfusion) != ".vti")
+    throw UsageError("unsupported perfusion format '" + o.perfusion + "' (expected .vti)");
+  return o;
+}
+
+// Splits VTK's "ERROR: In /path/file.cxx, line 42\nvtkClass (0x1234): text\n\n" into the class
+// name ("vtkClass", empty if absent) and the text.
+std::pair<std::string, std::string> SplitVTKMessage(std::string s)
+{
+  static const std::regex location(R"(^(ERROR|Warning|Generic Warning|Debug): In [^\n]*\n)");
+  static const std::regex object(R"(^([A-Za-z_][A-Za-z0-9_:]*) \((0x[0-9a-fA-F]+|nullptr)\): )");
+  s = std::regex_replace(s, location, "", std::regex_constants::format_first_only);
+  std::string className;
+  std::smatch match;
+  if (std::regex_search(s, match, object))
+  {
+    className = match[1];
+    s = match.suffix();
+  }
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
+    s.pop_back();
+  return { className, s };
+}
+
+// Collects the vtkErrorMacro/vtkWarningMacro text of the objects it observes. An observed object
+// does not print its errors itself, so this is also what keeps VTK's raw "ERROR: In file, line"
+// blocks off the terminal: the messages are reported once, cleaned, by main().
+class MessageCollector : public vtkCommand
+{
+public:
+  static MessageCollector* New() { return new MessageCollector; }
+
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    const std::string text =
+      SplitVTKMessage(callData ? static_cast<const char*>(callData) : "").second;
+    if (event == vtkCommand::ErrorEvent)
+      this->Errors.push_back(text);
+    else
+      std::cerr << "myomesh: warning: " << text << "\n";
+  }
+
+  void Observe(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+
+  std::string Joined() const
+  {
+    std::string all;
+    for (const std::string& e : this->Errors)
+      all += (all.empty() ? "" : "\n") + e;
+    return all;
+  }
+
+  std::vector<std::string> Errors;
+};
+
+// Messages of objects nobody observes (a reader's internal XML parser, a helper filter inside the
+// mesher): one cleaned line each on stderr, never on stdout, which may be carrying JSON. The
+// failure itself is still decided, and reported, by whoever observes the owning algorithm.
+class StderrOutputWindow : public vtkOutputWindow
+{
+public:
+  static StderrOutputWindow* New() { return new StderrOutputWindow; }
+  vtkTypeMacro(StderrOutputWindow, vtkOutputWindow);
+
+  void DisplayText(const char* text) override { std::cerr << text; }
+  void DisplayErrorText(const char* text) override { Print("", text); }
+  void DisplayWarningText(const char* text) override { Print("warning: ", text); }
+  void DisplayGenericWarningText(const char* text) override { Print("warning: ", text); }
+  void DisplayDebugText(const char* text) override { Print("debug: ", text); }
+
+private:
+  static void Print(const char* kind, const char* text)
+  {
+    const auto [className, message] = SplitVTKMessage(text ? text : "");
+    std::cerr << "myomesh: " << kind << (className.empty() ? "" : className + ": ") << message
+              << "\n";
+  }
+};
+
+// Checks a file before handing it to a VTK reader: VTK readers say little about a missing or empty
+// file (or nothing at all, e.g. vtkSTLReader on an empty file gives an empty surface).
+void CheckReadable(const std::string& path, const std::string& what)
+{
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw RunError("cannot read the " + what + " '" + path + "': no such file");
+  if (!fs::is_regular_file(path, ec))
+    throw RunError("cannot read the " + what + " '" + path + "': not a regular file");
+  if (!std::ifstream(path, std::ios::binary))
+    throw RunError("cannot read the " + what + " '" + path + "': permission denied or unreadable");
+  if (fs::file_size(path, ec) == 0)
+    throw RunError("the " + what + " file '" + path + "' is empty");
+}
+
+vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, const std::string& what)
+{
+  CheckReadable(path, what);
+  const std::string extension = Extension(path);
+  // The readers share only vtkAlgorithm (the XML and legacy ones are not vtkPolyDataAlgorithms).
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (extension == ".vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (extension == ".vtk")
+  {
+    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    if (!r->IsFilePolyData())
+      throw RunError("the " + what + " '" + path + "' is not a legacy VTK polydata file");
+    reader = r;
+  }
+  else if (extension == ".stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (extension == ".ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else // .obj; the extension was checked with the command line
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+
+  vtkNew<MessageCollector> messages, executiveMessages;
+  messages->Observe(reader);
+  executiveMessages->Observe(reader->GetExecutive());
+  reader->Update();
+  if (!messages->Errors.empty() || !executiveMessages->Errors.empty() || reader->GetErrorCode() != 0)
+  {
+    const std::string detail = messages->Errors.empty() ? "read error" : messages->Joined();
+    throw RunError("cannot read the " + what + " '" + path + "': " + detail);
+  }
+  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  // Polygons and triangle strips are what the mesher reads (it triangulates both).
+  if (!surface || surface->GetNumberOfPoints() == 0 ||
+    surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
+    throw RunError("the " + what + " '" + path + "' is empty (no points or no polygons)");
+  return surface;
+}
+
+vtkSmartPointer<vtkImageData> ReadPerfusion(const std::string& path)
+{
+  CheckReadable(path, "perfusion image");
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<MessageCollector> messages, executiveMessages;
+  messages->Observe(reader);
+  executiveMessages->Observe(reader->GetExecutive());
+  reader->Update();
+  if (!messages->Errors.empty() || !executiveMessages->Errors.empty() || reader->GetErrorCode() != 0)
+    throw RunError("cannot read the perfusion image '" + path + "': " +
+      (messages->Errors.empty() ? std::string("read error") : messages->Joined()));
+  vtkSmartPointer<vtkImageData> image = reader->GetOutput();
+  if (!image || image->GetNumberOfPoints() == 0)
+    throw RunError("the perfusion image '" + path + "' is empty");
+  return image;
+}
+
+// Writes with a writer chosen by extension; removes a half-written file on failure.
+void WriteData(vtkDataObject* data, const std::string& path, bool unstructured)
+{
+  // The legacy writers (vtkWriter) and the XML ones (vtkXMLWriter) share only vtkAlgorithm.
+  vtkSmartPointer<vtkAlgorithm> writer;
+  std::function<int()> write;
+  if (Extension(path) == ".vtk")
+  {
+    vtkSmartPointer<vtkDataWriter> legacy;
+    if (unstructured)
+      legacy = vtkSmartPointer<vtkUnstructuredGridWriter>::New();
+    else
+      legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
+    legacy->SetFileName(path.c_str());
+    legacy->SetFileTypeToBinary();
+    write = [legacy]() { return legacy->Write(); };
+    writer = legacy;
+  }
+  else
+  {
+    vtkSmartPointer<vtkXMLWriter> xml;
+    if (unstructured)
+      xml = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    else
+      xml = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    xml->SetFileName(path.c_str());
+    write = [xml]() { return xml->Write(); };
+    writer = xml;
+  }
+  writer->SetInputDataObject(data);
+
+  vtkNew<MessageCollector> messages, executiveMessages;
+  messages->Observe(writer);
+  executiveMessages->Observe(writer->GetExecutive());
+  const int ok = write();
+  if (!ok || !messages->Errors.empty() || !executiveMessages->Errors.empty())
+  {
+    std::error_code ec;
+    fs::remove(path, ec);
+    throw RunError("cannot write '" + path + "'" +
+      (messages->Errors.empty() ? std::string() : ": " + messages->Joined()));
+  }
+}
+
+// ---- summary -------------------------------------------------------------------------------
+
+std::string JsonString(const std::string& s)
+{
+  std::string out = "\"";
+  for (const char c : s)
+  {
+    switch (c)
+    {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20)
+        {
+          char buffer[8];
+          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+          out += buffer;
+        }
+        else
+          out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// Shortest text that reads back to the same double; JSON has no NaN or infinity: null.
+std::string JsonNumber(double value)
+{
+  if (!std::isfinite(value))
+    return "null";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string JsonValue(vtkAbstractArray* array)
+{
+  const int components = array->GetNumberOfComponents();
+  const int type = array->GetDataType();
+  const bool numeric = vtkDataArray::SafeDownCast(array) != nullptr;
+  const bool real = type == VTK_FLOAT || type == VTK_DOUBLE;
+  std::vector<std::string> values;
+  for (int c = 0; c < components; ++c)
+  {
+    const vtkVariant v = array->GetVariantValue(c); // tuple 0, component c
+    if (!numeric)
+      values.push_back(JsonString(v.ToString()));
+    else if (real)
+      values.push_back(JsonNumber(v.ToDouble()));
+    // Integers stay exact (a 64-bit count must not pass through a double).
+    else if (type == VTK_UNSIGNED_LONG || type == VTK_UNSIGNED_LONG_LONG)
+      values.push_back(std::to_string(v.ToUnsignedLongLong()));
+    else
+      values.push_back(std::to_string(v.ToLongLong()));
+  }
+  if (components == 1)
+    return values[0];
+  std::string out = "[";
+  for (std::size_t k = 0; k < values.size(); ++k)
+    out += (k ? ", " : "") + values[k];
+  return out + "]";
+}
+
+// Ordered key -> JSON value pairs; a later Set of the same key replaces the value in place.
+class Summary
+{
+public:
+  void Set(const std::string& key, const std::string& json)
+  {
+    for (auto& entry : this->Entries)
+      if (entry.first == key)
+      {
+        entry.second = json;
+        return;
+      }
+    this->Entries.emplace_back(key, json);
+  }
+  std::string Json() const
+  {
+    std::string out = "{\n";
+    for (std::size_t k = 0; k < this->Entries.size(); ++k)
+      out += "  " + JsonString(this->Entries[k].first) + ": " + this->Entries[k].second +
+        (k + 1 < this->Entries.size() ? ",\n" : "\n");
+    return out + "}\n";
+  }
+  std::vector<std::pair<std::string, std::string>> Entries;
+};
+
+Summary Summarize(vtkUnstructuredGrid* mesh, const std::string& output, const std::string& front,
+  double seconds)
+{
+  Summary summary;
+  // Every single-tuple field-data array, whatever the filter chooses to report.
+  if (vtkFieldData* fields = mesh->GetFieldData())
+  {
+    for (int a = 0; a < fields->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = fields->GetAbstractArray(a);
+      if (array && array->GetName() && array->GetNumberOfTuples() == 1 &&
+        array->GetNumberOfComponents() >= 1)
+        summary.Set(array->GetName(), JsonValue(array));
+    }
+  }
+  summary.Set("output", JsonString(output));
+  if (!front.empty())
+    summary.Set("front", JsonString(front));
+  summary.Set("seconds", JsonNumber(seconds));
+  summary.Set("outputPoints", std::to_string(mesh->GetNumberOfPoints()));
+  summary.Set("outputCells", std::to_string(mesh->GetNumberOfCells()));
+  return summary;
+}
+
+// The same field data for people: "name value" pairs, 4 significant digits, wrapped lines.
+void PrintFieldData(vtkFieldData* fields, std::ostream& os)
+{
+  if (!fields)
+    return;
+  std::string line = " ";
+  for (int a = 0; a < fields->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = fields->GetAbstractArray(a);
+    if (!array || !array->GetName() || array->GetNumberOfTuples() != 1)
+      continue;
+    std::ostringstream item;
+    item << " " << array->GetName();
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      const vtkVariant v = array->GetVariantValue(c);
+      const int type = array->GetDataType();
+      if (type == VTK_FLOAT || type == VTK_DOUBLE)
+        item << " " << std::setprecision(4) << v.ToDouble();
+      else
+        item << " " << v.ToString();
+    }
+    if (line.size() > 1 && line.size() + item.str().size() > 100)
+    {
+      os << line << "\n";
+      line = " ";
+    }
+    line += item.str() + (a + 1 < fields->GetNumberOfArrays() ? "," : "");
+  }
+  if (line.size() > 1)
+    os << line << "\n";
+}
+
+// ---- the run ---------------------------------------------------------------------------------
+
+// The phantom's resolutions from the single --phantom-resolution knob, keeping the proportions of
+// the source's defaults so that endocardial and epicardial triangles stay of similar size.
+void SetPhantomResolution(vtkLeftVentricleSource* source, int n)
+{
+  const double base = source->GetEndocardialCircumferentialResolution();
+  auto scaled = [&](int defaultValue, int minimum) {
+    return std::max(minimum, static_cast<int>(std::lround(n * defaultValue / base)));
+  };
+  const int endoLong = scaled(source->GetEndocardialLongitudinalResolution(), 2);
+  const int epiCirc = scaled(source->GetEpicardialCircumferentialResolution(), 3);
+  const int epiLong = scaled(source->GetEpicardialLongitudinalResolution(), 2);
+  source->SetEndocardialCircumferentialResolution(n);
+  source->SetEndocardialLongitudinalResolution(endoLong);
+  source->SetEpicardialCircumferentialResolution(epiCirc);
+  source->SetEpicardialLongitudinalResolution(epiLong);
+}
+
+int Run(const Options& o)
+{
+  vtkSmartPointer<vtkPolyData> endocardium, epicardium;
+  if (o.phantom)
+  {
+    vtkNew<vtkLeftVentricleSource> source;
+    if (o.phantomShape)
+      source->SetShape(*o.phantomShape);
+    if (o.phantomScale)
+      source->SetScale(*o.phantomScale);
+    if (o.phantomResolution)
+      SetPhantomResolution(source, *o.phantomResolution);
+    vtkNew<MessageCollector> messages, executiveMessages;
+    messages->Observe(source);
+    executiveMessages->Observe(source->GetExecutive());
+    source->Update();
+    if (!messages->Errors.empty() || !executiveMessages->Errors.empty())
+      throw RunError("the phantom could not be built" +
+        (messages->Errors.empty() ? std::string() : ": " + messages->Joined()));
+    endocardium = source->GetEndocardium();
+    epicardium = source->GetEpicardium();
+    if (!o.surfacesDirectory.empty())
+    {
+      std::error_code ec;
+      fs::create_directories(o.surfacesDirectory, ec);
+      if (ec)
+        throw RunError("cannot create the directory '" + o.surfacesDirectory + "': " + ec.message());
+      WriteData(endocardium, (fs::path(o.surfacesDirectory) / "endo.vtp").string(), false);
+      WriteData(epicardium, (fs::path(o.surfacesDirectory) / "epi.vtp").string(), false);
+    }
+  }
+  else
+  {
+    endocardium = ReadSurface(o.endocardium, "endocardium");
+    epicardium = ReadSurface(o.epicardium, "epicardium");
+  }
+
+  vtkNew<vtkMyocardiumMesher> mesher;
+  mesher->SetEndocardiumData(endocardium);
+  mesher->SetEpicardiumData(epicardium);
+  vtkSmartPointer<vtkImageData> perfusion;
+  if (!o.perfusion.empty())
+  {
+    perfusion = ReadPerfusion(o.perfusion);
+    mesher->SetPerfusionData(perfusion);
+  }
+  if (o.objective)
+    mesher->SetObjective(*o.objective);
+  if (o.seed)
+    mesher->SetSeed(*o.seed);
+  if (o.maximumNumberOfSteps)
+    mesher->SetMaximumNumberOfSteps(*o.maximumNumberOfSteps);
+  if (o.maximumCavityGrowth)
+    mesher->SetMaximumCavityGrowth(*o.maximumCavityGrowth);
+
+  // The filter's vtkErrorMacro text is the diagnosis; the executive only adds "returned failure
+  // for request" with a dump of the request, so its errors just mark the failure.
+  vtkNew<MessageCollector> filterMessages, executiveMessages;
+  filterMessages->Observe(mesher);
+  executiveMessages->Observe(mesher->GetExecutive());
+
+  const auto start = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  if (!filterMessages->Errors.empty())
+    throw RunError(filterMessages->Joined());
+  if (!executiveMessages->Errors.empty() || mesher->GetErrorCode() != 0)
+    throw RunError("vtkMyocardiumMesher failed without a message");
+  if (!mesh || mesh->GetNumberOfCells() == 0)
+    throw RunError("vtkMyocardiumMesher produced no tetrahedra");
+
+  WriteData(mesh, o.output, true);
+
+  // Port 1 holds the front only when MaximumNumberOfSteps stopped the run.
+  std::string frontWritten;
+  auto* front = vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(1));
+  const bool stoppedEarly = front && front->GetNumberOfCells() > 0;
+  if (!o.front.empty())
+  {
+    if (stoppedEarly)
+    {
+      WriteData(front, o.front, false);
+      frontWritten = o.front;
+    }
+    else
+      std::cerr << "myomesh: note: the run completed, no front to write to '" << o.front << "'\n";
+  }
+
+  if (o.json)
+    std::cout << Summarize(mesh, o.output, frontWritten, seconds).Json();
+  else
+  {
+    std::cout << "myomesh: wrote " << o.output << " (" << mesh->GetNumberOfPoints() << " points, "
+              << mesh->GetNumberOfCells() << " tetrahedra) in " << seconds << " s"
+              << (stoppedEarly ? ", stopped early by --max-steps" : "") << "\n";
+    if (!frontWritten.empty())
+      std::cout << "  front: " << frontWritten << "\n";
+    PrintFieldData(mesh->GetFieldData(), std::cout);
+  }
+  return EXIT_SUCCESS;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkNew<StderrOutputWindow> outputWindow;
+  vtkOutputWindow::SetInstance(outputWindow);
+  // vtkLogger would print each unobserved error a second time, in colour.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+
+  Options options;
+  try
+  {
+    options = ParseCommandLine(argc, argv);
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "myomesh: error: " << e.what() << "\nTry 'myomesh --help' for the usage.\n";
+    return 2;
+  }
+  if (options.help)
+  {
+    std::cout << Usage;
+    return EXIT_SUCCESS;
+  }
+  if (options.version)
+  {
+    std::cout << "myomesh " << MYOMESH_VERSION << " (VTK " << vtkVersion::GetVTKVersion() << ")\n";
+    return EXIT_SUCCESS;
+  }
+
+  try
+  {
+    return Run(options);
+  }
+  catch (const RunError& e)
+  {
+    std::cerr << "myomesh: error: " << e.what() << "\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "myomesh: error: " << e.what() << "\n";
+  }
+  return EXIT_FAILURE;
+}

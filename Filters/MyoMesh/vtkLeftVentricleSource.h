@@ -10,10 +10,10 @@
 #ifndef vtkLeftVentricleSource_h
 #define vtkLeftVentricleSource_h
 
-#include "MyoMeshFiltersMyoMeshModule.h" // For export macro
+#include "MyoMeshFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class MYOMESHFILTERSMYOMESH_EXPORT vtkLeftVentricleSource : public vtkPolyDataAlgorithm
+class MYOMESHFILTERS_EXPORT vtkLeftVentricleSource : public vtkPolyDataAlgorithm
 {
 public:
   static vtkLeftVentricleSource* New();

@@ -25,13 +25,13 @@
 #ifndef vtkMyocardiumMesher_h
 #define vtkMyocardiumMesher_h
 
-#include "MyoMeshFiltersMyoMeshModule.h" // For export macro
+#include "MyoMeshFiltersModule.h" // For export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class vtkImageData;
 class vtkPolyData;
 
-class MYOMESHFILTERSMYOMESH_EXPORT vtkMyocardiumMesher : public vtkUnstructuredGridAlgorithm
+class MYOMESHFILTERS_EXPORT vtkMyocardiumMesher : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkMyocardiumMesher* New();

@@ -1,1 +1,682 @@
-// placeholder
+// The advancing front of the seed method: one tetrahedron, then growth through the adjacency of
+// what is already built, node candidates from the skirts of the active face's vertices.
+#include "FrontMesher.h"
+
+#include "Predicates.h"
+#include "Quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace myomesh
+{
+namespace
+{
+std::uint64_t SplitMix64(std::uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+void InsertSorted(std::vector<Id>& list, Id value)
+{
+  auto it = std::lower_bound(list.begin(), list.end(), value);
+  if (it == list.end() || *it != value)
+  {
+    list.insert(it, value);
+  }
+}
+
+Tri Reversed(const Tri& t)
+{
+  return Tri{ t[0], t[2], t[1] };
+}
+}
+
+FrontMesher::FrontMesher(
+  const Shell& shell, const MesherOptions& options, const MesherCallbacks& callbacks)
+  : Input(shell)
+  , Options(options)
+  , Callbacks(callbacks)
+  , Points(shell.points)
+  , Labels(shell.pointLabels)
+{
+  const Id n = static_cast<Id>(this->Points.size());
+  this->PointSurface.resize(n);
+  for (Id i = 0; i < n; ++i)
+  {
+    this->PointSurface[i] = i < shell.numberOfEndocardialPoints ? 1 : 2;
+  }
+  this->Skirt.resize(n);
+  double edgeSum = 0.0;
+  Id edges = 0;
+  for (const Tri& f : shell.faces)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const Id u = f[e], v = f[(e + 1) % 3];
+      InsertSorted(this->Skirt[u], v);
+      InsertSorted(this->Skirt[v], u);
+      const Vec3& p = this->Points[u];
+      const Vec3& q = this->Points[v];
+      edgeSum += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+        (p[2] - q[2]) * (p[2] - q[2]));
+      ++edges;
+    }
+  }
+  this->MeanEdge = edges ? edgeSum / edges : 1.0;
+  if (!(this->MeanEdge > 0.0))
+  {
+    this->MeanEdge = 1.0;
+  }
+  this->Front = std::make_unique<Frontier>(this->Points, 1.5 * this->MeanEdge);
+
+  const Vec3& o = this->Points.empty() ? Vec3{ 0, 0, 0 } : this->Points[0];
+  for (std::size_t i = 0; i < shell.faces.size(); ++i)
+  {
+    const Tri& f = shell.faces[i];
+    this->BoundaryFaces[FaceKey(f)] = static_cast<Id>(i);
+    this->AddBoundaryToFrontier(static_cast<Id>(i));
+    // Volume relative to a shell point: exact enough for progress and the final check.
+    const Vec3 &a = this->Points[f[0]], &b = this->Points[f[1]], &c = this->Points[f[2]];
+    this->ShellVolume += SignedVolume(o, a, b, c);
+  }
+  this->WorkLimit = 40 * static_cast<Id>(shell.faces.size()) + 100000;
+}
+
+void FrontMesher::AddBoundaryToFrontier(Id shellFace)
+{
+  FrontFace face;
+  face.tri = Reversed(this->Input.faces[shellFace]); // the myocardium is behind the outward normal
+  face.boundaryFace = shellFace;
+  this->Front->Add(face);
+}
+
+bool FrontMesher::StepLimitReached() const
+{
+  return this->Options.maximumNumberOfSteps >= 0 &&
+    this->Tets.AliveCount() >= this->Options.maximumNumberOfSteps;
+}
+
+bool FrontMesher::Aborted()
+{
+  if (!this->Stopped && this->Callbacks.abort && this->Callbacks.abort())
+  {
+    this->Stopped = true;
+  }
+  return this->Stopped;
+}
+
+double FrontMesher::ObjectiveValue(const Tri& face, Id d, Objective objective) const
+{
+  const Vec3 &a = this->Points[face[0]], &b = this->Points[face[1]], &c = this->Points[face[2]];
+  const Vec3& p = this->Points[d];
+  const double rr = RadiusRatio(a, b, c, p);
+  if (!(rr > 0.0))
+  {
+    return std::numeric_limits<double>::max();
+  }
+  switch (objective)
+  {
+    case Objective::InverseRadiusRatio:
+      return 1.0 / rr;
+    case Objective::DistanceOverRadiusRatioSquared:
+    default:
+      return DistanceToPlane(a, b, c, p) / (rr * rr);
+  }
+}
+
+void FrontMesher::SkirtCandidates(const Tri& face, std::vector<Id>& out) const
+{
+  out.clear();
+  for (Id v : face)
+  {
+    out.insert(out.end(), this->Skirt[v].begin(), this->Skirt[v].end());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+void FrontMesher::NearbyCandidates(const Tri& face, double reach, std::vector<Id>& out)
+{
+  out.clear();
+  Vec3 lo = this->Points[face[0]], hi = lo;
+  for (Id v : face)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], this->Points[v][k]);
+      hi[k] = std::max(hi[k], this->Points[v][k]);
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    lo[k] -= reach;
+    hi[k] += reach;
+  }
+  this->Front->Query(lo, hi, [&](Id slot) {
+    for (Id v : this->Front->Face(slot).tri)
+    {
+      out.push_back(v);
+    }
+  });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+bool FrontMesher::PassesLocalRules(
+  Id slot, Id d, const CandidateRules& rules, std::array<bool, 4>& newFace)
+{
+  const Tri& f = this->Front->Face(slot).tri;
+  if (d == f[0] || d == f[1] || d == f[2] || !this->Front->OnFrontier(d))
+  {
+    return false;
+  }
+  const Vec3 &a = this->Points[f[0]], &b = this->Points[f[1]], &c = this->Points[f[2]];
+  const Vec3& p = this->Points[d];
+  // (a) not behind (or on) the active face.
+  if (exact::Orient3D(a, b, c, p) <= 0)
+  {
+    return false;
+  }
+  const Tet tet{ f[0], f[1], f[2], d };
+  newFace[3] = false;
+  for (int i = 0; i < 3; ++i)
+  {
+    const Tri face = OutwardFace(tet, i);
+    const Id match = this->Front->Find(face);
+    if (match >= 0)
+    {
+      // An existing frontier face must be closed from its open side: opposite orientation.
+      if (SameOrientation(this->Front->Face(match).tri, face))
+      {
+        return false;
+      }
+      newFace[i] = false;
+      continue;
+    }
+    newFace[i] = true;
+    // (b) three vertices on one input surface must be one of its triangles.
+    if (rules.surfaceRule)
+    {
+      const int s = this->PointSurface[face[0]];
+      if (s != 0 && s == this->PointSurface[face[1]] && s == this->PointSurface[face[2]])
+      {
+        return false;
+      }
+    }
+  }
+  // (c) not behind the clipping plane of a frontier face adjacent to the active face across an
+  // edge, when that face leans over the active one (the open region is convex there).
+  if (rules.clippingPlanes)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const Id u = f[e], v = f[(e + 1) % 3];
+      for (Id other : this->Front->Incident(u))
+      {
+        if (other == slot)
+        {
+          continue;
+        }
+        const Tri& g = this->Front->Face(other).tri;
+        if (g[0] != v && g[1] != v && g[2] != v)
+        {
+          continue;
+        }
+        const Id w = g[0] != u && g[0] != v ? g[0] : (g[1] != u && g[1] != v ? g[1] : g[2]);
+        if (exact::Orient3D(a, b, c, this->Points[w]) > 0 &&
+          exact::Orient3D(this->Points[g[0]], this->Points[g[1]], this->Points[g[2]], p) < 0)
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+bool FrontMesher::Intersects(const Tet& tet, const std::array<bool, 4>& newFace)
+{
+  ++this->Stats.candidateTests;
+  Vec3 lo = this->Points[tet[0]], hi = lo;
+  for (Id v : tet)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], this->Points[v][k]);
+      hi[k] = std::max(hi[k], this->Points[v][k]);
+    }
+  }
+  Tri faces[4];
+  int count = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (newFace[i])
+    {
+      faces[count++] = OutwardFace(tet, i);
+    }
+  }
+  const Vec3 &a = this->Points[tet[0]], &b = this->Points[tet[1]], &c = this->Points[tet[2]],
+             &d = this->Points[tet[3]];
+  bool hit = false;
+  this->Front->Query(lo, hi, [&](Id slot) {
+    if (hit)
+    {
+      return;
+    }
+    const Tri& g = this->Front->Face(slot).tri;
+    for (int i = 0; i < count && !hit; ++i)
+    {
+      hit = exact::TrianglesConflict(this->Points, faces[i], g);
+    }
+    // A frontier vertex strictly inside would mean a piece of frontier inside the new tet.
+    for (int k = 0; k < 3 && !hit; ++k)
+    {
+      const Id v = g[k];
+      if (v != tet[0] && v != tet[1] && v != tet[2] && v != tet[3])
+      {
+        hit = exact::StrictlyInsideTet(a, b, c, d, this->Points[v]);
+      }
+    }
+  });
+  return hit;
+}
+
+Id FrontMesher::BestCandidate(Id slot, const std::vector<Id>& candidates, const CandidateRules& rules,
+  Objective objective, double* bestValue)
+{
+  const Tri f = this->Front->Face(slot).tri;
+  struct Ranked
+  {
+    double value;
+    Id d;
+    std::array<bool, 4> newFace;
+  };
+  std::vector<Ranked> ranked;
+  for (Id d : candidates)
+  {
+    Ranked r;
+    if (this->PassesLocalRules(slot, d, rules, r.newFace))
+    {
+      r.value = this->ObjectiveValue(f, d, objective);
+      const int closed = 3 - (r.newFace[0] + r.newFace[1] + r.newFace[2]);
+      for (int k = 0; k < closed; ++k)
+      {
+        r.value *= rules.closingBonus;
+      }
+      r.d = d;
+      ranked.push_back(r);
+    }
+  }
+  // Only the best few pay for the intersection test: sort, then stop at the first that passes.
+  // Ties go to the smaller point id, so the result does not depend on the candidate order.
+  std::sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) {
+    return x.value < y.value || (x.value == y.value && x.d < y.d);
+  });
+  for (const Ranked& r : ranked)
+  {
+    if (r.value == std::numeric_limits<double>::max())
+    {
+      break;
+    }
+    if (!this->Intersects(Tet{ f[0], f[1], f[2], r.d }, r.newFace))
+    {
+      if (bestValue)
+      {
+        *bestValue = r.value;
+      }
+      return r.d;
+    }
+  }
+  return -1;
+}
+
+Id FrontMesher::BuildTet(Id slot, Id d, TetOrigin origin)
+{
+  const FrontFace active = this->Front->Face(slot);
+  const Tet tet{ active.tri[0], active.tri[1], active.tri[2], d };
+  const Id id = this->Tets.Add(tet, origin);
+  if (active.owner >= 0)
+  {
+    this->Tets.Link(id, 3, active.owner, active.ownerFace);
+  }
+  this->Front->Remove(slot);
+  this->NewSlots.clear();
+  for (int i = 0; i < 3; ++i)
+  {
+    const Tri face = OutwardFace(tet, i);
+    const Id match = this->Front->Find(face);
+    if (match >= 0)
+    {
+      const FrontFace& other = this->Front->Face(match);
+      if (other.owner >= 0)
+      {
+        this->Tets.Link(id, i, other.owner, other.ownerFace);
+      }
+      this->Front->Remove(match);
+      continue;
+    }
+    FrontFace created;
+    created.tri = face; // outward from the new tet: into the unmeshed region
+    created.owner = id;
+    created.ownerFace = i;
+    this->NewSlots.push_back(this->Front->Add(created));
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      InsertSorted(this->Skirt[tet[i]], tet[j]);
+      InsertSorted(this->Skirt[tet[j]], tet[i]);
+    }
+  }
+  this->FilledVolume += SignedVolume(this->Points[tet[0]], this->Points[tet[1]],
+    this->Points[tet[2]], this->Points[tet[3]]);
+  if (this->Callbacks.progress && (this->Tets.Size() % 1024) == 0 && this->ShellVolume > 0.0)
+  {
+    this->Callbacks.progress(std::min(1.0, std::max(0.0, this->FilledVolume / this->ShellVolume)));
+  }
+  return id;
+}
+
+void FrontMesher::RemoveTet(Id t)
+{
+  const Tet tet = this->Tets.Vertices(t);
+  for (int i = 0; i < 4; ++i)
+  {
+    const Tri face = OutwardFace(tet, i);
+    const Id match = this->Front->Find(face);
+    if (match >= 0)
+    {
+      // Open on both sides once the tet is gone.
+      this->Front->Remove(match);
+      continue;
+    }
+    const Id neighbor = this->Tets.Neighbor(t, i);
+    if (neighbor >= 0)
+    {
+      FrontFace opened;
+      opened.tri = Reversed(face);
+      opened.owner = neighbor;
+      opened.ownerFace = this->Tets.FaceIndex(neighbor, face);
+      this->Front->Add(opened);
+    }
+    else
+    {
+      auto it = this->BoundaryFaces.find(FaceKey(face));
+      if (it != this->BoundaryFaces.end())
+      {
+        this->AddBoundaryToFrontier(it->second);
+      }
+    }
+  }
+  this->FilledVolume -= SignedVolume(this->Points[tet[0]], this->Points[tet[1]],
+    this->Points[tet[2]], this->Points[tet[3]]);
+  this->Tets.Kill(t);
+}
+
+bool FrontMesher::PlaceInitialTet(std::string& error)
+{
+  std::vector<Id> epicardial;
+  for (std::size_t i = 0; i < this->Input.faces.size(); ++i)
+  {
+    if (this->Input.faceLabels[i] == FaceLabel::Epicardium)
+    {
+      epicardial.push_back(static_cast<Id>(i));
+    }
+  }
+  std::vector<Id> endocardial;
+  for (Id i = 0; i < this->Input.numberOfEndocardialPoints; ++i)
+  {
+    endocardial.push_back(i);
+  }
+  if (epicardial.empty() || endocardial.empty())
+  {
+    error = "the shell has no epicardial faces or no endocardial points";
+    return false;
+  }
+  const std::size_t first = SplitMix64(this->Options.seed) % epicardial.size();
+  const CandidateRules rules;
+  // Exhaustive search of the endocardial node; if the seeded triangle sees none, the next does.
+  for (std::size_t k = 0; k < epicardial.size(); ++k)
+  {
+    const Id face = epicardial[(first + k) % epicardial.size()];
+    const Id slot = this->Front->Find(this->Input.faces[face]);
+    const Id d = this->BestCandidate(slot, endocardial, rules, this->Options.objective);
+    if (d >= 0)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        this->SeedPoint[k] = (this->Points[this->Front->Face(slot).tri[0]][k] +
+          this->Points[this->Front->Face(slot).tri[1]][k] + this->Points[this->Front->Face(slot).tri[2]][k]) / 3.0;
+      }
+      this->BuildTet(slot, d, TetOrigin::Front);
+      for (Id s : this->NewSlots)
+      {
+        this->Activate(s);
+      }
+      return true;
+    }
+  }
+  error = "no epicardial triangle sees an endocardial node: cannot place the initial tetrahedron";
+  return false;
+}
+
+void FrontMesher::Activate(Id slot)
+{
+  const Tri& f = this->Front->Face(slot).tri;
+  double distance2 = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double c =
+      (this->Points[f[0]][k] + this->Points[f[1]][k] + this->Points[f[2]][k]) / 3.0 -
+      this->SeedPoint[k];
+    distance2 += c * c;
+  }
+  this->Active.push({ distance2, this->Front->Face(slot).serial, slot });
+}
+
+const FrontMesher::ActiveEntry* FrontMesher::TopActive()
+{
+  while (!this->Active.empty())
+  {
+    const ActiveEntry& top = this->Active.top();
+    const FrontFace& face = this->Front->Face(top.slot);
+    if (face.alive && face.serial == top.serial)
+    {
+      return &top;
+    }
+    this->Active.pop();
+  }
+  return nullptr;
+}
+
+bool FrontMesher::Advance(TetOrigin origin)
+{
+  const CandidateRules rules;
+  std::vector<Id> candidates;
+  while (const ActiveEntry* top = this->TopActive())
+  {
+    if (this->StepLimitReached() || this->Aborted() || this->Tets.Size() > this->WorkLimit)
+    {
+      return false;
+    }
+    const ActiveEntry entry = *top;
+    this->Active.pop();
+    const FrontFace& face = this->Front->Face(entry.slot);
+    this->SkirtCandidates(face.tri, candidates);
+    double value = 0.0;
+    const Id d =
+      this->BestCandidate(entry.slot, candidates, rules, this->Options.objective, &value);
+    if (d < 0)
+    {
+      if (entry.value != std::numeric_limits<double>::max())
+      {
+        this->Active.push({ std::numeric_limits<double>::max(), entry.serial, entry.slot });
+      }
+      else
+      {
+        this->Front->Face(entry.slot).auxiliary = true;
+        ++this->Stats.auxiliaryFrontFaces;
+      }
+      continue;
+    }
+    this->BuildTet(entry.slot, d, origin);
+    for (Id s : this->NewSlots)
+    {
+      this->Activate(s);
+    }
+  }
+  return true;
+}
+
+bool FrontMesher::RetryAuxiliaryFaces()
+{
+  // The faces the skirts could not serve get a wider, purely geometric search: every frontier
+  // vertex near the face, without the surface rule (b).
+  CandidateRules rules;
+  rules.surfaceRule = false;
+  rules.clippingPlanes = false;
+  std::vector<Id> candidates;
+  bool built = false;
+  for (Id slot = 0; slot < this->Front->Slots(); ++slot)
+  {
+    const FrontFace& face = this->Front->Face(slot);
+    if (!face.alive)
+    {
+      continue;
+    }
+    double longest = 0.0;
+    for (int e = 0; e < 3; ++e)
+    {
+      const Vec3& p = this->Points[face.tri[e]];
+      const Vec3& q = this->Points[face.tri[(e + 1) % 3]];
+      longest = std::max(longest,
+        std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+          (p[2] - q[2]) * (p[2] - q[2])));
+    }
+    this->NearbyCandidates(face.tri, 2.0 * longest, candidates);
+    const Id d = this->BestCandidate(slot, candidates, rules, this->Options.objective);
+    if (d < 0)
+    {
+      continue;
+    }
+    this->BuildTet(slot, d, TetOrigin::AuxiliaryFront);
+    built = true;
+    for (Id s : this->NewSlots)
+    {
+      this->Activate(s);
+    }
+    if (!this->Advance(TetOrigin::AuxiliaryFront))
+    {
+      return built;
+    }
+  }
+  return built;
+}
+
+void FrontMesher::Snapshot(MeshResult& result)
+{
+  FrontSnapshot& snap = result.front;
+  snap = FrontSnapshot();
+  const ActiveEntry* top = this->TopActive();
+  const Id activeSlot = top ? top->slot : -1;
+  for (Id slot = 0; slot < this->Front->Slots(); ++slot)
+  {
+    const FrontFace& face = this->Front->Face(slot);
+    if (face.alive && face.owner >= 0)
+    {
+      if (slot == activeSlot)
+      {
+        snap.activeFace = static_cast<Id>(snap.faces.size());
+      }
+      snap.faces.push_back(face.tri);
+    }
+  }
+  if (activeSlot >= 0)
+  {
+    std::vector<Id> candidates;
+    this->SkirtCandidates(this->Front->Face(activeSlot).tri, candidates);
+    const CandidateRules rules;
+    for (Id d : candidates)
+    {
+      std::array<bool, 4> newFace;
+      const Tri& f = this->Front->Face(activeSlot).tri;
+      if (d == f[0] || d == f[1] || d == f[2])
+      {
+        continue;
+      }
+      const bool valid = this->PassesLocalRules(activeSlot, d, rules, newFace) &&
+        !this->Intersects(Tet{ f[0], f[1], f[2], d }, newFace);
+      snap.candidates.push_back(d);
+      snap.candidateValid.push_back(valid);
+    }
+  }
+}
+
+bool FrontMesher::Run(MeshResult& result, std::string& error)
+{
+  result = MeshResult();
+  if (!this->PlaceInitialTet(error))
+  {
+    return false;
+  }
+  bool finished = this->Advance(TetOrigin::Front);
+  while (finished && this->Front->Count() > 0 && this->RetryAuxiliaryFaces())
+  {
+    finished = !this->StepLimitReached() && !this->Stopped;
+  }
+  if (this->Tets.Size() > this->WorkLimit)
+  {
+    error = "the advancing front exceeded its work limit (" + std::to_string(this->WorkLimit) +
+      " tetrahedra built) without closing the shell";
+    return false;
+  }
+  if (finished && !this->Stopped && !this->StepLimitReached())
+  {
+    if (!this->CloseCavities(error))
+    {
+      return false;
+    }
+  }
+  if (this->Stopped)
+  {
+    error = "aborted";
+    return false;
+  }
+  result.complete = this->Front->Count() == 0;
+  if (!result.complete && this->Options.recordFront)
+  {
+    this->Snapshot(result);
+  }
+
+  // Compact: alive tets only, points in use only (an unused Steiner point never stays).
+  result.points = this->Points;
+  result.pointLabels.assign(this->Labels.begin(), this->Labels.end());
+  result.pointLabels.resize(this->Points.size(), PointLabel::Interior);
+  for (Id t = 0; t < this->Tets.Size(); ++t)
+  {
+    if (this->Tets.IsAlive(t))
+    {
+      result.tets.push_back(this->Tets.Vertices(t));
+      result.tetOrigins.push_back(this->Tets.Origin(t));
+    }
+  }
+  this->Stats.tets = static_cast<Id>(result.tets.size());
+  this->Stats.points = static_cast<Id>(result.points.size());
+  this->Stats.steinerPoints = static_cast<Id>(this->Points.size() - this->Input.points.size());
+  result.stats = this->Stats;
+  return true;
+}
+
+bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& result,
+  std::string& error, const MesherCallbacks& callbacks)
+{
+  FrontMesher mesher(shell, options, callbacks);
+  return mesher.Run(result, error);
+}
+}

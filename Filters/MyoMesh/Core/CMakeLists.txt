@@ -1,12 +1,19 @@
 # The meshing core: plain C++ in namespace myomesh, no vtkObject. CGAL stays inside these sources.
 add_library(MyoMeshCore STATIC
   AdvancingFront.cxx
+  BaseRing.cxx
   Cavity.cxx
+  Frontier.cxx
   LeftVentricleGeometry.cxx
   MeshValidation.cxx
   Predicates.cxx
   Quality.cxx
+  ShellDiagnostics.cxx
   ShellPreparation.cxx
+  SurfaceCleaning.cxx
+  SurfaceEnclosure.cxx
+  SurfaceIntersection.cxx
+  SurfaceTopology.cxx
   TetComplex.cxx
   Types.cxx)
 set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

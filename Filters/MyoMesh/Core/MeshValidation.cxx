@@ -1,1 +1,257 @@
-// placeholder
+// An independent check of a tetrahedral mesh of a shell. It uses only the exact orientation
+// predicate and its own face bookkeeping, nothing of the mesher, so a mesher bug cannot hide itself.
+//
+// Why these checks suffice: when every tetrahedron is positive and every interior face is shared by
+// two tetrahedra on opposite sides, the boundary of the chain of tetrahedra is exactly the set of
+// faces used once. If those are exactly the expected boundary, oriented outwards, then every point of
+// the domain is covered by exactly one tetrahedron (the covering number equals the winding number of
+// the boundary, which is 1 inside and 0 outside): no overlaps, no gaps. The volume comparison is an
+// extra, floating-point confirmation of the same fact.
+#include "MeshValidation.h"
+
+#include "Predicates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace myomesh
+{
+namespace
+{
+constexpr int MaximumReportedProblems = 12;
+constexpr double VolumeTolerance = 1e-9;
+
+// Vertex ids of a face as a set.
+using FaceKey = std::array<Id, 3>;
+
+FaceKey Key(Id a, Id b, Id c)
+{
+  FaceKey key{ a, b, c };
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+// One tetrahedron seen from one of its faces.
+struct FaceUse
+{
+  Id tet;
+  Id opposite; // the tetrahedron's vertex not on the face
+};
+
+struct FaceRecord
+{
+  Tri face;                 // the face's vertices in the order of its first use
+  std::vector<FaceUse> uses;
+};
+
+double SignedVolume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) +
+    u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+// Collects the first few problems into the report's message; counts are kept by the caller.
+class ProblemLog
+{
+public:
+  std::ostringstream& Add()
+  {
+    ++this->Count;
+    if (this->Count <= MaximumReportedProblems)
+    {
+      return this->Stream;
+    }
+    this->Discard.str("");
+    return this->Discard;
+  }
+  std::string Text() const
+  {
+    std::string text = this->Stream.str();
+    if (this->Count > MaximumReportedProblems)
+    {
+      text += "... and " + std::to_string(this->Count - MaximumReportedProblems) + " more problems\n";
+    }
+    return text;
+  }
+
+private:
+  int Count = 0;
+  std::ostringstream Stream;
+  std::ostringstream Discard;
+};
+
+std::ostream& operator<<(std::ostream& os, const Tri& t)
+{
+  return os << "(" << t[0] << "," << t[1] << "," << t[2] << ")";
+}
+}
+
+ValidationReport ValidateMesh(
+  const std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<Tri>& boundary)
+{
+  ValidationReport report;
+  report.tets = static_cast<Id>(tets.size());
+  ProblemLog log;
+  const Id numberOfPoints = static_cast<Id>(points.size());
+  auto validId = [numberOfPoints](Id id) { return id >= 0 && id < numberOfPoints; };
+
+  // Tetrahedra: ids in range and exactly positive; their faces, keyed by vertex set.
+  std::map<FaceKey, FaceRecord> faces;
+  long double meshVolume6 = 0.0L;
+  for (Id t = 0; t < report.tets; ++t)
+  {
+    const Tet& tet = tets[t];
+    if (!std::all_of(tet.begin(), tet.end(), validId))
+    {
+      ++report.nonPositiveTets;
+      log.Add() << "tet " << t << " has a vertex id out of range [0," << numberOfPoints << ")\n";
+      continue;
+    }
+    const Vec3 &a = points[tet[0]], &b = points[tet[1]], &c = points[tet[2]], &d = points[tet[3]];
+    if (exact::Orient3D(a, b, c, d) <= 0)
+    {
+      ++report.nonPositiveTets;
+      log.Add() << "tet " << t << " (" << tet[0] << "," << tet[1] << "," << tet[2] << "," << tet[3]
+                << ") is " << (exact::Orient3D(a, b, c, d) == 0 ? "flat" : "inverted") << "\n";
+    }
+    meshVolume6 += SignedVolume6(a, b, c, d);
+    // Face i is the one opposite vertex i.
+    for (int i = 0; i < 4; ++i)
+    {
+      const Tri face{ tet[(i + 1) % 4], tet[(i + 2) % 4], tet[(i + 3) % 4] };
+      FaceRecord& record = faces[Key(face[0], face[1], face[2])];
+      if (record.uses.empty())
+      {
+        record.face = face;
+      }
+      record.uses.push_back(FaceUse{ t, tet[i] });
+    }
+  }
+  report.meshVolume = static_cast<double>(meshVolume6 / 6.0L);
+
+  // Expected boundary: each face once, ids in range. The enclosed volume by the divergence theorem,
+  // as a sum of cones from one reference point near the shell (any point gives the same sum; a near
+  // one avoids cancellation when the shell is far from the origin).
+  std::map<FaceKey, Id> expected; // vertex set -> index into boundary
+  long double shellVolume6 = 0.0L;
+  const Vec3* reference = nullptr;
+  for (Id f = 0; f < static_cast<Id>(boundary.size()); ++f)
+  {
+    const Tri& face = boundary[f];
+    if (!std::all_of(face.begin(), face.end(), validId))
+    {
+      ++report.missingBoundaryFaces;
+      log.Add() << "boundary face " << f << " " << face << " has a vertex id out of range\n";
+      continue;
+    }
+    if (!expected.emplace(Key(face[0], face[1], face[2]), f).second)
+    {
+      // Listed twice: it cannot be a face of exactly one tetrahedron of a valid mesh of this shell.
+      ++report.missingBoundaryFaces;
+      log.Add() << "boundary face " << f << " " << face << " is listed twice\n";
+      continue;
+    }
+    if (!reference)
+    {
+      reference = &points[face[0]];
+    }
+    shellVolume6 += SignedVolume6(*reference, points[face[0]], points[face[1]], points[face[2]]);
+  }
+  report.shellVolume = static_cast<double>(shellVolume6 / 6.0L);
+
+  // Faces used once must be expected boundary faces with the tetrahedron inside; faces used twice
+  // need their tetrahedra on opposite sides; no face may be used more often.
+  Id foldedFaces = 0;
+  for (const auto& entry : faces)
+  {
+    const FaceRecord& record = entry.second;
+    const auto& uses = record.uses;
+    const Vec3 &a = points[record.face[0]], &b = points[record.face[1]], &c = points[record.face[2]];
+    if (uses.size() > 2)
+    {
+      ++report.overusedFaces;
+      std::ostringstream& os = log.Add();
+      os << "face " << record.face << " is shared by " << uses.size() << " tets:";
+      for (const FaceUse& use : uses)
+      {
+        os << " " << use.tet;
+      }
+      os << "\n";
+    }
+    else if (uses.size() == 2)
+    {
+      const int side0 = exact::Orient3D(a, b, c, points[uses[0].opposite]);
+      const int side1 = exact::Orient3D(a, b, c, points[uses[1].opposite]);
+      if (side0 * side1 >= 0)
+      {
+        ++foldedFaces;
+        log.Add() << "interior face " << record.face << ": tets " << uses[0].tet << " and "
+                  << uses[1].tet << " lie on the same side (folded)\n";
+      }
+    }
+    else // used once
+    {
+      const auto it = expected.find(entry.first);
+      if (it == expected.end())
+      {
+        ++report.extraBoundaryFaces;
+        log.Add() << "face " << record.face << " of tet " << uses[0].tet
+                  << " is on the boundary but is not an expected boundary face\n";
+        continue;
+      }
+      const Tri& outward = boundary[it->second];
+      const Vec3 &p = points[outward[0]], &q = points[outward[1]], &r = points[outward[2]];
+      if (exact::Orient3D(p, q, r, points[uses[0].opposite]) >= 0)
+      {
+        ++report.misorientedBoundaryFaces;
+        log.Add() << "boundary face " << it->second << " " << outward << ": tet " << uses[0].tet
+                  << " is on its outer side\n";
+      }
+    }
+  }
+  for (const auto& entry : expected)
+  {
+    const auto it = faces.find(entry.first);
+    if (it == faces.end() || it->second.uses.size() != 1)
+    {
+      ++report.missingBoundaryFaces;
+      log.Add() << "boundary face " << entry.second << " " << boundary[entry.second] << " is used by "
+                << (it == faces.end() ? 0 : it->second.uses.size()) << " tets instead of 1\n";
+    }
+  }
+
+  // A boundary oriented inwards or empty encloses no positive volume: nothing can match it.
+  if (report.shellVolume > 0.0)
+  {
+    report.relativeVolumeError = std::abs(report.meshVolume - report.shellVolume) / report.shellVolume;
+  }
+  else
+  {
+    report.relativeVolumeError = std::numeric_limits<double>::infinity();
+    log.Add() << "the expected boundary encloses a non-positive volume " << report.shellVolume << "\n";
+  }
+  if (!(report.relativeVolumeError < VolumeTolerance) && report.shellVolume > 0.0)
+  {
+    log.Add() << "mesh volume " << report.meshVolume << " differs from the enclosed volume "
+              << report.shellVolume << " by " << report.relativeVolumeError << " (relative)\n";
+  }
+
+  report.valid = report.nonPositiveTets == 0 && report.overusedFaces == 0 &&
+    report.missingBoundaryFaces == 0 && report.extraBoundaryFaces == 0 &&
+    report.misorientedBoundaryFaces == 0 && foldedFaces == 0 &&
+    report.relativeVolumeError < VolumeTolerance;
+  report.message = log.Text();
+  if (foldedFaces > 0)
+  {
+    // No counter of its own in ValidationReport: say it in the message, which is what a reader sees.
+    report.message = std::to_string(foldedFaces) + " folded interior faces\n" + report.message;
+  }
+  return report;
+}
+}

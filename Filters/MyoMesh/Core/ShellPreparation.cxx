@@ -1,1 +1,437 @@
-// placeholder
+#include "ShellPreparation.h"
+
+#include "BaseRing.h"
+#include "Predicates.h"
+#include "ShellDiagnostics.h"
+#include "SurfaceCleaning.h"
+#include "SurfaceEnclosure.h"
+#include "SurfaceIntersection.h"
+#include "SurfaceTopology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+namespace myomesh
+{
+namespace
+{
+// One wall after the per-surface steps: clean, consistently and then outward oriented.
+struct Wall
+{
+  CleanSurface surface;
+  std::vector<std::vector<Id>> loops;
+  std::vector<char> flipped; // against the user's orientation
+  // The base loop (empty when closed), running the way its edges run in the outward triangles.
+  std::vector<Id> base;
+};
+
+std::string PointText(const Wall& wall, Id v)
+{
+  return FormatPointWithId(wall.surface.pointInputIds[v], wall.surface.points[v]);
+}
+
+bool PrepareTopology(const TriangleSurface& input, const std::string& name, Wall& wall,
+  std::string& error)
+{
+  if (!CleanSurfaceInput(input, name, wall.surface, error))
+  {
+    return false;
+  }
+  SurfaceTopology topology;
+  if (!OrientConsistently(wall.surface, topology, error))
+  {
+    return false;
+  }
+  wall.loops = std::move(topology.boundaryLoops);
+  wall.flipped = std::move(topology.flipped);
+  return true;
+}
+
+std::string DescribeLoops(const Wall& wall)
+{
+  std::string text;
+  const std::size_t shown = std::min<std::size_t>(wall.loops.size(), 6);
+  for (std::size_t k = 0; k < shown; ++k)
+  {
+    text += (k == 0 ? "" : "; ") + std::string("a loop of ") +
+      std::to_string(wall.loops[k].size()) + " edges through " +
+      PointText(wall, wall.loops[k].front());
+  }
+  return text + (wall.loops.size() > shown ? "; ..." : "");
+}
+
+// A real segmentation is either closed or open at the base only: one loop each, or none for both.
+bool CheckBoundaryLoops(const Wall& endo, const Wall& epi, std::string& error)
+{
+  for (const Wall* wall : { &endo, &epi })
+  {
+    if (wall->loops.size() > 1)
+    {
+      error = "the " + wall->surface.name + " is a surface with holes: it has " +
+        std::to_string(wall->loops.size()) +
+        " boundary loops, but may have at most one (the open base): " + DescribeLoops(*wall);
+      return false;
+    }
+  }
+  if (endo.loops.size() != epi.loops.size())
+  {
+    const Wall& open = endo.loops.empty() ? epi : endo;
+    const Wall& closed = endo.loops.empty() ? endo : epi;
+    error = "the " + open.surface.name + " is a surface with a hole (" + DescribeLoops(open) +
+      ") but the " + closed.surface.name +
+      " is closed: both surfaces must be closed, or both open at the base with one boundary loop each";
+    return false;
+  }
+  return true;
+}
+
+bool CheckSelfIntersection(const Wall& wall, std::string& error)
+{
+  TriangleContact contact;
+  if (FindSelfIntersection(wall.surface.points, wall.surface.triangles, contact))
+  {
+    error = "the " + wall.surface.name + " is a self-intersecting surface: its triangles " +
+      std::to_string(contact.first) + " and " + std::to_string(contact.second) +
+      " intersect near " + FormatPoint(contact.near);
+    return false;
+  }
+  return true;
+}
+
+// Outward means a positive enclosed volume (with the base capped when open).
+bool OrientOutwards(Wall& wall, std::string& error)
+{
+  wall.base = wall.loops.empty() ? std::vector<Id>() : wall.loops.front();
+  const EnclosedVolume enclosed =
+    SignedVolume(wall.surface.points, wall.surface.triangles, wall.base);
+  // Relative to the scale of its own rounding errors, so any size and offset works.
+  if (!(std::abs(enclosed.volume) > 1e-10 * enclosed.magnitude))
+  {
+    error = "the " + wall.surface.name + " encloses no volume" +
+      (wall.base.empty() ? "" : " even with its base capped") + " (it is flat); near " +
+      PointText(wall, wall.surface.triangles.front()[0]);
+    return false;
+  }
+  if (enclosed.volume < 0)
+  {
+    for (Tri& t : wall.surface.triangles)
+    {
+      std::swap(t[1], t[2]);
+    }
+    for (char& f : wall.flipped)
+    {
+      f = static_cast<char>(!f);
+    }
+    if (!wall.base.empty())
+    {
+      std::reverse(wall.base.begin() + 1, wall.base.end());
+    }
+  }
+  return true;
+}
+
+bool CheckNotIdentical(const Wall& endo, const Wall& epi, std::string& error)
+{
+  if (endo.surface.points.size() != epi.surface.points.size())
+  {
+    return true;
+  }
+  std::vector<Vec3> a = endo.surface.points, b = epi.surface.points;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  if (a == b)
+  {
+    error = "the endocardium and epicardium are identical surfaces (the same " +
+      std::to_string(a.size()) + " points): pass the inner wall as endocardium and the outer "
+      "wall as epicardium";
+    return false;
+  }
+  return true;
+}
+
+bool CheckNoCrossing(const Wall& endo, const Wall& epi, std::string& error)
+{
+  TriangleContact contact;
+  if (FindIntersection(endo.surface.points, endo.surface.triangles, epi.surface.points,
+        epi.surface.triangles, contact))
+  {
+    error = "the endocardium and epicardium are surfaces intersecting each other: endocardium "
+            "triangle " +
+      std::to_string(contact.first) + " and epicardium triangle " + std::to_string(contact.second) +
+      " meet near " + FormatPoint(contact.near);
+    return false;
+  }
+  return true;
+}
+
+// A point of the wall away from its base: for an open wall the non-base vertices farthest from the
+// base centroid come first (the apex region), so a test against the other wall's cap is clear-cut.
+std::vector<Id> ProbeOrder(const Wall& wall)
+{
+  const std::vector<Vec3>& points = wall.surface.points;
+  std::vector<Id> order;
+  if (wall.base.empty())
+  {
+    order.push_back(0);
+    return order;
+  }
+  std::vector<char> onBase(points.size(), 0);
+  for (const Id v : wall.base)
+  {
+    onBase[v] = 1;
+  }
+  const Vec3 centre = LoopCentroid(points, wall.base);
+  std::vector<std::pair<double, Id>> byDistance;
+  for (Id v = 0; v < static_cast<Id>(points.size()); ++v)
+  {
+    const double dx = points[v][0] - centre[0], dy = points[v][1] - centre[1],
+                 dz = points[v][2] - centre[2];
+    byDistance.push_back({ onBase[v] ? -1.0 : dx * dx + dy * dy + dz * dz, v });
+  }
+  const std::size_t kept = std::min<std::size_t>(byDistance.size(), 8);
+  std::partial_sort(byDistance.begin(), byDistance.begin() + kept, byDistance.end(),
+    [](const std::pair<double, Id>& a, const std::pair<double, Id>& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+  for (std::size_t k = 0; k < kept; ++k)
+  {
+    order.push_back(byDistance[k].second);
+  }
+  return order;
+}
+
+// Side of `wall`'s points against the (capped) `other`: +1 inside, -1 outside. The walls do not
+// meet, so only a probe on the other's conceptual cap is undecided; the next probe is tried then.
+int SideOf(const Wall& wall, const Wall& other)
+{
+  const EnclosureTest test(other.surface.points, other.surface.triangles, other.base);
+  for (const Id v : ProbeOrder(wall))
+  {
+    const int side = test.Side(wall.surface.points[v]);
+    if (side != 0)
+    {
+      return side;
+    }
+  }
+  return 0;
+}
+
+bool CheckNesting(const Wall& endo, const Wall& epi, std::string& error)
+{
+  if (SideOf(endo, epi) > 0)
+  {
+    return true;
+  }
+  const std::string where = " (endocardium " + PointText(endo, ProbeOrder(endo).front()) + ")";
+  if (SideOf(epi, endo) > 0)
+  {
+    error = "the endocardium is not inside the epicardium, but the epicardium is inside the "
+            "endocardium: the inputs look swapped (pass the inner wall as endocardium and the "
+            "outer wall as epicardium)" +
+      where;
+  }
+  else
+  {
+    error = "the endocardium is not inside the epicardium: the two surfaces are disjoint (neither "
+            "encloses the other)" +
+      where;
+  }
+  return false;
+}
+
+// Endocardial points first; endocardial faces reversed so they face the blood pool.
+void AssembleWalls(const Wall& endo, const Wall& epi, Shell& shell)
+{
+  shell = Shell();
+  const Id offset = static_cast<Id>(endo.surface.points.size());
+  shell.numberOfEndocardialPoints = offset;
+  for (const Wall* wall : { &endo, &epi })
+  {
+    const PointLabel label = wall == &endo ? PointLabel::Endocardium : PointLabel::Epicardium;
+    shell.points.insert(shell.points.end(), wall->surface.points.begin(), wall->surface.points.end());
+    shell.pointInputIds.insert(shell.pointInputIds.end(), wall->surface.pointInputIds.begin(),
+      wall->surface.pointInputIds.end());
+    shell.pointLabels.insert(shell.pointLabels.end(), wall->surface.points.size(), label);
+  }
+  for (std::size_t t = 0; t < endo.surface.triangles.size(); ++t)
+  {
+    const Tri& f = endo.surface.triangles[t];
+    shell.faces.push_back(Tri{ f[0], f[2], f[1] });
+    shell.faceLabels.push_back(FaceLabel::Endocardium);
+    shell.faceInputIds.push_back(static_cast<Id>(t));
+  }
+  for (std::size_t t = 0; t < epi.surface.triangles.size(); ++t)
+  {
+    const Tri& f = epi.surface.triangles[t];
+    shell.faces.push_back(Tri{ f[0] + offset, f[1] + offset, f[2] + offset });
+    shell.faceLabels.push_back(FaceLabel::Epicardium);
+    shell.faceInputIds.push_back(static_cast<Id>(t));
+  }
+}
+
+// "endocardium point 5 at (...)" for a shell point.
+std::string ShellPointText(const Shell& shell, Id v)
+{
+  const bool endo = v < shell.numberOfEndocardialPoints;
+  return std::string(endo ? "endocardium " : "epicardium ") +
+    FormatPointWithId(shell.pointInputIds[v], shell.points[v]);
+}
+
+std::string ShellFaceText(const Shell& shell, Id f)
+{
+  switch (shell.faceLabels[f])
+  {
+    case FaceLabel::Endocardium:
+      return "endocardium triangle " + std::to_string(shell.faceInputIds[f]);
+    case FaceLabel::Epicardium:
+      return "epicardium triangle " + std::to_string(shell.faceInputIds[f]);
+    default:
+      return "the base-ring triangle joining " + ShellPointText(shell, shell.faces[f][0]) + ", " +
+        ShellPointText(shell, shell.faces[f][1]) + " and " + ShellPointText(shell, shell.faces[f][2]);
+  }
+}
+
+// The ring must be a proper part of a closed, oriented, non-self-intersecting boundary.
+bool CheckBaseRing(const Shell& shell, const std::vector<Id>& ringFaces, std::string& error)
+{
+  for (const Id f : ringFaces)
+  {
+    const Tri& t = shell.faces[f];
+    if (exact::Collinear(shell.points[t[0]], shell.points[t[1]], shell.points[t[2]]))
+    {
+      error = "the base ring between the endocardial and epicardial base loops would need a "
+              "degenerate (zero-area) triangle: " +
+        ShellFaceText(shell, f) + " has collinear points";
+      return false;
+    }
+  }
+  TriangleContact contact;
+  if (FindSubsetIntersection(shell.points, shell.faces, ringFaces, contact))
+  {
+    error = "the base ring between the endocardial and epicardial base loops crosses the "
+            "myocardium boundary: " +
+      ShellFaceText(shell, contact.first) + " intersects " + ShellFaceText(shell, contact.second) +
+      " near " + FormatPoint(contact.near) +
+      " (are the two base loops far apart, or folded over each other?)";
+    return false;
+  }
+  CleanSurface boundary;
+  boundary.name = "myocardium boundary";
+  boundary.points = shell.points;
+  boundary.pointInputIds = shell.pointInputIds;
+  boundary.triangles = shell.faces;
+  SurfaceTopology topology;
+  std::string detail;
+  if (!OrientConsistently(boundary, topology, detail) || !topology.boundaryLoops.empty() ||
+    std::count(topology.flipped.begin(), topology.flipped.end(), 1) != 0)
+  {
+    error = "the base ring does not join the two base loops into a closed, consistently oriented "
+            "surface" +
+      (detail.empty() ? std::string() : ": " + detail);
+    return false;
+  }
+  return true;
+}
+
+bool AddBaseRing(const Wall& endo, const Wall& epi, Shell& shell, Id& ringTriangles,
+  std::string& error)
+{
+  const Id offset = shell.numberOfEndocardialPoints;
+  std::vector<Id> epiLoop = epi.base;
+  for (Id& v : epiLoop)
+  {
+    v += offset;
+  }
+  std::vector<Tri> ring;
+  if (!TriangulateBaseRing(shell.points, endo.base, epiLoop, ring, error))
+  {
+    return false;
+  }
+  for (const Id v : endo.base)
+  {
+    shell.pointLabels[v] = PointLabel::BaseRing;
+  }
+  for (const Id v : epiLoop)
+  {
+    shell.pointLabels[v] = PointLabel::BaseRing;
+  }
+  std::vector<Id> ringFaces;
+  for (const Tri& t : ring)
+  {
+    ringFaces.push_back(static_cast<Id>(shell.faces.size()));
+    shell.faces.push_back(t);
+    shell.faceLabels.push_back(FaceLabel::BaseRing);
+    shell.faceInputIds.push_back(-1);
+  }
+  ringTriangles = static_cast<Id>(ring.size());
+  shell.open = true;
+  return CheckBaseRing(shell, ringFaces, error);
+}
+
+// Cheap combinatorial checks come first, so the user hears about the most basic problem; the
+// self-intersection tests precede the volume-based orientation, whose sign means nothing for a
+// self-intersecting surface; crossing precedes nesting, which is only decidable for disjoint walls.
+bool PrepareShellSteps(const TriangleSurface& endocardium, const TriangleSurface& epicardium,
+  Shell& shell, std::string& error, PreparationStats* stats)
+{
+  Wall endo, epi;
+  if (!PrepareTopology(endocardium, "endocardium", endo, error) ||
+    !PrepareTopology(epicardium, "epicardium", epi, error) ||
+    !CheckBoundaryLoops(endo, epi, error) || !CheckNotIdentical(endo, epi, error) ||
+    !CheckSelfIntersection(endo, error) || !CheckSelfIntersection(epi, error) ||
+    !OrientOutwards(endo, error) || !OrientOutwards(epi, error) ||
+    !CheckNoCrossing(endo, epi, error) || !CheckNesting(endo, epi, error))
+  {
+    return false;
+  }
+  AssembleWalls(endo, epi, shell);
+  Id ringTriangles = 0;
+  if (!endo.base.empty() && !AddBaseRing(endo, epi, shell, ringTriangles, error))
+  {
+    return false;
+  }
+  const EnclosedVolume enclosed = SignedVolume(shell.points, shell.faces, {});
+  if (!(enclosed.volume > 0))
+  {
+    // Nested, non-crossing walls always give a positive volume; this guards the reasoning.
+    error = "the prepared myocardium boundary has a non-positive volume (" +
+      std::to_string(enclosed.volume) + "): the walls are not nested as expected";
+    return false;
+  }
+  if (stats)
+  {
+    stats->mergedPoints = endo.surface.mergedPoints + epi.surface.mergedPoints;
+    stats->flippedTriangles = std::count(endo.flipped.begin(), endo.flipped.end(), 1) +
+      std::count(epi.flipped.begin(), epi.flipped.end(), 1);
+    stats->baseRingTriangles = ringTriangles;
+  }
+  return true;
+}
+}
+
+bool PrepareShell(const TriangleSurface& endocardium, const TriangleSurface& epicardium, Shell& shell,
+  std::string& error, PreparationStats* stats)
+{
+  error.clear();
+  if (stats)
+  {
+    *stats = PreparationStats();
+  }
+  // Whatever the input, the caller gets an answer rather than an exception (e.g. out of memory,
+  // or a CGAL precondition on some input nobody foresaw).
+  try
+  {
+    return PrepareShellSteps(endocardium, epicardium, shell, error, stats);
+  }
+  catch (const std::exception& exception)
+  {
+    error = std::string("shell preparation failed unexpectedly: ") + exception.what();
+  }
+  catch (...)
+  {
+    error = "shell preparation failed unexpectedly";
+  }
+  return false;
+}
+}

@@ -6,3 +6,8 @@ function(myomesh_core_test name)
 endfunction()
 
 myomesh_core_test(TestPredicates)
+myomesh_core_test(TestQuality)
+myomesh_core_test(TestMeshValidation)
+myomesh_core_test(TestLeftVentricleGeometry)
+myomesh_core_test(TestAdvancingFront)
+myomesh_core_test(TestShellPreparation)

@@ -1,0 +1,99 @@
+// Internal to the core: the state of one meshing run, shared by the advancing front
+// (AdvancingFront.cxx) and the cavity closing that follows it (Cavity.cxx).
+#pragma once
+
+#include "Frontier.h"
+#include "Mesher.h"
+#include "TetComplex.h"
+
+#include <deque>
+#include <queue>
+#include <memory>
+
+namespace myomesh
+{
+// How strictly a candidate tetrahedron is judged.
+struct CandidateRules
+{
+  bool surfaceRule = true;   // restriction (b): no new face on one surface that is not an input face
+  bool clippingPlanes = true; // restriction (c)
+  // Objective multiplier per existing frontier face a candidate closes (1: no preference).
+  double closingBonus = 1.0;
+};
+
+class FrontMesher
+{
+public:
+  FrontMesher(const Shell& shell, const MesherOptions& options, const MesherCallbacks& callbacks);
+
+  bool Run(MeshResult& result, std::string& error);
+
+private:
+  friend class CavityCloser;
+
+  // --- advancing front (AdvancingFront.cxx)
+  bool PlaceInitialTet(std::string& error);
+  // Advances while the active queue has faces; returns false when stopped (steps or abort).
+  bool Advance(TetOrigin origin);
+  // Best valid candidate for the frontier face, or -1. `candidates` are point ids.
+  Id BestCandidate(Id slot, const std::vector<Id>& candidates, const CandidateRules& rules,
+    Objective objective, double* bestValue = nullptr);
+  void SkirtCandidates(const Tri& face, std::vector<Id>& out) const;
+  void NearbyCandidates(const Tri& face, double reach, std::vector<Id>& out);
+  // Restrictions (a)-(d) for the tetrahedron (face, d); face is a frontier face (oriented inwards).
+  // Restrictions (a)-(c), the cheap ones; newFace[i] tells whether face i of the tet is new.
+  bool PassesLocalRules(Id slot, Id d, const CandidateRules& rules, std::array<bool, 4>& newFace);
+  bool Intersects(const Tet& tet, const std::array<bool, 4>& newFace);
+  double ObjectiveValue(const Tri& face, Id d, Objective objective) const;
+  // Builds the tet on frontier face `slot` with apex d, updates frontier, adjacency and skirts.
+  Id BuildTet(Id slot, Id d, TetOrigin origin);
+  bool RetryAuxiliaryFaces();
+  void Snapshot(MeshResult& result);
+  bool StepLimitReached() const;
+  bool Aborted();
+
+  // --- cavities (Cavity.cxx)
+  bool CloseCavities(std::string& error);
+
+  // Removes a tet: its frontier faces go, its other faces join the frontier facing into it.
+  void RemoveTet(Id tet);
+  void AddBoundaryToFrontier(Id shellFace);
+
+  const Shell& Input;
+  MesherOptions Options;
+  MesherCallbacks Callbacks;
+  std::vector<Vec3> Points;
+  std::vector<int> PointSurface; // 1 endocardium, 2 epicardium, 0 interior
+  std::vector<PointLabel> Labels;
+  TetComplex Tets;
+  std::unique_ptr<Frontier> Front;
+  std::vector<std::vector<Id>> Skirt; // sorted neighbours of each point
+  // Frontier faces to advance from, nearest to the initial tetrahedron first (ties: older first):
+  // the front spreads as one wave and meets itself only at the far end of the shell, where a
+  // small cavity is left, instead of folding onto itself and leaving cracks.
+  struct ActiveEntry
+  {
+    double value;
+    Id serial;
+    Id slot;
+    bool operator<(const ActiveEntry& o) const
+    {
+      return value > o.value || (value == o.value && serial > o.serial);
+    }
+  };
+  std::priority_queue<ActiveEntry> Active;
+  void Activate(Id slot);
+  // Pops dead entries; the live top or nullptr.
+  const ActiveEntry* TopActive();
+  std::vector<Id> NewSlots;             // frontier faces made by the last BuildTet
+  std::unordered_map<FaceKey, Id, FaceKeyHash> BoundaryFaces; // key -> shell face
+  MesherStats Stats;
+  double ShellVolume = 0.0;
+  double FilledVolume = 0.0;
+  double MeanEdge = 1.0;
+  Vec3 SeedPoint{ 0, 0, 0 }; // centre of the initial tetrahedron's epicardial face
+  Id PendingFace = -1; // the face that would have been advanced next when a step limit hit
+  bool Stopped = false;
+  Id WorkLimit = 0;
+};
+}

@@ -1,0 +1,143 @@
+// The frontier: every face that separates the unmeshed region from the rest (front faces of built
+// tets and the input faces not yet reached), with a uniform-grid index that follows it as it moves.
+#pragma once
+
+#include "Types.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace myomesh
+{
+// Unoriented identity of a triangle.
+struct FaceKey
+{
+  Id v[3];
+  explicit FaceKey(const Tri& t)
+  {
+    v[0] = t[0];
+    v[1] = t[1];
+    v[2] = t[2];
+    std::sort(v, v + 3);
+  }
+  bool operator==(const FaceKey& o) const { return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2]; }
+};
+
+struct FaceKeyHash
+{
+  std::size_t operator()(const FaceKey& k) const
+  {
+    std::uint64_t h = static_cast<std::uint64_t>(k.v[0]) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint64_t>(k.v[1]) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(k.v[2]) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+// Same vertices in the same cyclic order.
+inline bool SameOrientation(const Tri& a, const Tri& b)
+{
+  for (int s = 0; s < 3; ++s)
+  {
+    if (a[0] == b[s] && a[1] == b[(s + 1) % 3] && a[2] == b[(s + 2) % 3])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+struct FrontFace
+{
+  Tri tri;          // right-hand normal points into the unmeshed region
+  Id owner = -1;    // tet behind the face, -1 for an input (boundary) face
+  int ownerFace = -1;
+  Id boundaryFace = -1; // index into Shell::faces when the face is an input face
+  bool alive = false;
+  bool auxiliary = false; // found no candidate on the main front
+  Id serial = -1;         // distinguishes faces that reuse a slot
+};
+
+class Frontier
+{
+public:
+  Frontier(const std::vector<Vec3>& points, double cellSize);
+
+  Id Add(const FrontFace& face);
+  void Remove(Id slot);
+  Id Find(const Tri& tri) const;
+
+  const FrontFace& Face(Id slot) const { return this->Faces[slot]; }
+  FrontFace& Face(Id slot) { return this->Faces[slot]; }
+  Id Slots() const { return static_cast<Id>(this->Faces.size()); }
+  Id Count() const { return this->Live; }
+
+  // Frontier faces incident to a vertex (empty when the vertex is enclosed).
+  const std::vector<Id>& Incident(Id vertex) const;
+  bool OnFrontier(Id vertex) const { return !this->Incident(vertex).empty(); }
+
+  // Calls f(slot) once for every live face whose bounding box may meet [lo, hi].
+  template <typename F>
+  void Query(const Vec3& lo, const Vec3& hi, F&& f);
+
+  // Points may be appended (Steiner points); the index reads them through this reference.
+  const std::vector<Vec3>& Points;
+
+private:
+  using CellKey = std::uint64_t;
+  void Cells(const Tri& t, std::vector<CellKey>& out) const;
+  std::array<std::int64_t, 3> CellOf(const Vec3& p) const;
+  static CellKey Pack(std::int64_t i, std::int64_t j, std::int64_t k)
+  {
+    return (static_cast<CellKey>(i & 0x1FFFFF) << 42) | (static_cast<CellKey>(j & 0x1FFFFF) << 21) |
+      static_cast<CellKey>(k & 0x1FFFFF);
+  }
+
+  std::vector<FrontFace> Faces;
+  std::vector<Id> FreeSlots;
+  std::unordered_map<FaceKey, Id, FaceKeyHash> ByKey;
+  std::vector<std::vector<Id>> ByVertex;
+  std::unordered_map<CellKey, std::vector<Id>> Grid;
+  std::vector<std::uint32_t> Stamp;
+  std::uint32_t CurrentStamp = 0;
+  Vec3 Origin;
+  double InverseCell;
+  Id Live = 0;
+  Id NextSerial = 0;
+  mutable std::vector<CellKey> Scratch;
+};
+
+template <typename F>
+void Frontier::Query(const Vec3& lo, const Vec3& hi, F&& f)
+{
+  if (++this->CurrentStamp == 0)
+  {
+    std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
+    this->CurrentStamp = 1;
+  }
+  const auto a = this->CellOf(lo);
+  const auto b = this->CellOf(hi);
+  for (std::int64_t i = a[0]; i <= b[0]; ++i)
+  {
+    for (std::int64_t j = a[1]; j <= b[1]; ++j)
+    {
+      for (std::int64_t k = a[2]; k <= b[2]; ++k)
+      {
+        auto it = this->Grid.find(Pack(i, j, k));
+        if (it == this->Grid.end())
+        {
+          continue;
+        }
+        for (Id slot : it->second)
+        {
+          if (this->Stamp[slot] != this->CurrentStamp)
+          {
+            this->Stamp[slot] = this->CurrentStamp;
+            f(slot);
+          }
+        }
+      }
+    }
+  }
+}
+}

@@ -1,0 +1,280 @@
+#include "SurfaceIntersection.h"
+
+#include "Predicates.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <functional>
+
+namespace myomesh
+{
+namespace
+{
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// A triangle's bounding box in the interface box_intersection_d expects. Bounds are the vertex
+// coordinates themselves, so no rounding can drop a candidate. Ids must be unique across both ranges
+// (CGAL skips pairs of equal ids); `index` is the triangle within its own surface.
+struct TriangleBox
+{
+  using NT = double;
+  using ID = std::size_t;
+  double lo[3];
+  double hi[3];
+  std::size_t uniqueId;
+  Id index;
+  bool inFirstRange; // which range of a two-range search the box came from
+
+  static int dimension() { return 3; }
+  double min_coord(int d) const { return lo[d]; }
+  double max_coord(int d) const { return hi[d]; }
+  std::size_t id() const { return uniqueId; }
+};
+
+TriangleBox MakeBox(const std::vector<Vec3>& points, const Tri& t, Id index, std::size_t uniqueId,
+  bool inFirstRange = true)
+{
+  TriangleBox box;
+  for (int d = 0; d < 3; ++d)
+  {
+    box.lo[d] = std::min({ points[t[0]][d], points[t[1]][d], points[t[2]][d] });
+    box.hi[d] = std::max({ points[t[0]][d], points[t[1]][d], points[t[2]][d] });
+  }
+  box.uniqueId = uniqueId;
+  box.index = index;
+  box.inFirstRange = inFirstRange;
+  return box;
+}
+
+// Sorting pointers instead of the boxes themselves is faster (as CGAL's own mesh routines do).
+std::vector<const TriangleBox*> Pointers(const std::vector<TriangleBox>& boxes)
+{
+  std::vector<const TriangleBox*> pointers(boxes.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+  {
+    pointers[k] = &boxes[k];
+  }
+  return pointers;
+}
+
+// Below this many boxes the segment tree scans directly; CGAL's self_intersections uses 2000.
+constexpr std::ptrdiff_t Cutoff = 2000;
+
+// Thrown out of the box callback to stop the search at the first hit.
+struct FoundContact
+{
+};
+
+K::Point_3 ToCGAL(const Vec3& v)
+{
+  return K::Point_3(v[0], v[1], v[2]);
+}
+
+// The mean of the intersection's vertices: only for telling the user where to look.
+Vec3 PointNearIntersection(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q,
+  const Vec3& r)
+{
+  std::vector<K::Point_3> vertices;
+  try
+  {
+    const auto result = CGAL::intersection(
+      K::Triangle_3(ToCGAL(a), ToCGAL(b), ToCGAL(c)), K::Triangle_3(ToCGAL(p), ToCGAL(q), ToCGAL(r)));
+    if (result)
+    {
+      if (const auto* point = boost::get<K::Point_3>(&*result))
+      {
+        vertices.push_back(*point);
+      }
+      else if (const auto* segment = boost::get<K::Segment_3>(&*result))
+      {
+        vertices = { segment->source(), segment->target() };
+      }
+      else if (const auto* triangle = boost::get<K::Triangle_3>(&*result))
+      {
+        vertices = { triangle->vertex(0), triangle->vertex(1), triangle->vertex(2) };
+      }
+      else if (const auto* polygon = boost::get<std::vector<K::Point_3>>(&*result))
+      {
+        vertices = *polygon;
+      }
+    }
+  }
+  catch (...)
+  {
+    vertices.clear(); // the construction is only for the message; fall back below
+  }
+  if (vertices.empty())
+  {
+    vertices = { ToCGAL(a), ToCGAL(b), ToCGAL(c) };
+  }
+  const double n = static_cast<double>(vertices.size());
+  Vec3 mean = { 0.0, 0.0, 0.0 };
+  for (const auto& v : vertices)
+  {
+    mean[0] += v.x() / n;
+    mean[1] += v.y() / n;
+    mean[2] += v.z() / n;
+  }
+  return mean;
+}
+
+// Runs the box search and the exact test on each candidate, stopping at the first conflict.
+// `conflict(a, b, contact)` tests a candidate pair and, when it conflicts, fills contact's ids.
+template <typename Search, typename Conflict>
+bool FirstContact(Search search, Conflict conflict, TriangleContact& contact)
+{
+  auto callback = [&](const TriangleBox* a, const TriangleBox* b) {
+    if (conflict(*a, *b, contact))
+    {
+      throw FoundContact();
+    }
+  };
+  try
+  {
+    search(callback);
+  }
+  catch (const FoundContact&)
+  {
+    return true;
+  }
+  return false;
+}
+}
+
+bool FindSelfIntersection(
+  const std::vector<Vec3>& points, const std::vector<Tri>& triangles, TriangleContact& contact)
+{
+  std::vector<TriangleBox> boxes;
+  boxes.reserve(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    boxes.push_back(MakeBox(points, triangles[t], static_cast<Id>(t), t));
+  }
+  const auto conflict = [&](const TriangleBox& a, const TriangleBox& b, TriangleContact& found) {
+    found.first = a.index;
+    found.second = b.index;
+    return exact::TrianglesConflict(points, triangles[a.index], triangles[b.index]);
+  };
+  std::vector<const TriangleBox*> pointers = Pointers(boxes);
+  const auto search = [&](auto& callback) {
+    CGAL::box_self_intersection_d(pointers.begin(), pointers.end(), std::ref(callback), Cutoff);
+  };
+  if (!FirstContact(search, conflict, contact))
+  {
+    return false;
+  }
+  if (contact.first > contact.second)
+  {
+    std::swap(contact.first, contact.second);
+  }
+  const Tri& t = triangles[contact.first];
+  const Tri& u = triangles[contact.second];
+  contact.near = PointNearIntersection(
+    points[t[0]], points[t[1]], points[t[2]], points[u[0]], points[u[1]], points[u[2]]);
+  return true;
+}
+
+bool FindSubsetIntersection(const std::vector<Vec3>& points, const std::vector<Tri>& triangles,
+  const std::vector<Id>& subset, TriangleContact& contact)
+{
+  if (subset.empty())
+  {
+    return false;
+  }
+  std::vector<TriangleBox> subsetBoxes, allBoxes;
+  subsetBoxes.reserve(subset.size());
+  allBoxes.reserve(triangles.size());
+  for (const Id t : subset)
+  {
+    // Same unique id as in allBoxes, so a triangle is never paired with itself.
+    subsetBoxes.push_back(MakeBox(points, triangles[t], t, static_cast<std::size_t>(t)));
+  }
+  // Only triangles reaching into the subset's bounding box can meet it: the others need no sorting.
+  TriangleBox reach = subsetBoxes.front();
+  for (const TriangleBox& box : subsetBoxes)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      reach.lo[d] = std::min(reach.lo[d], box.lo[d]);
+      reach.hi[d] = std::max(reach.hi[d], box.hi[d]);
+    }
+  }
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const TriangleBox box = MakeBox(points, triangles[t], static_cast<Id>(t), t, false);
+    bool overlaps = true;
+    for (int d = 0; d < 3; ++d)
+    {
+      overlaps = overlaps && box.lo[d] <= reach.hi[d] && reach.lo[d] <= box.hi[d];
+    }
+    if (overlaps)
+    {
+      allBoxes.push_back(box);
+    }
+  }
+  const auto conflict = [&](const TriangleBox& a, const TriangleBox& b, TriangleContact& found) {
+    found.first = a.inFirstRange ? a.index : b.index;
+    found.second = a.inFirstRange ? b.index : a.index;
+    return exact::TrianglesConflict(points, triangles[a.index], triangles[b.index]);
+  };
+  std::vector<const TriangleBox*> subsetPointers = Pointers(subsetBoxes);
+  std::vector<const TriangleBox*> allPointers = Pointers(allBoxes);
+  const auto search = [&](auto& callback) {
+    CGAL::box_intersection_d(subsetPointers.begin(), subsetPointers.end(), allPointers.begin(),
+      allPointers.end(), std::ref(callback), Cutoff);
+  };
+  if (!FirstContact(search, conflict, contact))
+  {
+    return false;
+  }
+  const Tri& t = triangles[contact.first];
+  const Tri& u = triangles[contact.second];
+  contact.near = PointNearIntersection(
+    points[t[0]], points[t[1]], points[t[2]], points[u[0]], points[u[1]], points[u[2]]);
+  return true;
+}
+
+bool FindIntersection(const std::vector<Vec3>& pointsA, const std::vector<Tri>& trianglesA,
+  const std::vector<Vec3>& pointsB, const std::vector<Tri>& trianglesB, TriangleContact& contact)
+{
+  std::vector<TriangleBox> boxesA, boxesB;
+  boxesA.reserve(trianglesA.size());
+  boxesB.reserve(trianglesB.size());
+  for (std::size_t t = 0; t < trianglesA.size(); ++t)
+  {
+    boxesA.push_back(MakeBox(pointsA, trianglesA[t], static_cast<Id>(t), t));
+  }
+  for (std::size_t t = 0; t < trianglesB.size(); ++t)
+  {
+    boxesB.push_back(
+      MakeBox(pointsB, trianglesB[t], static_cast<Id>(t), trianglesA.size() + t, false));
+  }
+  const auto conflict = [&](const TriangleBox& a, const TriangleBox& b, TriangleContact& found) {
+    const bool aIsFromA = a.inFirstRange;
+    found.first = aIsFromA ? a.index : b.index;
+    found.second = aIsFromA ? b.index : a.index;
+    const Tri& t = trianglesA[found.first];
+    const Tri& u = trianglesB[found.second];
+    return exact::TrianglesIntersect(pointsA[t[0]], pointsA[t[1]], pointsA[t[2]], pointsB[u[0]],
+      pointsB[u[1]], pointsB[u[2]]);
+  };
+  std::vector<const TriangleBox*> pointersA = Pointers(boxesA);
+  std::vector<const TriangleBox*> pointersB = Pointers(boxesB);
+  const auto search = [&](auto& callback) {
+    CGAL::box_intersection_d(pointersA.begin(), pointersA.end(), pointersB.begin(), pointersB.end(),
+      std::ref(callback), Cutoff);
+  };
+  if (!FirstContact(search, conflict, contact))
+  {
+    return false;
+  }
+  const Tri& t = trianglesA[contact.first];
+  const Tri& u = trianglesB[contact.second];
+  contact.near = PointNearIntersection(
+    pointsA[t[0]], pointsA[t[1]], pointsA[t[2]], pointsB[u[0]], pointsB[u[1]], pointsB[u[2]]);
+  return true;
+}
+}

@@ -1,0 +1,30 @@
+// Exact searches for intersecting triangles. Candidate pairs come from bounding-box intersection
+// (CGAL's box_intersection_d, O(n log n + candidates)); every decision is an exact predicate.
+#pragma once
+
+#include "Types.h"
+
+namespace myomesh
+{
+// Two triangles found to intersect, and a point of (approximately) their intersection for messages.
+struct TriangleContact
+{
+  Id first = -1;
+  Id second = -1;
+  Vec3 near = { 0.0, 0.0, 0.0 };
+};
+
+// Two triangles of one surface that meet in more than the vertices and edge they share by id.
+bool FindSelfIntersection(
+  const std::vector<Vec3>& points, const std::vector<Tri>& triangles, TriangleContact& contact);
+
+// A triangle of `subset` (ids into `triangles`) that meets another of `triangles` beyond shared ids;
+// contact.first is the subset's triangle.
+bool FindSubsetIntersection(const std::vector<Vec3>& points, const std::vector<Tri>& triangles,
+  const std::vector<Id>& subset, TriangleContact& contact);
+
+// A triangle of surface A and one of surface B (separate point arrays) that touch or cross;
+// contact.first is A's triangle, contact.second B's.
+bool FindIntersection(const std::vector<Vec3>& pointsA, const std::vector<Tri>& trianglesA,
+  const std::vector<Vec3>& pointsB, const std::vector<Tri>& trianglesB, TriangleContact& contact);
+}

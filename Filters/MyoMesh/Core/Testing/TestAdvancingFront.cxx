@@ -1,0 +1,159 @@
+// The mesher on hand-built shells (no shell preparation involved), each result validated.
+#include "CoreTestUtilities.h"
+#include "MeshValidation.h"
+#include "Mesher.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+using namespace myomesh;
+
+namespace
+{
+// Unit icosphere, outward triangles.
+TriangleSurface Icosphere(int level)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  TriangleSurface s;
+  s.points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t },
+    { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+  s.triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 },
+    { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 },
+    { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  auto normalise = [](Vec3 p) {
+    const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    return Vec3{ p[0] / n, p[1] / n, p[2] / n };
+  };
+  for (auto& p : s.points)
+  {
+    p = normalise(p);
+  }
+  for (int l = 0; l < level; ++l)
+  {
+    std::map<std::pair<Id, Id>, Id> mid;
+    auto m = [&](Id a, Id b) {
+      auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if (it != mid.end())
+      {
+        return it->second;
+      }
+      const Vec3& p = s.points[a];
+      const Vec3& q = s.points[b];
+      s.points.push_back(normalise({ p[0] + q[0], p[1] + q[1], p[2] + q[2] }));
+      return mid[key] = static_cast<Id>(s.points.size()) - 1;
+    };
+    std::vector<Tri> next;
+    for (const Tri& f : s.triangles)
+    {
+      const Id ab = m(f[0], f[1]), bc = m(f[1], f[2]), ca = m(f[2], f[0]);
+      next.push_back({ f[0], ab, ca });
+      next.push_back({ f[1], bc, ab });
+      next.push_back({ f[2], ca, bc });
+      next.push_back({ ab, bc, ca });
+    }
+    s.triangles = next;
+  }
+  return s;
+}
+
+TriangleSurface Scaled(TriangleSurface s, Vec3 radii, Vec3 offset = { 0, 0, 0 })
+{
+  for (auto& p : s.points)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = p[k] * radii[k] + offset[k];
+    }
+  }
+  return s;
+}
+
+// Both surfaces closed and outward: the shell is the endocardium reversed plus the epicardium.
+Shell HandShell(const TriangleSurface& endo, const TriangleSurface& epi)
+{
+  Shell shell;
+  shell.points = endo.points;
+  shell.points.insert(shell.points.end(), epi.points.begin(), epi.points.end());
+  shell.numberOfEndocardialPoints = static_cast<Id>(endo.points.size());
+  shell.pointLabels.assign(endo.points.size(), PointLabel::Endocardium);
+  shell.pointLabels.resize(shell.points.size(), PointLabel::Epicardium);
+  for (std::size_t i = 0; i < endo.triangles.size(); ++i)
+  {
+    const Tri& t = endo.triangles[i];
+    shell.faces.push_back({ t[0], t[2], t[1] });
+    shell.faceLabels.push_back(FaceLabel::Endocardium);
+    shell.faceInputIds.push_back(static_cast<Id>(i));
+  }
+  const Id off = shell.numberOfEndocardialPoints;
+  for (std::size_t i = 0; i < epi.triangles.size(); ++i)
+  {
+    const Tri& t = epi.triangles[i];
+    shell.faces.push_back({ t[0] + off, t[1] + off, t[2] + off });
+    shell.faceLabels.push_back(FaceLabel::Epicardium);
+    shell.faceInputIds.push_back(static_cast<Id>(i));
+  }
+  return shell;
+}
+
+void Check(const char* name, const Shell& shell)
+{
+  MeshResult result;
+  std::string error;
+  const auto t0 = std::chrono::steady_clock::now();
+  MesherOptions options;
+  if (std::getenv("MYOMESH_OBJECTIVE"))
+  {
+    options.objective = static_cast<Objective>(std::atoi(std::getenv("MYOMESH_OBJECTIVE")));
+  }
+  const bool ok = MeshShell(shell, options, result, error);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  MYOMESH_CHECK(ok);
+  if (!ok)
+  {
+    std::cerr << name << ": " << error << "\n";
+    return;
+  }
+  const ValidationReport report = ValidateMesh(result.points, result.tets, shell.faces);
+  std::cout << name << ": " << result.tets.size() << " tets, " << result.stats.steinerPoints
+            << " Steiner, " << result.stats.auxiliaryFrontFaces << " aux faces, "
+            << result.stats.cavities << " cavities (" << result.stats.cavitiesClosedDirectly << " direct, "
+            << result.stats.cavitiesClosedByFlip << " flip, " << result.stats.cavitiesClosedBySteiner
+            << " Steiner), " << seconds << " s, valid " << report.valid << "\n";
+  if (!report.valid)
+  {
+    std::cerr << name << ": " << report.message << "\n";
+  }
+  MYOMESH_CHECK(report.valid);
+  MYOMESH_CHECK(result.complete);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const int maxLevel = argc > 1 ? std::atoi(argv[1]) : 3;
+  for (int level = 1; level <= maxLevel; ++level)
+  {
+    const TriangleSurface epi = Scaled(Icosphere(level), { 25, 25, 40 });
+    const TriangleSurface endo = Scaled(Icosphere(level), { 16, 16, 31 });
+    Check(("icosphere shell level " + std::to_string(level)).c_str(), HandShell(endo, epi));
+  }
+  {
+    const TriangleSurface epi = Scaled(Icosphere(3), { 25, 25, 40 });
+    const TriangleSurface endo = Scaled(Icosphere(2), { 15, 15, 30 }, { 2, -1, 3 });
+    Check("off-centre, coarser endocardium", HandShell(endo, epi));
+  }
+  {
+    const TriangleSurface epi = Scaled(Icosphere(3), { 25, 25, 40 });
+    const TriangleSurface endo = Scaled(Icosphere(3), { 24, 24, 39 });
+    Check("thin shell", HandShell(endo, epi));
+  }
+  {
+    const TriangleSurface epi = Scaled(Icosphere(2), { 25e-5, 25e-5, 40e-5 }, { 1e5, 1e5, 1e5 });
+    const TriangleSurface endo = Scaled(Icosphere(2), { 16e-5, 16e-5, 31e-5 }, { 1e5, 1e5, 1e5 });
+    Check("tiny and far", HandShell(endo, epi));
+  }
+  return MYOMESH_TEST_RESULT();
+}

@@ -1,0 +1,265 @@
+// Bad input must be refused: empty output, an error event whose text names the problem, and a
+// quick return. Afterwards the same filter must still mesh good input.
+#include "MyoMeshTestCases.h"
+#include "MyoMeshTestValidation.h"
+#include "vtkMyocardiumMesher.h"
+
+#include "vtkExecutive.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+
+namespace
+{
+using namespace myomesh_test;
+
+struct BadCase
+{
+  std::string name;
+  vtkSmartPointer<vtkPolyData> endocardium;
+  vtkSmartPointer<vtkPolyData> epicardium;
+  std::vector<std::string> keywords; // the error text must contain one of these
+};
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// Each line indented: the captured text starts lines with "ERROR: ", which ctest's fail pattern
+// for VTK tests would take for an unexpected error.
+std::string Indented(const std::string& text)
+{
+  std::string out = "    ";
+  for (char ch : text)
+  {
+    out += ch;
+    if (ch == '\n')
+    {
+      out += "    ";
+    }
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* surface)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(surface);
+  return copy;
+}
+
+std::vector<Triangle> Triangles(vtkPolyData* surface)
+{
+  std::vector<Triangle> triangles;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, ids);
+    triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+  }
+  return triangles;
+}
+
+std::vector<Point> Points(vtkPolyData* surface)
+{
+  std::vector<Point> points(surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    surface->GetPoint(i, points[i].data());
+  }
+  return points;
+}
+
+// The closed epicardium plus a tetrahedron standing on one of its edges, outside it: that edge is
+// shared by four triangles, and nothing else is wrong (no hole, no crossing).
+vtkSmartPointer<vtkPolyData> WithFin(vtkPolyData* closed)
+{
+  std::vector<Point> points = Points(closed);
+  std::vector<Triangle> triangles = Triangles(closed);
+  const Point p = points[triangles[0][0]], q = points[triangles[0][1]];
+  const Point m{ (p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2 };
+  // The surface is star-shaped about the origin: outwards is away from it.
+  const double r = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+  const Point n{ m[0] / r, m[1] / r, m[2] / r };
+  const Point e{ q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+  Point u{ e[1] * n[2] - e[2] * n[1], e[2] * n[0] - e[0] * n[2], e[0] * n[1] - e[1] * n[0] };
+  const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  const vtkIdType a = triangles[0][0], b = triangles[0][1];
+  const vtkIdType c = static_cast<vtkIdType>(points.size());
+  points.push_back({ m[0] + 5 * n[0], m[1] + 5 * n[1], m[2] + 5 * n[2] });
+  points.push_back({ m[0] + 5 * n[0] + 3 * u[0] / ul, m[1] + 5 * n[1] + 3 * u[1] / ul,
+    m[2] + 5 * n[2] + 3 * u[2] / ul });
+  const vtkIdType d = c + 1;
+  for (const Triangle& t : { Triangle{ a, b, c }, Triangle{ b, a, d }, Triangle{ a, c, d },
+         Triangle{ b, d, c } })
+  {
+    triangles.push_back(t);
+  }
+  return MakeSurface(points, triangles);
+}
+
+// A closed box with one edge split at its exact midpoint on one side, closed by a zero-area
+// triangle (a, b, m) along the edge: still closed and manifold, but degenerate.
+vtkSmartPointer<vtkPolyData> WithZeroAreaTriangle(vtkPolyData* box)
+{
+  std::vector<Point> points = Points(box);
+  std::vector<Triangle> triangles = Triangles(box);
+  for (Triangle& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      const Point& pa = points[a];
+      const Point& pb = points[b];
+      const int same = (pa[0] == pb[0]) + (pa[1] == pb[1]) + (pa[2] == pb[2]);
+      if (same == 2) // an axis-parallel edge: its midpoint is exact and exactly on it
+      {
+        points.push_back({ (pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2 });
+        const vtkIdType m = static_cast<vtkIdType>(points.size()) - 1;
+        t = { a, m, c };
+        triangles.push_back({ m, b, c });
+        triangles.push_back({ a, b, m });
+        return MakeSurface(points, triangles);
+      }
+    }
+  }
+  return nullptr;
+}
+
+std::vector<BadCase> BadCases()
+{
+  std::vector<BadCase> cases;
+  const SurfacePair good = MakeCase("ico-s");
+  auto empty = vtkSmartPointer<vtkPolyData>::New();
+
+  cases.push_back({ "both empty", empty, Copy(empty), { "empty" } });
+  cases.push_back({ "empty endocardium", Copy(empty), good.epicardium, { "empty" } });
+  cases.push_back({ "empty epicardium", good.endocardium, Copy(empty), { "empty" } });
+  {
+    auto points = vtkSmartPointer<vtkPolyData>::New();
+    points->SetPoints(good.endocardium->GetPoints());
+    cases.push_back({ "points but no triangles", points, good.epicardium, { "empty" } });
+  }
+  {
+    auto nan = Copy(good.endocardium);
+    nan->GetPoints()->SetPoint(3, 1.0, std::numeric_limits<double>::quiet_NaN(), 2.0);
+    cases.push_back({ "NaN coordinate", nan, good.epicardium, { "nan", "non-finite" } });
+    auto inf = Copy(good.epicardium);
+    inf->GetPoints()->SetPoint(5, std::numeric_limits<double>::infinity(), 0.0, 0.0);
+    cases.push_back({ "infinite coordinate", good.endocardium, inf, { "nan", "non-finite" } });
+  }
+  cases.push_back(
+    { "non-manifold edge", good.endocardium, WithFin(good.epicardium), { "non-manifold" } });
+  {
+    std::vector<Triangle> triangles = Triangles(good.endocardium);
+    triangles.erase(triangles.begin() + 7);
+    cases.push_back({ "hole in the endocardium",
+      MakeSurface(Points(good.endocardium), triangles), good.epicardium, { "hole" } });
+  }
+  {
+    // One endocardial vertex moved through the centre to the far side: its triangles cross the
+    // opposite part of the same surface (it stays well inside the epicardium).
+    auto folded = Copy(good.endocardium);
+    double p[3];
+    folded->GetPoints()->GetPoint(0, p);
+    folded->GetPoints()->SetPoint(0, -1.3 * p[0], -1.3 * p[1], -1.3 * p[2]);
+    cases.push_back({ "self-intersecting endocardium", folded, good.epicardium, { "self-intersect" } });
+  }
+  cases.push_back({ "surfaces intersect", IcoEllipsoid(2, 16, 16, 45), good.epicardium,
+    { "intersect" } });
+  cases.push_back({ "swapped", good.epicardium, good.endocardium, { "swapped" } });
+  cases.push_back({ "identical", Copy(good.epicardium), Copy(good.epicardium), { "identical" } });
+  cases.push_back({ "zero-area triangle", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
+    WithZeroAreaTriangle(Box({ -20, -20, -30 }, { 20, 20, 30 }, 1, false)), { "degenerate" } });
+  return cases;
+}
+
+// Runs the filter on bad input; returns the number of failed expectations.
+int RunBadCase(vtkMyocardiumMesher* mesher, const BadCase& c)
+{
+  vtkNew<vtkTest::ErrorObserver> observer;
+  // The filter reports the problem; its executive adds "returned failure" when RequestData fails.
+  const unsigned long tag = mesher->AddObserver(vtkCommand::ErrorEvent, observer);
+  const unsigned long executiveTag = mesher->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  mesher->SetEndocardiumData(c.endocardium);
+  mesher->SetEpicardiumData(c.epicardium);
+  const auto start = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  mesher->RemoveObserver(tag);
+  mesher->GetExecutive()->RemoveObserver(executiveTag);
+
+  int failures = 0;
+  const std::string message = observer->GetErrorMessage();
+  const std::string lower = Lower(message);
+  vtkUnstructuredGrid* output = mesher->GetOutput();
+  std::cout << c.name << " (" << seconds << " s):\n" << Indented(message) << std::endl;
+  if (!observer->GetError())
+  {
+    std::cerr << c.name << ": no error reported" << std::endl;
+    ++failures;
+  }
+  if (std::none_of(c.keywords.begin(), c.keywords.end(),
+        [&](const std::string& k) { return lower.find(k) != std::string::npos; }))
+  {
+    std::cerr << c.name << ": the error does not say \"" << c.keywords[0] << "\"" << std::endl;
+    ++failures;
+  }
+  if (output->GetNumberOfCells() != 0 || output->GetNumberOfPoints() != 0)
+  {
+    std::cerr << c.name << ": output not empty (" << output->GetNumberOfCells() << " cells, "
+              << output->GetNumberOfPoints() << " points)" << std::endl;
+    ++failures;
+  }
+  if (seconds > 10.0)
+  {
+    std::cerr << c.name << ": took " << seconds << " s to refuse" << std::endl;
+    ++failures;
+  }
+  return failures;
+}
+}
+
+int TestMyocardiumMesherBadInput(int, char*[])
+{
+  int failures = 0;
+  std::vector<BadCase> cases = BadCases();
+  if (!cases.back().epicardium)
+  {
+    std::cerr << "test set-up: no axis-parallel edge found for the zero-area triangle" << std::endl;
+    return 1;
+  }
+  // A fresh filter per case, and one filter reused for all: a failure must leave no state behind.
+  vtkNew<vtkMyocardiumMesher> reused;
+  for (const BadCase& c : cases)
+  {
+    vtkNew<vtkMyocardiumMesher> mesher;
+    failures += RunBadCase(mesher, c);
+    failures += RunBadCase(reused, c);
+  }
+
+  // After all that, good input on the reused filter gives a valid mesh.
+  const SurfacePair good = MakeCase("ico-s");
+  reused->SetEndocardiumData(good.endocardium);
+  reused->SetEpicardiumData(good.epicardium);
+  reused->Update();
+  const MeshCheck check = CheckMyocardiumMesh(good.endocardium, good.epicardium, reused->GetOutput());
+  std::cout << "good input after bad: " << Summary(check) << std::endl;
+  if (!check.valid)
+  {
+    ++failures;
+  }
+  return failures == 0 ? 0 : 1;
+}

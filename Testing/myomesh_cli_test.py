@@ -1,0 +1,501 @@
+#!/usr/bin/python3
+"""Integration tests of the myomesh command-line tool (run by ctest, see CMakeLists.txt).
+
+    myomesh_cli_test.py MODE --myomesh PATH --workdir DIR [--case NAME]
+
+Modes: help, usage, phantom, phantom-default, phantom-ellipsoid, scale, perfusion, partial, formats (with
+--case stl|ply|obj|vtk|quads) and bad-input (with --case, see make_bad_input).
+Each mode runs the tool, checks exit status, stdout/stderr and the files written, and exits
+non-zero with a description of what went wrong. Needs ParaView's VTK (/usr/bin/python3) for every
+mode but help and usage.
+"""
+
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+TIMEOUT = 50  # seconds per myomesh run; ctest's TIMEOUT (60) covers the whole test
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAILED: " + message, file=sys.stderr)
+    return condition
+
+
+def run(myomesh, args, cwd):
+    command = [myomesh] + [str(a) for a in args]
+    print("$ " + " ".join(command), file=sys.stderr)
+    result = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=TIMEOUT)
+    if result.stdout:
+        print("--- stdout\n" + result.stdout.rstrip(), file=sys.stderr)
+    if result.stderr:
+        print("--- stderr\n" + result.stderr.rstrip(), file=sys.stderr)
+    print("--- exit status %d" % result.returncode, file=sys.stderr)
+    return result
+
+
+def expect_failure(myomesh, args, cwd, pattern, status=None, output=None):
+    """A failed run: non-zero (or the given) status, `pattern` on stderr, nothing on stdout,
+    no crash, and the output file not written."""
+    result = run(myomesh, args, cwd)
+    label = " ".join(str(a) for a in args)
+    if status is None:
+        check(result.returncode > 0, "expected a non-zero exit status (no signal) for: " + label)
+    else:
+        check(result.returncode == status,
+              "expected exit status %d, got %d for: %s" % (status, result.returncode, label))
+    # Match the message, not the file names in it: the work directory is named after the case.
+    message = result.stderr.replace(cwd, "<workdir>")
+    check(re.search(pattern, message, re.IGNORECASE) is not None,
+          "stderr does not match /%s/ for: %s" % (pattern, label))
+    check(not re.search(r"ERROR: In |\(0x[0-9a-f]+\)", message),
+          "stderr carries a raw VTK error block instead of a clean message for: " + label)
+    check(result.stdout.strip() == "", "stdout should be empty on failure for: " + label)
+    if output is not None:
+        check(not os.path.exists(output), "the output %s was written by a failed run" % output)
+    return result
+
+
+def parse_json(result):
+    try:
+        summary = json.loads(result.stdout)
+    except ValueError as e:
+        check(False, "stdout is not JSON: %s" % e)
+        return {}
+    check(isinstance(summary, dict), "the JSON summary is not an object")
+    return summary if isinstance(summary, dict) else {}
+
+
+# ---- VTK helpers (imported lazily: help/usage must work without vtkmodules) -------------------
+
+def read_tetra_mesh(path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
+    reader = vtkUnstructuredGridReader() if path.lower().endswith(".vtk") else vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def count_tetra(grid):
+    from vtkmodules.vtkCommonDataModel import VTK_TETRA
+    return sum(1 for i in range(grid.GetNumberOfCells()) if grid.GetCellType(i) == VTK_TETRA)
+
+
+def read_polydata(path):
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def write_polydata(surface, path):
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(surface)
+    writer.SetDataModeToAscii()  # readable, and a NaN survives as "nan"
+    check(writer.Write() == 1, "could not write " + path)
+
+
+def sphere(radius, center=(0.0, 0.0, 0.0), theta=16, phi=10):
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    source = vtkSphereSource()
+    source.SetRadius(radius)
+    source.SetCenter(*center)
+    source.SetThetaResolution(theta)
+    source.SetPhiResolution(phi)
+    source.GenerateNormalsOff()  # plain geometry: the cases below add points
+    source.Update()
+    surface = vtkPolyData()
+    surface.DeepCopy(source.GetOutput())
+    return surface
+
+
+def check_mesh_summary(summary, result, output):
+    """What every successful --json run must give: the fields the tool adds, and a mesh file whose
+    tetrahedra the summary counts."""
+    check(result.returncode == 0, "myomesh failed (status %d)" % result.returncode)
+    check(summary.get("output") == output, "JSON 'output' is %r, expected %r" % (summary.get("output"), output))
+    seconds = summary.get("seconds")
+    check(isinstance(seconds, (int, float)) and seconds >= 0, "JSON 'seconds' is %r" % (seconds,))
+    for key, value in summary.items():
+        check(value is None or isinstance(value, (int, float, str, list)),
+              "JSON field %s has an unexpected type" % key)
+    if "valid" in summary:
+        check(summary["valid"] in (1, True), "the mesh is reported invalid: valid = %r" % summary["valid"])
+    if not check(os.path.isfile(output), "the output %s does not exist" % output):
+        return None
+    grid = read_tetra_mesh(output)
+    tets = count_tetra(grid)
+    check(tets > 0, "the output %s has no tetrahedra" % output)
+    check(tets == grid.GetNumberOfCells(), "the output %s has cells other than tetrahedra" % output)
+    check(summary.get("outputCells") == grid.GetNumberOfCells(),
+          "JSON outputCells %r != %d cells read back" % (summary.get("outputCells"), grid.GetNumberOfCells()))
+    check(summary.get("outputPoints") == grid.GetNumberOfPoints(),
+          "JSON outputPoints %r != %d points read back" % (summary.get("outputPoints"), grid.GetNumberOfPoints()))
+    return grid
+
+
+# ---- modes -----------------------------------------------------------------------------------
+
+def mode_help(myomesh, workdir):
+    result = run(myomesh, ["--help"], workdir)
+    check(result.returncode == 0, "--help should exit 0")
+    for word in ["--endo", "--epi", "--perfusion", "--phantom", "--json", "--objective", "--seed",
+                 "--max-steps", "--max-cavity-growth", "--front", "--phantom-shape",
+                 "--phantom-scale", "--phantom-resolution", "--write-surfaces", "--version"]:
+        check(word in result.stdout, "--help does not document " + word)
+    result = run(myomesh, ["-h"], workdir)
+    check(result.returncode == 0 and "Usage" in result.stdout, "-h should print the usage")
+    result = run(myomesh, ["--version"], workdir)
+    check(result.returncode == 0 and re.match(r"myomesh \S+", result.stdout) is not None,
+          "--version should print 'myomesh <version>'")
+
+
+def mode_usage(myomesh, workdir):
+    out = os.path.join(workdir, "never.vtu")
+    endo = os.path.join(workdir, "endo.vtp")  # need not exist: checked after the command line
+    epi = os.path.join(workdir, "epi.vtp")
+    cases = [
+        ([], r"required"),
+        (["--no-such-option"], r"unknown option"),
+        (["stray-argument"], r"unexpected argument"),
+        (["--phantom"], r"output.*required|-o"),
+        (["--endo", endo, "-o", out], r"--epi.*required|both"),
+        (["--phantom", "-o"], r"needs a value"),
+        (["--phantom", "-o", os.path.join(workdir, "mesh.xyz")], r"unsupported output"),
+        (["--phantom", "--seed", "abc", "-o", out], r"invalid value 'abc' for --seed"),
+        (["--phantom", "--seed", "-1", "-o", out], r"invalid value '-1' for --seed"),
+        (["--phantom", "--max-steps", "1.5", "-o", out], r"invalid value.*--max-steps"),
+        (["--phantom", "--max-cavity-growth", "1001", "-o", out], r"invalid value.*--max-cavity-growth"),
+        (["--phantom", "--objective", "fastest", "-o", out], r"invalid value 'fastest' for --objective"),
+        (["--phantom", "--phantom-shape", "cube", "-o", out], r"--phantom-shape"),
+        (["--phantom", "--phantom-scale", "0", "-o", out], r"invalid value '0' for --phantom-scale"),
+        (["--phantom", "--phantom-resolution", "2", "-o", out], r"--phantom-resolution"),
+        (["--phantom", "--json=yes", "-o", out], r"takes no value"),
+        (["--phantom", "--endo", endo, "-o", out], r"--phantom replaces"),
+        (["--endo", endo, "--epi", epi, "--phantom-scale", "2", "-o", out], r"need --phantom"),
+        (["--endo", os.path.join(workdir, "endo.xyz"), "--epi", epi, "-o", out], r"unsupported surface format"),
+        (["--endo", endo, "--epi", epi, "--perfusion", os.path.join(workdir, "p.mha"), "-o", out],
+         r"unsupported perfusion format"),
+        (["--phantom", "--front", os.path.join(workdir, "front.vtu"), "-o", out], r"--front"),
+    ]
+    for args, pattern in cases:
+        result = expect_failure(myomesh, args, workdir, pattern, status=2, output=out)
+        check("--help" in result.stderr, "a usage error should point to --help: %s" % args)
+
+
+def mode_phantom(myomesh, workdir, shape):
+    output = os.path.join(workdir, "phantom.vtu")
+    surfaces = os.path.join(workdir, "surfaces")
+    result = run(myomesh, ["--phantom", "--phantom-shape", shape, "--phantom-resolution", "16",
+                           "--write-surfaces", surfaces, "--json", "-o", output], workdir)
+    summary = parse_json(result)
+    grid = check_mesh_summary(summary, result, output)
+    # The surfaces written are the phantom that was meshed: both present, triangles only, and
+    # every one of their points is a point of the mesh (the walls are preserved, not remeshed).
+    for name in ("endo.vtp", "epi.vtp"):
+        path = os.path.join(surfaces, name)
+        if not check(os.path.isfile(path), "--write-surfaces did not write " + path):
+            continue
+        surface = read_polydata(path)
+        check(surface.GetNumberOfPolys() > 0, path + " has no triangles")
+        if grid is not None and grid.GetNumberOfPoints() > 0:
+            from vtkmodules.vtkCommonDataModel import vtkStaticPointLocator
+            locator = vtkStaticPointLocator()
+            locator.SetDataSet(grid)
+            locator.BuildLocator()
+            missing = 0
+            for i in range(surface.GetNumberOfPoints()):
+                p = surface.GetPoint(i)
+                q = grid.GetPoint(locator.FindClosestPoint(p))
+                missing += math.dist(p, q) > 1e-9
+            check(missing == 0, "%d points of %s are not mesh points" % (missing, name))
+    # Without --json: a short human-readable summary naming the output.
+    output2 = os.path.join(workdir, "phantom2.vtk")
+    result = run(myomesh, ["--phantom", "--phantom-shape", shape, "--phantom-resolution", "16",
+                           "-o", output2], workdir)
+    check(result.returncode == 0, "the run without --json failed")
+    check(result.stdout.startswith("myomesh: wrote " + output2), "no human-readable summary")
+    check(os.path.isfile(output2) and count_tetra(read_tetra_mesh(output2)) > 0,
+          "the legacy .vtk output has no tetrahedra")
+
+
+def mode_phantom_default(myomesh, workdir):
+    """Plain `myomesh --phantom --json -o OUT.vtu`: the source's default resolutions."""
+    output = os.path.join(workdir, "default.vtu")
+    result = run(myomesh, ["--phantom", "--json", "-o", output], workdir)
+    check_mesh_summary(parse_json(result), result, output)
+
+
+def mode_scale(myomesh, workdir):
+    """--phantom-scale multiplies every length; the truncated base stays exactly on its plane."""
+    surfaces = os.path.join(workdir, "surfaces")
+    result = run(myomesh, ["--phantom", "--phantom-scale", "2.5", "--phantom-resolution", "12",
+                           "--write-surfaces", surfaces, "--max-steps", "1",
+                           "-o", os.path.join(workdir, "scaled.vtu")], workdir)
+    if not check(result.returncode == 0, "the scaled phantom failed"):
+        return
+    # Land et al.: endocardium rs 7, rl 17; epicardium rs 10, rl 20; base plane z = 5 (mm).
+    for name, rs, rl in (("endo", 7.0, 17.0), ("epi", 10.0, 20.0)):
+        bounds = read_polydata(os.path.join(surfaces, name + ".vtp")).GetBounds()
+        check(abs(bounds[4] + 2.5 * rl) < 1e-9, "%s apex at z = %r, expected %r" % (name, bounds[4], -2.5 * rl))
+        check(bounds[5] == 2.5 * 5.0, "%s base at z = %r, expected exactly 12.5" % (name, bounds[5]))
+        check(abs(bounds[1] - 2.5 * rs) < 0.05 * 2.5 * rs, "%s short radius %r, expected about %r"
+              % (name, bounds[1], 2.5 * rs))
+
+
+def mode_perfusion(myomesh, workdir):
+    """--perfusion reads a .vti and passes it on; an unreadable one fails the run."""
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+    image = vtkImageData()
+    image.SetDimensions(12, 12, 14)
+    image.SetOrigin(-11.0, -11.0, -21.0)
+    image.SetSpacing(2.0, 2.0, 2.0)
+    counts = vtkDoubleArray()
+    counts.SetName("Perfusion")
+    for i in range(image.GetNumberOfPoints()):
+        counts.InsertNextValue(float(i % 97))
+    image.GetPointData().SetScalars(counts)
+    perfusion = os.path.join(workdir, "perfusion.vti")
+    writer = vtkXMLImageDataWriter()
+    writer.SetFileName(perfusion)
+    writer.SetInputData(image)
+    check(writer.Write() == 1, "could not write " + perfusion)
+    output = os.path.join(workdir, "mesh.vtu")
+    result = run(myomesh, ["--phantom", "--phantom-resolution", "12", "--perfusion", perfusion,
+                           "--json", "-o", output], workdir)
+    check_mesh_summary(parse_json(result), result, output)
+
+    empty = os.path.join(workdir, "blank.vti")
+    open(empty, "w").close()
+    expect_failure(myomesh, ["--phantom", "--phantom-resolution", "12", "--perfusion", empty,
+                             "-o", os.path.join(workdir, "never.vtu")], workdir,
+                   r"perfusion.*empty", status=1, output=os.path.join(workdir, "never.vtu"))
+
+
+def mode_partial(myomesh, workdir):
+    output = os.path.join(workdir, "partial.vtu")
+    front = os.path.join(workdir, "front.vtp")
+    steps = 20
+    result = run(myomesh, ["--phantom", "--phantom-resolution", "16", "--max-steps", steps,
+                           "--front", front, "--json", "-o", output], workdir)
+    summary = parse_json(result)
+    grid = check_mesh_summary(summary, result, output)
+    if grid is not None:
+        check(grid.GetNumberOfCells() == steps, "a run stopped at %d steps has %d tetrahedra"
+              % (steps, grid.GetNumberOfCells()))
+    check(summary.get("front") == front, "JSON 'front' is %r" % (summary.get("front"),))
+    if check(os.path.isfile(front), "the front %s was not written" % front):
+        check(read_polydata(front).GetNumberOfCells() > 0, "the front is empty")
+
+    # A complete run has no front: --front then writes nothing and says so.
+    unused_front = os.path.join(workdir, "complete-front.vtp")
+    result = run(myomesh, ["--phantom", "--phantom-resolution", "12", "--front", unused_front,
+                           "-o", os.path.join(workdir, "complete.vtu")], workdir)
+    check(result.returncode == 0, "the complete run failed")
+    check(not os.path.exists(unused_front), "a complete run wrote a front")
+    check("no front" in result.stderr, "a complete run with --front should say that there is no front")
+
+
+def mode_formats(myomesh, workdir, case):
+    """One reader per case: the phantom's surfaces converted to .STL (upper case: extensions are
+    recognised case-insensitively), .ply, .obj or legacy .vtk; or ("quads") nested boxes made of
+    quadrilaterals, which the filter must triangulate."""
+    from vtkmodules.vtkIOGeometry import vtkSTLWriter, vtkOBJWriter
+    from vtkmodules.vtkIOPLY import vtkPLYWriter
+    from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
+    output = os.path.join(workdir, "mesh.vtu")
+    if case == "quads":
+        endo = os.path.join(workdir, "box_endo.vtp")
+        epi = os.path.join(workdir, "box_epi.vtp")
+        write_polydata(box(4.0), endo)
+        write_polydata(box(10.0), epi)
+    else:
+        writer_class, extension = {"stl": (vtkSTLWriter, ".STL"), "ply": (vtkPLYWriter, ".ply"),
+                                   "obj": (vtkOBJWriter, ".obj"), "vtk": (vtkPolyDataWriter, ".vtk")}[case]
+        surfaces = os.path.join(workdir, "surfaces")
+        result = run(myomesh, ["--phantom", "--phantom-resolution", "12", "--write-surfaces", surfaces,
+                               "--max-steps", "1", "-o", os.path.join(workdir, "unused.vtu")], workdir)
+        if not check(result.returncode == 0, "could not write the phantom's surfaces"):
+            return
+        paths = {}
+        for name in ("endo", "epi"):
+            paths[name] = os.path.join(workdir, name + extension)
+            writer = writer_class()
+            writer.SetFileName(paths[name])
+            writer.SetInputData(read_polydata(os.path.join(surfaces, name + ".vtp")))
+            check(writer.Write() == 1, "could not write " + paths[name])
+        endo, epi = paths["endo"], paths["epi"]
+    result = run(myomesh, ["--endo", endo, "--epi", epi, "--json", "-o", output], workdir)
+    check_mesh_summary(parse_json(result), result, output)
+
+
+def box(half, subdivisions=2):
+    """A closed axis-aligned box surface of quadrilaterals (subdivisions^2 per face), outward."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    ids = {}
+
+    def point(p):
+        key = tuple(round(c, 12) for c in p)
+        if key not in ids:
+            ids[key] = points.InsertNextPoint(p)
+        return ids[key]
+
+    polys = vtkCellArray()
+    n = subdivisions
+    for axis in range(3):
+        for side in (-1.0, 1.0):
+            u_axis, v_axis = (axis + 1) % 3, (axis + 2) % 3
+            for i in range(n):
+                for j in range(n):
+                    corners = []
+                    for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                        p = [0.0, 0.0, 0.0]
+                        p[axis] = side * half
+                        p[u_axis] = -half + 2 * half * (i + di) / n
+                        p[v_axis] = -half + 2 * half * (j + dj) / n
+                        corners.append(point(p))
+                    if side < 0:
+                        corners.reverse()  # (u, v, axis) is right-handed: +side is outward
+                    polys.InsertNextCell(4, corners)
+    surface = vtkPolyData()
+    surface.SetPoints(points)
+    surface.SetPolys(polys)
+    return surface
+
+
+# Bad inputs: each makes a pair of files, the run must fail with the key words on stderr.
+def make_bad_input(case, workdir):
+    endo = os.path.join(workdir, "endo.vtp")
+    epi = os.path.join(workdir, "epi.vtp")
+    inner, outer = sphere(5.0), sphere(10.0)
+    if case == "missing-file":
+        write_polydata(outer, epi)
+        return os.path.join(workdir, "no-such-file.vtp"), epi, r"no such file"
+    if case == "empty-file":
+        open(endo, "w").close()
+        write_polydata(outer, epi)
+        return endo, epi, r"empty"
+    if case == "garbage-file":
+        with open(endo, "w") as f:
+            f.write("this is not a VTK XML file\n")
+        write_polydata(outer, epi)
+        return endo, epi, r"cannot read the endocardium"
+    if case == "no-points":
+        from vtkmodules.vtkCommonDataModel import vtkPolyData
+        write_polydata(vtkPolyData(), endo)
+        write_polydata(outer, epi)
+        return endo, epi, r"empty|no points"
+    if case == "empty-surface":
+        # Points, but not one polygon.
+        from vtkmodules.vtkCommonDataModel import vtkPolyData
+        points_only = vtkPolyData()
+        points_only.SetPoints(inner.GetPoints())
+        write_polydata(points_only, endo)
+        write_polydata(outer, epi)
+        return endo, epi, r"empty"
+    if case == "non-manifold":
+        # A fin: a third triangle on an edge of the endocardium, reaching into the myocardium.
+        from vtkmodules.vtkCommonCore import vtkIdList
+        cell = vtkIdList()
+        inner.GetPolys().GetCellAtId(0, cell)
+        a, b = cell.GetId(0), cell.GetId(1)
+        pa, pb = inner.GetPoint(a), inner.GetPoint(b)
+        tip = inner.GetPoints().InsertNextPoint([1.4 * (x + y) / 2 for x, y in zip(pa, pb)])
+        inner.GetPolys().InsertNextCell(3, [a, b, tip])
+        write_polydata(inner, endo)
+        write_polydata(outer, epi)
+        return endo, epi, r"manifold"
+    if case == "swapped":
+        write_polydata(outer, endo)
+        write_polydata(inner, epi)
+        return endo, epi, r"swap|inside|outside|enclos|contain"
+    if case == "nan-point":
+        inner.GetPoints().SetPoint(3, float("nan"), 0.0, 0.0)
+        write_polydata(inner, endo)
+        write_polydata(outer, epi)
+        return endo, epi, r"nan|finite"
+    if case == "self-intersecting":
+        # Pull the north pole through the sphere to below the south pole: its fan now crosses
+        # the southern triangles (the point stays inside the epicardium).
+        inner.GetPoints().SetPoint(0, 0.0, 0.0, -7.0)
+        write_polydata(inner, endo)
+        write_polydata(outer, epi)
+        return endo, epi, r"intersect"
+    if case == "intersecting-walls":
+        write_polydata(sphere(5.0, center=(7.0, 0.0, 0.0)), endo)
+        write_polydata(outer, epi)
+        return endo, epi, r"intersect"
+    raise SystemExit("unknown bad-input case " + case)
+
+
+def mode_bad_input(myomesh, workdir, case):
+    endo, epi, pattern = make_bad_input(case, workdir)
+    output = os.path.join(workdir, "bad.vtu")
+    expect_failure(myomesh, ["--endo", endo, "--epi", epi, "--json", "-o", output], workdir,
+                   pattern, status=1, output=output)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("mode", choices=["help", "usage", "phantom", "phantom-default",
+                                         "phantom-ellipsoid", "scale",
+                                         "perfusion", "partial", "formats", "bad-input"])
+    parser.add_argument("--myomesh", required=True)
+    parser.add_argument("--workdir", required=True)
+    parser.add_argument("--case")
+    args = parser.parse_args()
+
+    # A fresh directory per test: a file left by an earlier run must not make a check pass.
+    shutil.rmtree(args.workdir, ignore_errors=True)
+    os.makedirs(args.workdir)
+    try:
+        if args.mode == "help":
+            mode_help(args.myomesh, args.workdir)
+        elif args.mode == "usage":
+            mode_usage(args.myomesh, args.workdir)
+        elif args.mode == "phantom":
+            mode_phantom(args.myomesh, args.workdir, "truncated")
+        elif args.mode == "phantom-ellipsoid":
+            mode_phantom(args.myomesh, args.workdir, "ellipsoid")
+        elif args.mode == "phantom-default":
+            mode_phantom_default(args.myomesh, args.workdir)
+        elif args.mode == "scale":
+            mode_scale(args.myomesh, args.workdir)
+        elif args.mode == "perfusion":
+            mode_perfusion(args.myomesh, args.workdir)
+        elif args.mode == "partial":
+            mode_partial(args.myomesh, args.workdir)
+        elif args.mode == "formats":
+            mode_formats(args.myomesh, args.workdir, args.case)
+        elif args.mode == "bad-input":
+            mode_bad_input(args.myomesh, args.workdir, args.case)
+    except subprocess.TimeoutExpired as e:
+        check(False, "myomesh did not finish within %d s: %s" % (TIMEOUT, e.cmd))
+    if failures:
+        print("%d check(s) failed" % len(failures), file=sys.stderr)
+        return 1
+    print("all checks passed", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
