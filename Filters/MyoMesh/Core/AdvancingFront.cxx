@@ -167,6 +167,20 @@ void FrontMesher::NearbyCandidates(const Tri& face, double reach, std::vector<Id
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
+double FrontMesher::LongestEdge(const Tri& face) const
+{
+  double longest = 0.0;
+  for (int e = 0; e < 3; ++e)
+  {
+    const Vec3& p = this->Points[face[e]];
+    const Vec3& q = this->Points[face[(e + 1) % 3]];
+    longest = std::max(longest,
+      std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+        (p[2] - q[2]) * (p[2] - q[2])));
+  }
+  return longest;
+}
+
 bool FrontMesher::PassesLocalRules(
   Id slot, Id d, const CandidateRules& rules, std::array<bool, 4>& newFace)
 {
@@ -300,7 +314,9 @@ Id FrontMesher::BestCandidate(Id slot, const std::vector<Id>& candidates, const 
   for (Id d : candidates)
   {
     Ranked r;
-    if (this->PassesLocalRules(slot, d, rules, r.newFace))
+    if (this->PassesLocalRules(slot, d, rules, r.newFace) &&
+      RadiusRatio(this->Points[f[0]], this->Points[f[1]], this->Points[f[2]], this->Points[d]) >=
+        rules.minimumRadiusRatio)
     {
       r.value = this->ObjectiveValue(f, d, objective);
       const int closed = 3 - (r.newFace[0] + r.newFace[1] + r.newFace[2]);
@@ -550,16 +566,7 @@ bool FrontMesher::RetryAuxiliaryFaces()
     {
       continue;
     }
-    double longest = 0.0;
-    for (int e = 0; e < 3; ++e)
-    {
-      const Vec3& p = this->Points[face.tri[e]];
-      const Vec3& q = this->Points[face.tri[(e + 1) % 3]];
-      longest = std::max(longest,
-        std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-          (p[2] - q[2]) * (p[2] - q[2])));
-    }
-    this->NearbyCandidates(face.tri, 2.0 * longest, candidates);
+    this->NearbyCandidates(face.tri, 2.0 * this->LongestEdge(face.tri), candidates);
     const Id d = this->BestCandidate(slot, candidates, rules, this->Options.objective);
     if (d < 0)
     {
@@ -654,21 +661,56 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
     this->Snapshot(result);
   }
 
-  // Compact: alive tets only, points in use only (an unused Steiner point never stays).
-  result.points = this->Points;
-  result.pointLabels.assign(this->Labels.begin(), this->Labels.end());
-  result.pointLabels.resize(this->Points.size(), PointLabel::Interior);
+  // Compact: alive tets only, and only the points they use: a Steiner point whose tets were
+  // absorbed by a grown cavity does not stay behind. Input points keep their ids.
+  std::vector<Id> newId(this->Points.size(), -1);
+  for (Id i = 0; i < static_cast<Id>(this->Input.points.size()); ++i)
+  {
+    newId[i] = i;
+  }
   for (Id t = 0; t < this->Tets.Size(); ++t)
   {
     if (this->Tets.IsAlive(t))
     {
-      result.tets.push_back(this->Tets.Vertices(t));
+      for (Id v : this->Tets.Vertices(t))
+      {
+        if (v >= static_cast<Id>(this->Input.points.size()))
+        {
+          newId[v] = 0; // in use; numbered below
+        }
+      }
+    }
+  }
+  Id next = static_cast<Id>(this->Input.points.size());
+  for (Id i = next; i < static_cast<Id>(this->Points.size()); ++i)
+  {
+    if (newId[i] == 0)
+    {
+      newId[i] = next++;
+      result.points.push_back(this->Points[i]);
+    }
+  }
+  result.points.insert(result.points.begin(), this->Points.begin(),
+    this->Points.begin() + static_cast<std::ptrdiff_t>(this->Input.points.size()));
+  result.pointLabels.assign(this->Labels.begin(),
+    this->Labels.begin() + static_cast<std::ptrdiff_t>(this->Input.points.size()));
+  result.pointLabels.resize(result.points.size(), PointLabel::Interior);
+  for (Id t = 0; t < this->Tets.Size(); ++t)
+  {
+    if (this->Tets.IsAlive(t))
+    {
+      Tet tet = this->Tets.Vertices(t);
+      for (Id& v : tet)
+      {
+        v = newId[v];
+      }
+      result.tets.push_back(tet);
       result.tetOrigins.push_back(this->Tets.Origin(t));
     }
   }
   this->Stats.tets = static_cast<Id>(result.tets.size());
   this->Stats.points = static_cast<Id>(result.points.size());
-  this->Stats.steinerPoints = static_cast<Id>(this->Points.size() - this->Input.points.size());
+  this->Stats.steinerPoints = static_cast<Id>(result.points.size() - this->Input.points.size());
   result.stats = this->Stats;
   return true;
 }

@@ -16,6 +16,8 @@
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -45,22 +47,29 @@ private:
   std::vector<Id> Component(Id seed) const;
   std::vector<Id> Vertices(const std::vector<Id>& faces) const;
   // Fills from the cavity's own vertices while possible; the region list follows the frontier.
-  void FillFromVertices(std::vector<Id>& region, TetOrigin origin);
+  // With pointLimit > PointsAdded, a face with no vertex to use gets a new point in front of it.
+  void FillFromVertices(std::vector<Id>& region, TetOrigin origin, Id pointLimit = 0);
   // Both return the vertices of the absorbed tets (empty when there were none).
   std::vector<Id> AbsorbCoplanarNeighbours(const std::vector<Id>& region);
   bool ConeFromKernel(const std::vector<Id>& faces);
   bool KernelPoint(const std::vector<Id>& faces, Vec3& point) const;
   // A new point in front of one face (the face's ideal apex, pulled closer while it collides).
   bool CarveWithPoint(const std::vector<Id>& faces);
+  bool PlaceIdealPoint(Id slot);
+  Id PointsAdded = 0;
   Id AddSteinerPoint(const Vec3& p);
   void DropLastPoint();
-  std::vector<Id> AbsorbAllNeighbours(const std::vector<Id>& region);
+  std::vector<Id> AbsorbFaceNeighbours(const std::vector<Id>& region);
+  // Every tet with a vertex on the cavity: grows the cavity by one ring in all directions.
+  std::vector<Id> AbsorbAround(const std::vector<Id>& region);
   std::vector<Id> Absorb(const std::set<Id>& owners);
   // The grown cavity: the component of a surviving region face or of a face around the absorbed tets.
   std::vector<Id> Regrown(const std::vector<Id>& region, const std::vector<Id>& absorbed) const;
   std::vector<Id> Alive(const std::vector<Id>& region) const;
   std::string Describe(const std::vector<Id>& region) const;
 
+  // Up to this many faces a cavity is filled by the best tet over all its faces and vertices.
+  static constexpr std::size_t SmallCavity = 64;
   FrontMesher& M;
 };
 
@@ -117,7 +126,7 @@ std::vector<Id> CavityCloser::Alive(const std::vector<Id>& region) const
   return out;
 }
 
-void CavityCloser::FillFromVertices(std::vector<Id>& region, TetOrigin origin)
+void CavityCloser::FillFromVertices(std::vector<Id>& region, TetOrigin origin, Id pointLimit)
 {
   // Inside a cavity any vertex may do; closing tets (ears) go first so the cavity shrinks
   // instead of being split into slivers.
@@ -125,34 +134,69 @@ void CavityCloser::FillFromVertices(std::vector<Id>& region, TetOrigin origin)
   rules.surfaceRule = false;
   rules.clippingPlanes = false;
   rules.closingBonus = 0.3;
-  for (;;)
+  rules.minimumRadiusRatio = 1e-6;
+  for (bool progress = true; progress;)
   {
+    progress = false;
     region = this->Alive(region);
     if (region.empty() || M.Aborted())
     {
       return;
     }
-    const std::vector<Id> candidates = this->Vertices(region);
-    Id bestSlot = -1, bestD = -1;
-    double bestValue = 0.0;
-    for (Id slot : region)
+    if (region.size() <= SmallCavity)
     {
-      double value = 0.0;
-      const Id d =
-        M.BestCandidate(slot, candidates, rules, Objective::InverseRadiusRatio, &value);
-      if (d >= 0 && (bestSlot < 0 || value < bestValue))
+      // Small: every vertex for every face, and the best tet of all goes first.
+      const std::vector<Id> candidates = this->Vertices(region);
+      Id bestSlot = -1, bestD = -1;
+      double bestValue = 0.0;
+      for (Id slot : region)
       {
-        bestSlot = slot;
-        bestD = d;
-        bestValue = value;
+        double value = 0.0;
+        const Id d = M.BestCandidate(slot, candidates, rules, Objective::InverseRadiusRatio, &value);
+        if (d >= 0 && (bestSlot < 0 || value < bestValue))
+        {
+          bestSlot = slot;
+          bestD = d;
+          bestValue = value;
+        }
       }
+      if (bestSlot >= 0)
+      {
+        M.BuildTet(bestSlot, bestD, origin);
+        region.insert(region.end(), M.NewSlots.begin(), M.NewSlots.end());
+        progress = true;
+      }
+      else if (this->PointsAdded < pointLimit && this->CarveWithPoint(region))
+      {
+        region.insert(region.end(), M.NewSlots.begin(), M.NewSlots.end());
+        progress = true;
+      }
+      continue;
     }
-    if (bestSlot < 0)
+    // Large: one pass over the faces, each with the vertices near it; faces made on the way
+    // join the end of the pass.
+    std::vector<Id> candidates;
+    for (std::size_t k = 0; k < region.size(); ++k)
     {
-      return;
+      const Id slot = region[k];
+      if (!M.Front->Face(slot).alive)
+      {
+        continue;
+      }
+      const Tri& tri = M.Front->Face(slot).tri;
+      M.NearbyCandidates(tri, 2.0 * M.LongestEdge(tri), candidates);
+      const Id d = M.BestCandidate(slot, candidates, rules, Objective::InverseRadiusRatio);
+      if (d >= 0)
+      {
+        M.BuildTet(slot, d, origin);
+      }
+      else if (!(this->PointsAdded < pointLimit && this->PlaceIdealPoint(slot)))
+      {
+        continue;
+      }
+      region.insert(region.end(), M.NewSlots.begin(), M.NewSlots.end());
+      progress = true;
     }
-    M.BuildTet(bestSlot, bestD, origin);
-    region.insert(region.end(), M.NewSlots.begin(), M.NewSlots.end());
   }
 }
 
@@ -308,7 +352,8 @@ bool CavityCloser::KernelPoint(const std::vector<Id>& faces, Vec3& point) const
   {
     x[k] = CGAL::to_double(*it);
   }
-  if (k < 4 || !(x[3] > 0.0))
+  // A kernel thinner than this (relative to the cavity) would only give flat tets.
+  if (k < 4 || !(x[3] > 1e-3))
   {
     return false;
   }
@@ -360,43 +405,53 @@ bool CavityCloser::CarveWithPoint(const std::vector<Id>& faces)
   std::sort(order.begin(), order.end());
   for (const auto& entry : order)
   {
-    const Id slot = entry.second;
-    const Tri f = M.Front->Face(slot).tri;
-    const Vec3 &a = M.Points[f[0]], &b = M.Points[f[1]], &c = M.Points[f[2]];
-    const Vec3 u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    Vec3 n{ u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(len > 0.0))
+    if (this->PlaceIdealPoint(entry.second))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool CavityCloser::PlaceIdealPoint(Id slot)
+{
+  const Tri f = M.Front->Face(slot).tri;
+  const Vec3 &a = M.Points[f[0]], &b = M.Points[f[1]], &c = M.Points[f[2]];
+  const Vec3 u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const Vec3 n{ u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(len > 0.0))
+  {
+    return false;
+  }
+  auto dist = [](const Vec3& p, const Vec3& q) {
+    return std::sqrt(
+      (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  };
+  const double edge = (dist(a, b) + dist(b, c) + dist(c, a)) / 3.0;
+  const Vec3 centre{ (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0,
+    (a[2] + b[2] + c[2]) / 3.0 };
+  // sqrt(2/3) * edge is the height of the regular tetrahedron on an equilateral face; where
+  // that collides, a flatter tet may still fit.
+  for (double factor : { 0.8165, 0.55, 0.35, 0.2, 0.1 })
+  {
+    Vec3 p;
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = centre[k] + factor * edge * n[k] / len;
+    }
+    if (exact::Orient3D(a, b, c, p) <= 0)
     {
       continue;
     }
-    auto dist = [](const Vec3& p, const Vec3& q) {
-      return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-        (p[2] - q[2]) * (p[2] - q[2]));
-    };
-    const double edge = (dist(a, b) + dist(b, c) + dist(c, a)) / 3.0;
-    const Vec3 centre{ (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0,
-      (a[2] + b[2] + c[2]) / 3.0 };
-    // sqrt(2/3) * edge is the height of the regular tetrahedron on an equilateral face.
-    for (double factor : { 0.8165, 0.55, 0.35, 0.2, 0.1 })
+    const Id s = this->AddSteinerPoint(p);
+    if (!M.Intersects(Tet{ f[0], f[1], f[2], s }, { true, true, true, false }))
     {
-      Vec3 p;
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] = centre[k] + factor * edge * n[k] / len;
-      }
-      if (exact::Orient3D(a, b, c, p) <= 0)
-      {
-        continue;
-      }
-      const Id s = this->AddSteinerPoint(p);
-      if (!M.Intersects(Tet{ f[0], f[1], f[2], s }, { true, true, true, false }))
-      {
-        M.BuildTet(slot, s, TetOrigin::Steiner);
-        return true;
-      }
-      this->DropLastPoint();
+      M.BuildTet(slot, s, TetOrigin::Steiner);
+      ++this->PointsAdded;
+      return true;
     }
+    this->DropLastPoint();
   }
   return false;
 }
@@ -431,12 +486,12 @@ bool CavityCloser::ConeFromKernel(const std::vector<Id>& faces)
   return true;
 }
 
-std::vector<Id> CavityCloser::AbsorbAllNeighbours(const std::vector<Id>& region)
+std::vector<Id> CavityCloser::AbsorbFaceNeighbours(const std::vector<Id>& region)
 {
   std::set<Id> owners;
   for (Id s : region)
   {
-    if (M.Front->Face(s).owner >= 0)
+    if (M.Front->Face(s).alive && M.Front->Face(s).owner >= 0)
     {
       owners.insert(M.Front->Face(s).owner);
     }
@@ -444,8 +499,63 @@ std::vector<Id> CavityCloser::AbsorbAllNeighbours(const std::vector<Id>& region)
   return this->Absorb(owners);
 }
 
+std::vector<Id> CavityCloser::AbsorbAround(const std::vector<Id>& cavity)
+{
+  const std::vector<Id> region = this->Alive(cavity);
+  const std::vector<Id> verts = this->Vertices(region);
+  std::set<Id> owners;
+  // Walk the tets around each cavity vertex through their adjacency, starting from the tets
+  // behind the cavity faces.
+  std::vector<Id> stack;
+  for (Id s : region)
+  {
+    if (M.Front->Face(s).owner >= 0)
+    {
+      stack.push_back(M.Front->Face(s).owner);
+    }
+  }
+  while (!stack.empty())
+  {
+    const Id t = stack.back();
+    stack.pop_back();
+    if (!M.Tets.IsAlive(t) || !owners.insert(t).second)
+    {
+      continue;
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      const Id n = M.Tets.Neighbor(t, f);
+      if (n < 0 || owners.count(n))
+      {
+        continue;
+      }
+      const Tet& nt = M.Tets.Vertices(n);
+      for (Id v : nt)
+      {
+        if (std::binary_search(verts.begin(), verts.end(), v))
+        {
+          stack.push_back(n);
+          break;
+        }
+      }
+    }
+  }
+  return this->Absorb(owners);
+}
+
 std::string CavityCloser::Describe(const std::vector<Id>& region) const
 {
+  if (const char* path = std::getenv("MYOMESH_DUMP"))
+  {
+    std::ofstream out(path);
+    out.precision(17);
+    out << "# vtk DataFile Version 3.0\ncavity\nASCII\nDATASET POLYDATA\nPOINTS " << M.Points.size() << " double\n";
+    for (const Vec3& p : M.Points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
+    out << "POLYGONS " << region.size() << " " << 4 * region.size() << "\n";
+    for (Id s : region) { const Tri& f = M.Front->Face(s).tri; out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n"; }
+    out << "CELL_DATA " << region.size() << "\nSCALARS owner int 1\nLOOKUP_TABLE default\n";
+    for (Id s : region) out << (M.Front->Face(s).owner >= 0 ? 1 : 0) << "\n";
+  }
   std::ostringstream os;
   os.precision(17);
   const std::vector<Id> verts = this->Vertices(region);
@@ -495,11 +605,11 @@ bool CavityCloser::CloseAll(std::string& error)
 
 CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& error)
 {
-  bool steiner = false;
   bool flipped = false;
+  bool coneUsed = false;
   int growth = 0;
-  Id carvings = 0;
-  const Id carvingLimit = 16 + static_cast<Id>(region.size()) / 2;
+  const Id pointsBefore = this->PointsAdded;
+  const Id pointBudget = this->PointsAdded + 16 + static_cast<Id>(region.size());
   for (;;)
   {
     if (M.Aborted())
@@ -507,7 +617,8 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       error = "aborted";
       return Outcome::Failed;
     }
-    this->FillFromVertices(region, flipped || growth > 0 ? TetOrigin::Flip : TetOrigin::Cavity);
+    const TetOrigin origin = flipped || growth > 0 ? TetOrigin::Flip : TetOrigin::Cavity;
+    this->FillFromVertices(region, origin);
     if (region.empty())
     {
       break;
@@ -532,7 +643,7 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
         break;
       }
       coned = true;
-      steiner = true;
+      coneUsed = true;
     }
     region = this->Alive(region);
     if (region.empty())
@@ -543,28 +654,38 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
     {
       continue;
     }
-    // Growing first: cracks where two parts of the front met become ordinary cavities once the
-    // tets on both sides are taken out.
+    // Growing: a crack where two parts of the front met, or a sliver over nearly coplanar input
+    // faces, becomes an ordinary cavity once the tets next to it are taken out (first those
+    // across its faces, then whole rings around its vertices); a small chunk of the shell is
+    // star-shaped and takes one point.
     if (growth < M.Options.maximumCavityGrowth)
     {
       ++growth;
       ++M.Stats.cavityGrowths;
-      const std::vector<Id> absorbed = this->AbsorbAllNeighbours(region);
+      const std::vector<Id> absorbed =
+        growth == 1 ? this->AbsorbFaceNeighbours(region) : this->AbsorbAround(region);
       region = this->Regrown(region, absorbed);
+      if (this->ConeFromKernel(region))
+      {
+        coneUsed = true;
+        region.clear();
+        break;
+      }
       continue;
     }
-    // Last resort: a new point in front of a face, then filling again from the vertices.
-    if (carvings < carvingLimit && this->CarveWithPoint(this->Component(region[0])))
+    // Last resort: the front goes on inside the cavity, placing points where no vertex will do.
+    if (this->PointsAdded < pointBudget)
     {
-      ++carvings;
-      steiner = true;
-      region = this->Regrown(region, { static_cast<Id>(M.Points.size()) - 1 });
-      continue;
+      this->FillFromVertices(region, TetOrigin::Steiner, pointBudget);
+      if (region.empty())
+      {
+        break;
+      }
     }
-    error = this->Describe(region);
+    error = this->Describe(this->Alive(region));
     return Outcome::Failed;
   }
-  if (steiner)
+  if (this->PointsAdded > pointsBefore || coneUsed)
   {
     return Outcome::Steiner;
   }

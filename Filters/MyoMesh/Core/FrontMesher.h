@@ -19,6 +19,9 @@ struct CandidateRules
   bool clippingPlanes = true; // restriction (c)
   // Objective multiplier per existing frontier face a candidate closes (1: no preference).
   double closingBonus = 1.0;
+  // Exactly positive is not enough: a tet flatter than this is useless to a solver and is left
+  // to the cavity stage, which can add a point instead.
+  double minimumRadiusRatio = 1e-3;
 };
 
 class FrontMesher
@@ -40,6 +43,7 @@ private:
     Objective objective, double* bestValue = nullptr);
   void SkirtCandidates(const Tri& face, std::vector<Id>& out) const;
   void NearbyCandidates(const Tri& face, double reach, std::vector<Id>& out);
+  double LongestEdge(const Tri& face) const;
   // Restrictions (a)-(d) for the tetrahedron (face, d); face is a frontier face (oriented inwards).
   // Restrictions (a)-(c), the cheap ones; newFace[i] tells whether face i of the tet is new.
   bool PassesLocalRules(Id slot, Id d, const CandidateRules& rules, std::array<bool, 4>& newFace);

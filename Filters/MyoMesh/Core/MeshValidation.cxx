@@ -1,12 +1,13 @@
 // An independent check of a tetrahedral mesh of a shell. It uses only the exact orientation
-// predicate and its own face bookkeeping, nothing of the mesher, so a mesher bug cannot hide itself.
+// predicate and its own face bookkeeping, nothing of the mesher, so a mesher bug cannot hide
+// itself.
 //
 // Why these checks suffice: when every tetrahedron is positive and every interior face is shared by
 // two tetrahedra on opposite sides, the boundary of the chain of tetrahedra is exactly the set of
-// faces used once. If those are exactly the expected boundary, oriented outwards, then every point of
-// the domain is covered by exactly one tetrahedron (the covering number equals the winding number of
-// the boundary, which is 1 inside and 0 outside): no overlaps, no gaps. The volume comparison is an
-// extra, floating-point confirmation of the same fact.
+// faces used once. If those are exactly the expected boundary, oriented outwards, then every point
+// of the domain is covered by exactly one tetrahedron (the covering number equals the winding
+// number of the boundary, which is 1 inside and 0 outside): no overlaps, no gaps. The volume
+// comparison is an extra, floating-point confirmation of the same fact.
 #include "MeshValidation.h"
 
 #include "Predicates.h"
@@ -43,7 +44,7 @@ struct FaceUse
 
 struct FaceRecord
 {
-  Tri face;                 // the face's vertices in the order of its first use
+  Tri face; // the face's vertices in the order of its first use
   std::vector<FaceUse> uses;
 };
 
@@ -75,7 +76,8 @@ public:
     std::string text = this->Stream.str();
     if (this->Count > MaximumReportedProblems)
     {
-      text += "... and " + std::to_string(this->Count - MaximumReportedProblems) + " more problems\n";
+      text +=
+        "... and " + std::to_string(this->Count - MaximumReportedProblems) + " more problems\n";
     }
     return text;
   }
@@ -172,7 +174,8 @@ ValidationReport ValidateMesh(
   {
     const FaceRecord& record = entry.second;
     const auto& uses = record.uses;
-    const Vec3 &a = points[record.face[0]], &b = points[record.face[1]], &c = points[record.face[2]];
+    const Vec3 &a = points[record.face[0]], &b = points[record.face[1]],
+               &c = points[record.face[2]];
     if (uses.size() > 2)
     {
       ++report.overusedFaces;
@@ -221,20 +224,23 @@ ValidationReport ValidateMesh(
     if (it == faces.end() || it->second.uses.size() != 1)
     {
       ++report.missingBoundaryFaces;
-      log.Add() << "boundary face " << entry.second << " " << boundary[entry.second] << " is used by "
-                << (it == faces.end() ? 0 : it->second.uses.size()) << " tets instead of 1\n";
+      log.Add() << "boundary face " << entry.second << " " << boundary[entry.second]
+                << " is used by " << (it == faces.end() ? 0 : it->second.uses.size())
+                << " tets instead of 1\n";
     }
   }
 
   // A boundary oriented inwards or empty encloses no positive volume: nothing can match it.
   if (report.shellVolume > 0.0)
   {
-    report.relativeVolumeError = std::abs(report.meshVolume - report.shellVolume) / report.shellVolume;
+    report.relativeVolumeError =
+      std::abs(report.meshVolume - report.shellVolume) / report.shellVolume;
   }
   else
   {
     report.relativeVolumeError = std::numeric_limits<double>::infinity();
-    log.Add() << "the expected boundary encloses a non-positive volume " << report.shellVolume << "\n";
+    log.Add() << "the expected boundary encloses a non-positive volume " << report.shellVolume
+              << "\n";
   }
   if (!(report.relativeVolumeError < VolumeTolerance) && report.shellVolume > 0.0)
   {
@@ -249,7 +255,8 @@ ValidationReport ValidateMesh(
   report.message = log.Text();
   if (foldedFaces > 0)
   {
-    // No counter of its own in ValidationReport: say it in the message, which is what a reader sees.
+    // No counter of its own in ValidationReport: say it in the message, which is what a reader
+    // sees.
     report.message = std::to_string(foldedFaces) + " folded interior faces\n" + report.message;
   }
   return report;

@@ -1,6 +1,6 @@
-// Element quality measures. Everything is computed from the edge vectors at one vertex, scaled by the
-// longest of them, so the results do not depend on where the tetrahedron is (no cancellation against
-// large coordinates) nor on its size (no under- or overflow for tiny or huge elements).
+// Element quality measures. Everything is computed from the edge vectors at one vertex, scaled by
+// the longest of them, so the results do not depend on where the tetrahedron is (no cancellation
+// against large coordinates) nor on its size (no under- or overflow for tiny or huge elements).
 #include "Quality.h"
 
 #include <algorithm>
@@ -45,8 +45,8 @@ bool NormalisedEdges(
   u = Sub(b, a);
   v = Sub(c, a);
   w = Sub(d, a);
-  const double longest = std::max({ Norm(u), Norm(v), Norm(w), Norm(Sub(v, u)), Norm(Sub(w, u)),
-    Norm(Sub(w, v)) });
+  const double longest =
+    std::max({ Norm(u), Norm(v), Norm(w), Norm(Sub(v, u)), Norm(Sub(w, u)), Norm(Sub(w, v)) });
   if (!(longest > 0.0))
   {
     return false;

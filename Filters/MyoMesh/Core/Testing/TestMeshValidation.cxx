@@ -30,8 +30,8 @@ std::vector<Tet> CubeTets()
   return { { 0, 3, 6, 5 }, { 1, 0, 5, 3 }, { 2, 0, 3, 6 }, { 4, 0, 6, 5 }, { 7, 3, 5, 6 } };
 }
 
-// The cube's twelve boundary triangles, outwards: each square is cut along its diagonal between even
-// corners, as the five tetrahedra cut it.
+// The cube's twelve boundary triangles, outwards: each square is cut along its diagonal between
+// even corners, as the five tetrahedra cut it.
 std::vector<Tri> CubeBoundary()
 {
   return {
@@ -67,7 +67,8 @@ int main()
   const std::vector<Tet> tets = CubeTets();
   const std::vector<Tri> boundary = CubeBoundary();
 
-  // The set-up itself: positive tetrahedra, outward faces (their normal points away from the centre).
+  // The set-up itself: positive tetrahedra, outward faces (their normal points away from the
+  // centre).
   for (const Tet& t : tets)
   {
     MYOMESH_CHECK(exact::Orient3D(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) > 0);
@@ -90,9 +91,9 @@ int main()
     MYOMESH_CHECK(r.relativeVolumeError < 1e-14);
     MYOMESH_CHECK(r.message.empty());
   }
-  for (const auto& [scale, offset] :
-    { std::pair<double, Vec3>{ 1.0, { 1e5, -1e5, 1e5 } }, std::pair<double, Vec3>{ 1e-5, { 0, 0, 0 } },
-      std::pair<double, Vec3>{ 1e-5, { 1.0, 2.0, 3.0 } } })
+  for (const auto& [scale, offset] : { std::pair<double, Vec3>{ 1.0, { 1e5, -1e5, 1e5 } },
+         std::pair<double, Vec3>{ 1e-5, { 0, 0, 0 } },
+         std::pair<double, Vec3>{ 1e-5, { 1.0, 2.0, 3.0 } } })
   {
     const ValidationReport r = ValidateMesh(CubePoints(scale, offset), tets, boundary);
     Print("moved cube", r);
@@ -211,11 +212,12 @@ int main()
     MYOMESH_CHECK(r.misorientedBoundaryFaces == 12);
   }
 
-  // Two positive tetrahedra folded over a shared face (both on the same side). The exposed faces are
-  // all listed as the expected boundary, outwards for their own tetrahedron, so only the fold
+  // Two positive tetrahedra folded over a shared face (both on the same side). The exposed faces
+  // are all listed as the expected boundary, outwards for their own tetrahedron, so only the fold
   // check and the volume see the overlap.
   {
-    const std::vector<Vec3> p{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0.1, 0.1, 2 } };
+    const std::vector<Vec3> p{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+      { 0.1, 0.1, 2 } };
     const std::vector<Tet> folded{ { 0, 1, 2, 3 }, { 0, 1, 2, 4 } };
     const std::vector<Tri> exposed{ { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 1, 2, 4 }, { 0, 4, 2 },
       { 0, 1, 4 } };

@@ -39,10 +39,12 @@ int main()
   MYOMESH_CHECK(Near(MinDihedralAngle(r0, r1, r2, r3), 70.528779365509308, 1e-13));
   MYOMESH_CHECK(Near(std::abs(SignedVolume(r0, r1, r2, r3)), 8.0 / 3.0, 1e-14));
   // Height of a regular tetrahedron of edge e is e sqrt(2/3).
-  MYOMESH_CHECK(Near(DistanceToPlane(r0, r1, r2, r3), 2.0 * std::sqrt(2.0) * std::sqrt(2.0 / 3.0), 1e-14));
+  MYOMESH_CHECK(
+    Near(DistanceToPlane(r0, r1, r2, r3), 2.0 * std::sqrt(2.0) * std::sqrt(2.0 / 3.0), 1e-14));
 
-  // Right-corner tetrahedron: r = 1/(3+sqrt 3), R = sqrt(3)/2, so 3r/R = sqrt(3) - 1; dihedral angles
-  // 90 degrees at the three edges of the corner and atan(sqrt 2) = 54.7356 at the slanted face.
+  // Right-corner tetrahedron: r = 1/(3+sqrt 3), R = sqrt(3)/2, so 3r/R = sqrt(3) - 1; dihedral
+  // angles 90 degrees at the three edges of the corner and atan(sqrt 2) = 54.7356 at the slanted
+  // face.
   const Vec3 o{ 0, 0, 0 }, x{ 1, 0, 0 }, y{ 0, 1, 0 }, z{ 0, 0, 1 };
   MYOMESH_CHECK(Near(RadiusRatio(o, x, y, z), std::sqrt(3.0) - 1.0, 1e-14));
   MYOMESH_CHECK(Near(MinDihedralAngle(o, x, y, z), std::atan(std::sqrt(2.0)) * degrees, 1e-13));
@@ -96,8 +98,9 @@ int main()
     double scale;
     Vec3 offset;
   };
-  for (const Transform& m : { Transform{ 1.0, { 1e5, 1e5, 1e5 } }, Transform{ 1.0, { -1e5, 3e4, 1e5 } },
-         Transform{ 1e-5, { 0, 0, 0 } }, Transform{ 1e-5, { 1.0, 1.0, 1.0 } } })
+  for (const Transform& m :
+    { Transform{ 1.0, { 1e5, 1e5, 1e5 } }, Transform{ 1.0, { -1e5, 3e4, 1e5 } },
+      Transform{ 1e-5, { 0, 0, 0 } }, Transform{ 1e-5, { 1.0, 1.0, 1.0 } } })
   {
     const Vec3 a = Affine(t0, m.scale, m.offset), b = Affine(t1, m.scale, m.offset),
                c = Affine(t2, m.scale, m.offset), d = Affine(t3, m.scale, m.offset);
@@ -106,8 +109,10 @@ int main()
     MYOMESH_CHECK(Near(RadiusRatio(a, b, c, d), rr, tolerance));
     MYOMESH_CHECK(Near(MinDihedralAngle(a, b, c, d), dihedral, tolerance));
     const double cube = m.scale * m.scale * m.scale;
-    MYOMESH_CHECK(std::abs(SignedVolume(a, b, c, d) - volume * cube) <= tolerance * std::abs(volume * cube));
-    MYOMESH_CHECK(std::abs(DistanceToPlane(a, b, c, d) - distance * m.scale) <= tolerance * distance * m.scale);
+    MYOMESH_CHECK(
+      std::abs(SignedVolume(a, b, c, d) - volume * cube) <= tolerance * std::abs(volume * cube));
+    MYOMESH_CHECK(
+      std::abs(DistanceToPlane(a, b, c, d) - distance * m.scale) <= tolerance * distance * m.scale);
   }
 
   // Random tetrahedra: the ratio stays in [0, 1] and no minimum dihedral angle exceeds the regular

@@ -68,7 +68,8 @@ void OrientAwayFrom(Surface& s, const Point& centre)
   {
     const Point u = Sub(s.points[t[1]], s.points[t[0]]);
     const Point v = Sub(s.points[t[2]], s.points[t[0]]);
-    const Point n{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    const Point n{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
     const Point c = Sub(s.points[t[0]], centre);
     if (n[0] * c[0] + n[1] * c[1] + n[2] * c[2] < 0)
     {
@@ -136,7 +137,8 @@ vtkSmartPointer<vtkPolyData> UVEllipsoid(int theta, int phi, double a, double b,
   return Write(s);
 }
 
-vtkSmartPointer<vtkPolyData> IcoEllipsoid(int level, double a, double b, double c, const Point& centre)
+vtkSmartPointer<vtkPolyData> IcoEllipsoid(
+  int level, double a, double b, double c, const Point& centre)
 {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   Surface s;
@@ -145,7 +147,8 @@ vtkSmartPointer<vtkPolyData> IcoEllipsoid(int level, double a, double b, double 
   s.triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 },
     { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 },
     { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
-  auto normalise = [](Point p) {
+  auto normalise = [](Point p)
+  {
     const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     return Point{ p[0] / r, p[1] / r, p[2] / r };
   };
@@ -156,7 +159,8 @@ vtkSmartPointer<vtkPolyData> IcoEllipsoid(int level, double a, double b, double 
   for (int l = 0; l < level; ++l)
   {
     std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> midpoints;
-    auto midpoint = [&](vtkIdType i, vtkIdType j) {
+    auto midpoint = [&](vtkIdType i, vtkIdType j)
+    {
       const auto key = std::make_pair(std::min(i, j), std::max(i, j));
       const auto found = midpoints.find(key);
       if (found != midpoints.end())
@@ -202,7 +206,8 @@ vtkSmartPointer<vtkPolyData> TruncatedEllipsoid(
     const double u = Pi - (Pi - uBase) * i / rings;
     // The base ring exactly on its plane, so both base loops are planar and coplanar.
     const double z = i == rings ? zBase : rl * std::cos(u);
-    const double r = i == rings ? rs * std::sqrt(1.0 - (zBase / rl) * (zBase / rl)) : rs * std::sin(u);
+    const double r =
+      i == rings ? rs * std::sqrt(1.0 - (zBase / rl) * (zBase / rl)) : rs * std::sin(u);
     // Odd rings turned by half a step: triangles closer to equilateral than a plain UV grid.
     const double turn = (i % 2) ? Pi / around : 0.0;
     for (int j = 0; j < around; ++j)
@@ -247,7 +252,8 @@ vtkSmartPointer<vtkPolyData> Box(
 {
   Surface box;
   std::map<std::array<int, 3>, vtkIdType> ids;
-  auto id = [&](const std::array<int, 3>& g) {
+  auto id = [&](const std::array<int, 3>& g)
+  {
     const auto found = ids.find(g);
     if (found != ids.end())
     {
@@ -412,7 +418,8 @@ int CountReflexEdges(vtkPolyData* surface)
       opposite[{ t[k], t[(k + 1) % 3] }] = t[(k + 2) % 3];
     }
   }
-  auto vec = [&](vtkIdType i) {
+  auto vec = [&](vtkIdType i)
+  {
     const Point& p = s.points[i];
     return myomesh::Vec3{ p[0], p[1], p[2] };
   };
@@ -452,9 +459,10 @@ SurfacePair MakeCase(const std::string& name)
   if (name == "paper-quadric1" || name == "paper-phantom" || name == "paper-quadric2" ||
     name == "uv-fine")
   {
-    const std::map<std::string, std::array<int, 4>> resolution{ { "paper-quadric1", { 8, 5, 5, 5 } },
-      { "paper-phantom", { 20, 16, 10, 9 } }, { "paper-quadric2", { 17, 31, 15, 11 } },
-      { "uv-fine", { 48, 32, 32, 24 } } };
+    const std::map<std::string, std::array<int, 4>> resolution{
+      { "paper-quadric1", { 8, 5, 5, 5 } }, { "paper-phantom", { 20, 16, 10, 9 } },
+      { "paper-quadric2", { 17, 31, 15, 11 } }, { "uv-fine", { 48, 32, 32, 24 } }
+    };
     const auto& r = resolution.at(name);
     c.epicardium = UVEllipsoid(r[0], r[1], 25, 25, 40);
     c.endocardium = UVEllipsoid(r[2], r[3], 15, 15, 30);
@@ -543,10 +551,10 @@ SurfacePair MakeCase(const std::string& name)
   }
   else if (name == "schoenhardt-core" || name == "schoenhardt-shell" || name == "schoenhardt-thin")
   {
-    // The outer wall is a Schoenhardt prism (R 20, h 30, twist 30 degrees): no tetrahedron on four of
-    // its vertices lies inside it, so every tetrahedron needs an endocardial vertex. Its face planes
-    // pass 4.74 mm from the centre, which is in its kernel; anything scaled about the centre stays
-    // inside.
+    // The outer wall is a Schoenhardt prism (R 20, h 30, twist 30 degrees): no tetrahedron on four
+    // of its vertices lies inside it, so every tetrahedron needs an endocardial vertex. Its face
+    // planes pass 4.74 mm from the centre, which is in its kernel; anything scaled about the centre
+    // stays inside.
     c.epicardium = SchoenhardtPrism(20, 30, 30);
     if (name == "schoenhardt-core")
     {

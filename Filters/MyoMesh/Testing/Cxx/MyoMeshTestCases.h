@@ -43,8 +43,8 @@ vtkSmartPointer<vtkPolyData> TruncatedEllipsoid(
 // one diagonal (alternating: the direction alternates between neighbouring squares and faces), then
 // rotated about z by the angle of cosine c and sine s (3-4-5 values keep the coordinates exact, so
 // the faces stay exactly planar).
-vtkSmartPointer<vtkPolyData> Box(const Point& low, const Point& high, int n, bool alternating,
-  double c = 1.0, double s = 0.0);
+vtkSmartPointer<vtkPolyData> Box(
+  const Point& low, const Point& high, int n, bool alternating, double c = 1.0, double s = 0.0);
 // Schoenhardt's twisted triangular prism: a non-convex octahedron no set of its own vertices
 // tetrahedralises. Bottom triangle at z = -height/2, top one twisted by `twist` degrees.
 vtkSmartPointer<vtkPolyData> SchoenhardtPrism(double radius, double height, double twist);

@@ -73,9 +73,9 @@ private:
 struct MappedSurface
 {
   const char* name;
-  std::vector<Tri> triangles;  // oriented with the myocardium behind them (outward of the shell)
+  std::vector<Tri> triangles; // oriented with the myocardium behind them (outward of the shell)
   std::set<Id> vertices;
-  std::set<Id> loopVertices;   // on the surface's boundary edges
+  std::set<Id> loopVertices; // on the surface's boundary edges
   bool open = false;
 };
 
@@ -155,7 +155,8 @@ MappedSurface MapSurface(const char* name, vtkPolyData* surface, bool outwardPos
 
   // Consistent orientation by a breadth-first walk: neighbours traverse their shared edge in
   // opposite directions.
-  auto directed = [](const Tri& t, Id a, Id b) {
+  auto directed = [](const Tri& t, Id a, Id b)
+  {
     for (int k = 0; k < 3; ++k)
     {
       if (t[k] == a && t[(k + 1) % 3] == b)
@@ -211,7 +212,8 @@ MappedSurface MapSurface(const char* name, vtkPolyData* surface, bool outwardPos
   }
   if (components != 1)
   {
-    problems.Add() << name << " has " << components << " connected components (test input broken)\n";
+    problems.Add() << name << " has " << components
+                   << " connected components (test input broken)\n";
   }
 
   // Global orientation from the enclosed volume, as cones from a reference point: the loop's
@@ -276,7 +278,8 @@ MeshCheck CheckMyocardiumMesh(
   for (vtkIdType i = 0; i < check.points; ++i)
   {
     mesh->GetPoint(i, points[i].data());
-    if (!std::isfinite(points[i][0]) || !std::isfinite(points[i][1]) || !std::isfinite(points[i][2]))
+    if (!std::isfinite(points[i][0]) || !std::isfinite(points[i][1]) ||
+      !std::isfinite(points[i][2]))
     {
       problems.Add() << "output point " << i << " is not finite\n";
     }
@@ -318,7 +321,8 @@ MeshCheck CheckMyocardiumMesh(
   }
 
   // The input surfaces in output ids, oriented out of the myocardium.
-  const MappedSurface endo = MapSurface("endocardium", endocardium, false, outputIds, points, problems);
+  const MappedSurface endo =
+    MapSurface("endocardium", endocardium, false, outputIds, points, problems);
   const MappedSurface epi = MapSurface("epicardium", epicardium, true, outputIds, points, problems);
   if (endo.open != epi.open)
   {
@@ -384,7 +388,8 @@ MeshCheck CheckMyocardiumMesh(
   // The base ring must be embedded: a base face crossing another boundary face would allow a
   // mesh that covers part of the domain twice and still passes every count and the volume.
   const std::size_t inputCount = endo.triangles.size() + epi.triangles.size();
-  auto box = [&](const Tri& f) {
+  auto box = [&](const Tri& f)
+  {
     std::array<double, 6> b{ points[f[0]][0], points[f[0]][1], points[f[0]][2], points[f[0]][0],
       points[f[0]][1], points[f[0]][2] };
     for (Id v : f)
@@ -439,8 +444,7 @@ MeshCheck CheckMyocardiumMesh(
       boundaryVertices.insert(entry.first.begin(), entry.first.end());
     }
   }
-  auto* labels =
-    vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray("SurfaceLabel"));
+  auto* labels = vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetArray("SurfaceLabel"));
   if (!labels || labels->GetNumberOfTuples() != check.points)
   {
     problems.Add() << "point array SurfaceLabel (unsigned char, one per point) missing\n";
@@ -495,7 +499,8 @@ MeshCheck CheckMyocardiumMesh(
       continue;
     }
     const double q = myomesh::RadiusRatio(points[t[0]], points[t[1]], points[t[2]], points[t[3]]);
-    const double a = myomesh::MinDihedralAngle(points[t[0]], points[t[1]], points[t[2]], points[t[3]]);
+    const double a =
+      myomesh::MinDihedralAngle(points[t[0]], points[t[1]], points[t[2]], points[t[3]]);
     check.radiusRatioMean += q / tets.size();
     check.numericallyFlatTets += q < NumericallyFlatRadiusRatio;
     check.radiusRatioMinimum = std::min(check.radiusRatioMinimum, q);
@@ -503,12 +508,13 @@ MeshCheck CheckMyocardiumMesh(
     if (arraysOk)
     {
       const vtkIdType cell = static_cast<vtkIdType>(c);
-      if ((!NearlyEqual(rr->GetValue(cell), q, 1e-9) || !NearlyEqual(dihedral->GetValue(cell), a, 1e-9)) &&
+      if ((!NearlyEqual(rr->GetValue(cell), q, 1e-9) ||
+            !NearlyEqual(dihedral->GetValue(cell), a, 1e-9)) &&
         reportedQuality++ < 5)
       {
-        problems.Add() << "cell " << c << ": RadiusRatio " << rr->GetValue(cell) << " (computed " << q
-                       << "), MinDihedralAngle " << dihedral->GetValue(cell) << " (computed " << a
-                       << ")\n";
+        problems.Add() << "cell " << c << ": RadiusRatio " << rr->GetValue(cell) << " (computed "
+                       << q << "), MinDihedralAngle " << dihedral->GetValue(cell) << " (computed "
+                       << a << ")\n";
       }
       const int o = origin->GetValue(cell);
       if (o > 5)
@@ -523,7 +529,8 @@ MeshCheck CheckMyocardiumMesh(
   }
 
   // Field data: the counts and summaries must describe this mesh.
-  auto expectEqual = [&](const char* name, double expectedValue, double relative) {
+  auto expectEqual = [&](const char* name, double expectedValue, double relative)
+  {
     const double value = FieldValue(mesh, name, problems);
     if (!std::isnan(value) && !NearlyEqual(value, expectedValue, relative))
     {
@@ -550,13 +557,14 @@ MeshCheck CheckMyocardiumMesh(
     FieldValue(mesh, "CavitiesClosedBySteiner", problems);
   if (!std::isnan(cavities) && !std::isnan(closed) && closed != cavities)
   {
-    problems.Add() << "a complete mesh must have closed every cavity: " << cavities
-                   << " cavities, " << closed << " closed\n";
+    problems.Add() << "a complete mesh must have closed every cavity: " << cavities << " cavities, "
+                   << closed << " closed\n";
   }
   // Tetrahedra made by closing cavities need cavities to have been closed.
   if (cavities == 0 && originCount[2] + originCount[3] + originCount[4] > 0)
   {
-    problems.Add() << "no cavities reported but " << originCount[2] + originCount[3] + originCount[4]
+    problems.Add() << "no cavities reported but "
+                   << originCount[2] + originCount[3] + originCount[4]
                    << " tets have a cavity origin\n";
   }
 

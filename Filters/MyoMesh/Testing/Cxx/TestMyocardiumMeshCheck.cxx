@@ -1,7 +1,7 @@
-// The mesh check the other tests rely on must accept a valid mesh and reject each kind of broken one.
-// The meshes here are made without the mesher: a block of cubes with a cavity, each cube cut into
-// the six Kuhn tetrahedra (conforming across cubes), and the two walls read off its boundary. One
-// block is closed (a 3x3x3 block without its centre cube), one open at the top (a 3x3x2 block
+// The mesh check the other tests rely on must accept a valid mesh and reject each kind of broken
+// one. The meshes here are made without the mesher: a block of cubes with a cavity, each cube cut
+// into the six Kuhn tetrahedra (conforming across cubes), and the two walls read off its boundary.
+// One block is closed (a 3x3x3 block without its centre cube), one open at the top (a 3x3x2 block
 // without its top centre cube: the cavity opens through the base ring).
 #include "MyoMeshTestCases.h"
 #include "MyoMeshTestValidation.h"
@@ -74,7 +74,8 @@ Block MakeBlock(const std::array<int, 3>& n, const std::array<int, 3>& removed, 
             ++g[p[s]];
             t[s + 1] = id(g[0], g[1], g[2]);
           }
-          if (myomesh::exact::Orient3D(b.points[t[0]], b.points[t[1]], b.points[t[2]], b.points[t[3]]) < 0)
+          if (myomesh::exact::Orient3D(
+                b.points[t[0]], b.points[t[1]], b.points[t[2]], b.points[t[3]]) < 0)
           {
             std::swap(t[1], t[2]);
           }
@@ -96,7 +97,8 @@ Block MakeBlock(const std::array<int, 3>& n, const std::array<int, 3>& removed, 
     }
   }
   const double top = offset[2] + scale * n[2];
-  auto onOuterBox = [&](const Triangle& f) {
+  auto onOuterBox = [&](const Triangle& f)
+  {
     for (int d = 0; d < 3; ++d)
     {
       for (double plane : { offset[d], offset[d] + scale * n[d] })
@@ -117,7 +119,8 @@ Block MakeBlock(const std::array<int, 3>& n, const std::array<int, 3>& removed, 
       continue;
     }
     const Triangle& f = e.second.second;
-    const bool onTop = std::all_of(f.begin(), f.end(), [&](vtkIdType v) { return b.points[v][2] == top; });
+    const bool onTop =
+      std::all_of(f.begin(), f.end(), [&](vtkIdType v) { return b.points[v][2] == top; });
     if (open && onTop)
     {
       continue; // the base ring: made by the filter, not an input
@@ -190,10 +193,11 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeGrid(const Block& b)
   grid->GetPointData()->AddArray(labels);
   const std::pair<const char*, double> fields[] = { { "NumberOfTetrahedra", double(b.tets.size()) },
     { "NumberOfPoints", double(b.points.size()) }, { "NumberOfSteinerPoints", double(steiner) },
-    { "NumberOfAuxiliaryFrontFaces", 0 }, { "NumberOfCavities", 0 }, { "CavitiesClosedDirectly", 0 },
-    { "CavitiesClosedByFlip", 0 }, { "CavitiesClosedBySteiner", 0 },
-    { "RadiusRatioMean", sum / b.tets.size() }, { "RadiusRatioMinimum", minimum },
-    { "MinDihedralAngleMinimum", minimumAngle }, { "MeshVolume", volume }, { "Complete", 1 } };
+    { "NumberOfAuxiliaryFrontFaces", 0 }, { "NumberOfCavities", 0 },
+    { "CavitiesClosedDirectly", 0 }, { "CavitiesClosedByFlip", 0 },
+    { "CavitiesClosedBySteiner", 0 }, { "RadiusRatioMean", sum / b.tets.size() },
+    { "RadiusRatioMinimum", minimum }, { "MinDihedralAngleMinimum", minimumAngle },
+    { "MeshVolume", volume }, { "Complete", 1 } };
   for (const auto& f : fields)
   {
     vtkNew<vtkDoubleArray> a;
@@ -207,15 +211,18 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeGrid(const Block& b)
 int Expect(const char* what, const Block& b, vtkUnstructuredGrid* grid, bool valid,
   vtkPolyData* endo = nullptr, vtkPolyData* epi = nullptr)
 {
-  const auto endoSurface = endo ? vtkSmartPointer<vtkPolyData>(endo) : MakeSurface(AsPoints(b.points), b.endo);
-  const auto epiSurface = epi ? vtkSmartPointer<vtkPolyData>(epi) : MakeSurface(AsPoints(b.points), b.epi);
+  const auto endoSurface =
+    endo ? vtkSmartPointer<vtkPolyData>(endo) : MakeSurface(AsPoints(b.points), b.endo);
+  const auto epiSurface =
+    epi ? vtkSmartPointer<vtkPolyData>(epi) : MakeSurface(AsPoints(b.points), b.epi);
   const MeshCheck check = CheckMyocardiumMesh(endoSurface, epiSurface, grid);
   const bool ok = check.valid == valid;
   if (ok)
   {
     // One line: the first problem found is the reason it was rejected.
     std::cout << "ok   " << what << ": "
-              << (valid ? "valid" : check.problems.substr(0, check.problems.find('\n'))) << std::endl;
+              << (valid ? "valid" : check.problems.substr(0, check.problems.find('\n')))
+              << std::endl;
   }
   else
   {
@@ -226,8 +233,8 @@ int Expect(const char* what, const Block& b, vtkUnstructuredGrid* grid, bool val
 }
 
 // Applies `change` to a fresh grid of `b` and expects the check to reject it.
-int ExpectInvalid(const char* what, const Block& b,
-  const std::function<void(Block&, vtkUnstructuredGrid*)>& change)
+int ExpectInvalid(
+  const char* what, const Block& b, const std::function<void(Block&, vtkUnstructuredGrid*)>& change)
 {
   Block copy = b;
   auto grid = MakeGrid(copy);
@@ -287,116 +294,137 @@ int CheckBlock(const char* name, const Block& b)
       Soup(MakeSurface(AsPoints(b.points), endo)), Soup(MakeSurface(AsPoints(b.points), epi)));
   }
 
-  failures += ExpectInvalid("a tetrahedron inverted", b, [](Block& c, vtkUnstructuredGrid* g) {
-    std::swap(c.tets[3][0], c.tets[3][1]);
-    const vtkIdType ids[4] = { c.tets[3][0], c.tets[3][1], c.tets[3][2], c.tets[3][3] };
-    g->ReplaceCell(3, 4, ids);
-  });
-  failures += ExpectInvalid("a tetrahedron missing", b, [](Block& c, vtkUnstructuredGrid* g) {
-    c.tets.erase(c.tets.begin());
-    g->ShallowCopy(MakeGrid(c));
-  });
-  failures += ExpectInvalid("a tetrahedron twice", b, [](Block& c, vtkUnstructuredGrid* g) {
-    c.tets.push_back(c.tets[0]);
-    g->ShallowCopy(MakeGrid(c));
-  });
-  failures += ExpectInvalid("a point added on a boundary face", b, [](Block& c, vtkUnstructuredGrid* g) {
-    // Split a tetrahedron on an input triangle at that triangle's centroid: the triangle becomes
-    // three faces, and the new point is on the boundary.
-    const Triangle f = c.epi[0];
-    for (std::size_t t = 0; t < c.tets.size(); ++t)
+  failures += ExpectInvalid("a tetrahedron inverted", b,
+    [](Block& c, vtkUnstructuredGrid* g)
     {
-      Tet& tet = c.tets[t];
-      const auto has = [&](vtkIdType v) { return std::find(tet.begin(), tet.end(), v) != tet.end(); };
-      if (has(f[0]) && has(f[1]) && has(f[2]))
+      std::swap(c.tets[3][0], c.tets[3][1]);
+      const vtkIdType ids[4] = { c.tets[3][0], c.tets[3][1], c.tets[3][2], c.tets[3][3] };
+      g->ReplaceCell(3, 4, ids);
+    });
+  failures += ExpectInvalid("a tetrahedron missing", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    {
+      c.tets.erase(c.tets.begin());
+      g->ShallowCopy(MakeGrid(c));
+    });
+  failures += ExpectInvalid("a tetrahedron twice", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    {
+      c.tets.push_back(c.tets[0]);
+      g->ShallowCopy(MakeGrid(c));
+    });
+  failures += ExpectInvalid("a point added on a boundary face", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    {
+      // Split a tetrahedron on an input triangle at that triangle's centroid: the triangle becomes
+      // three faces, and the new point is on the boundary.
+      const Triangle f = c.epi[0];
+      for (std::size_t t = 0; t < c.tets.size(); ++t)
       {
-        Vec3 m{ 0, 0, 0 };
-        for (vtkIdType v : f)
-          for (int d = 0; d < 3; ++d)
-            m[d] += c.points[v][d] / 3;
-        c.points.push_back(m);
-        c.labels.push_back(0);
-        const myomesh::Id s = static_cast<myomesh::Id>(c.points.size()) - 1;
-        const Tet old = tet;
-        std::vector<Tet> cones;
-        for (int k = 0; k < 4; ++k)
+        Tet& tet = c.tets[t];
+        const auto has = [&](vtkIdType v)
+        { return std::find(tet.begin(), tet.end(), v) != tet.end(); };
+        if (has(f[0]) && has(f[1]) && has(f[2]))
         {
-          // Replace each face vertex of `f` in turn by s (the fourth vertex keeps its place).
-          if (old[k] == f[0] || old[k] == f[1] || old[k] == f[2])
+          Vec3 m{ 0, 0, 0 };
+          for (vtkIdType v : f)
+            for (int d = 0; d < 3; ++d)
+              m[d] += c.points[v][d] / 3;
+          c.points.push_back(m);
+          c.labels.push_back(0);
+          const myomesh::Id s = static_cast<myomesh::Id>(c.points.size()) - 1;
+          const Tet old = tet;
+          std::vector<Tet> cones;
+          for (int k = 0; k < 4; ++k)
           {
-            Tet cone = old;
-            cone[k] = s;
-            cones.push_back(cone);
+            // Replace each face vertex of `f` in turn by s (the fourth vertex keeps its place).
+            if (old[k] == f[0] || old[k] == f[1] || old[k] == f[2])
+            {
+              Tet cone = old;
+              cone[k] = s;
+              cones.push_back(cone);
+            }
           }
+          tet = cones[0];
+          c.tets.push_back(cones[1]);
+          c.tets.push_back(cones[2]);
+          break;
         }
-        tet = cones[0];
-        c.tets.push_back(cones[1]);
-        c.tets.push_back(cones[2]);
-        break;
       }
-    }
-    g->ShallowCopy(MakeGrid(c));
-  });
-  failures += ExpectInvalid("an input point moved by one ulp", b, [](Block& c, vtkUnstructuredGrid* g) {
-    const vtkIdType v = c.epi[0][0];
-    double p[3];
-    g->GetPoint(v, p);
-    p[0] = std::nextafter(p[0], 1e300);
-    g->GetPoints()->SetPoint(v, p);
-  });
-  failures += ExpectInvalid("float points", b, [](Block& c, vtkUnstructuredGrid* g) {
-    vtkNew<vtkPoints> single;
-    single->SetDataTypeToFloat();
-    for (const Vec3& p : c.points)
+      g->ShallowCopy(MakeGrid(c));
+    });
+  failures += ExpectInvalid("an input point moved by one ulp", b,
+    [](Block& c, vtkUnstructuredGrid* g)
     {
-      single->InsertNextPoint(p.data());
-    }
-    g->SetPoints(single);
-  });
-  failures += ExpectInvalid("two points at the same place", b, [](Block& c, vtkUnstructuredGrid* g) {
-    c.points.push_back(c.points[c.tets[0][0]]);
-    c.labels.push_back(c.labels[c.tets[0][0]]);
-    c.tets[0][0] = static_cast<myomesh::Id>(c.points.size()) - 1;
-    g->ShallowCopy(MakeGrid(c));
-  });
-  failures += ExpectInvalid("an unused point", b, [](Block& c, vtkUnstructuredGrid* g) {
-    c.points.push_back({ 1e3, 1e3, 1e3 });
-    c.labels.push_back(0);
-    g->ShallowCopy(MakeGrid(c));
-  });
-  failures += ExpectInvalid("a triangle cell", b, [](Block& c, vtkUnstructuredGrid* g) {
-    const vtkIdType ids[3] = { c.tets[0][0], c.tets[0][1], c.tets[0][2] };
-    g->InsertNextCell(VTK_TRIANGLE, 3, ids);
-  });
-  failures += ExpectInvalid("a wrong SurfaceLabel", b, [](Block& c, vtkUnstructuredGrid* g) {
-    auto* labels = vtkUnsignedCharArray::SafeDownCast(g->GetPointData()->GetArray("SurfaceLabel"));
-    labels->SetValue(c.endo[0][0], labels->GetValue(c.endo[0][0]) == 1 ? 2 : 1);
-  });
-  failures += ExpectInvalid("no SurfaceLabel", b, [](Block&, vtkUnstructuredGrid* g) {
-    g->GetPointData()->RemoveArray("SurfaceLabel");
-  });
-  failures += ExpectInvalid("a wrong RadiusRatio", b, [](Block&, vtkUnstructuredGrid* g) {
-    auto* rr = vtkDoubleArray::SafeDownCast(g->GetCellData()->GetArray("RadiusRatio"));
-    rr->SetValue(5, rr->GetValue(5) * (1 + 1e-6));
-  });
-  failures += ExpectInvalid("an Origin out of range", b, [](Block&, vtkUnstructuredGrid* g) {
-    vtkUnsignedCharArray::SafeDownCast(g->GetCellData()->GetArray("Origin"))->SetValue(0, 6);
-  });
-  failures += ExpectInvalid("a wrong NumberOfTetrahedra", b, [](Block& c, vtkUnstructuredGrid* g) {
-    SetField(g, "NumberOfTetrahedra", double(c.tets.size() + 1));
-  });
-  failures += ExpectInvalid("a wrong MeshVolume", b, [](Block&, vtkUnstructuredGrid* g) {
-    SetField(g, "MeshVolume", g->GetFieldData()->GetArray("MeshVolume")->GetTuple1(0) * 1.001);
-  });
-  failures += ExpectInvalid("incomplete", b, [](Block&, vtkUnstructuredGrid* g) {
-    SetField(g, "Complete", 0);
-  });
-  failures += ExpectInvalid("cavities not all closed", b, [](Block&, vtkUnstructuredGrid* g) {
-    SetField(g, "NumberOfCavities", 1);
-  });
-  failures += ExpectInvalid("no field data", b, [](Block&, vtkUnstructuredGrid* g) {
-    g->GetFieldData()->Initialize();
-  });
+      const vtkIdType v = c.epi[0][0];
+      double p[3];
+      g->GetPoint(v, p);
+      p[0] = std::nextafter(p[0], 1e300);
+      g->GetPoints()->SetPoint(v, p);
+    });
+  failures += ExpectInvalid("float points", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    {
+      vtkNew<vtkPoints> single;
+      single->SetDataTypeToFloat();
+      for (const Vec3& p : c.points)
+      {
+        single->InsertNextPoint(p.data());
+      }
+      g->SetPoints(single);
+    });
+  failures += ExpectInvalid("two points at the same place", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    {
+      c.points.push_back(c.points[c.tets[0][0]]);
+      c.labels.push_back(c.labels[c.tets[0][0]]);
+      c.tets[0][0] = static_cast<myomesh::Id>(c.points.size()) - 1;
+      g->ShallowCopy(MakeGrid(c));
+    });
+  failures += ExpectInvalid("an unused point", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    {
+      c.points.push_back({ 1e3, 1e3, 1e3 });
+      c.labels.push_back(0);
+      g->ShallowCopy(MakeGrid(c));
+    });
+  failures += ExpectInvalid("a triangle cell", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    {
+      const vtkIdType ids[3] = { c.tets[0][0], c.tets[0][1], c.tets[0][2] };
+      g->InsertNextCell(VTK_TRIANGLE, 3, ids);
+    });
+  failures += ExpectInvalid("a wrong SurfaceLabel", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    {
+      auto* labels =
+        vtkUnsignedCharArray::SafeDownCast(g->GetPointData()->GetArray("SurfaceLabel"));
+      labels->SetValue(c.endo[0][0], labels->GetValue(c.endo[0][0]) == 1 ? 2 : 1);
+    });
+  failures += ExpectInvalid("no SurfaceLabel", b,
+    [](Block&, vtkUnstructuredGrid* g) { g->GetPointData()->RemoveArray("SurfaceLabel"); });
+  failures += ExpectInvalid("a wrong RadiusRatio", b,
+    [](Block&, vtkUnstructuredGrid* g)
+    {
+      auto* rr = vtkDoubleArray::SafeDownCast(g->GetCellData()->GetArray("RadiusRatio"));
+      rr->SetValue(5, rr->GetValue(5) * (1 + 1e-6));
+    });
+  failures += ExpectInvalid("an Origin out of range", b,
+    [](Block&, vtkUnstructuredGrid* g)
+    { vtkUnsignedCharArray::SafeDownCast(g->GetCellData()->GetArray("Origin"))->SetValue(0, 6); });
+  failures += ExpectInvalid("a wrong NumberOfTetrahedra", b,
+    [](Block& c, vtkUnstructuredGrid* g)
+    { SetField(g, "NumberOfTetrahedra", double(c.tets.size() + 1)); });
+  failures += ExpectInvalid("a wrong MeshVolume", b,
+    [](Block&, vtkUnstructuredGrid* g) {
+      SetField(g, "MeshVolume", g->GetFieldData()->GetArray("MeshVolume")->GetTuple1(0) * 1.001);
+    });
+  failures += ExpectInvalid(
+    "incomplete", b, [](Block&, vtkUnstructuredGrid* g) { SetField(g, "Complete", 0); });
+  failures += ExpectInvalid("cavities not all closed", b,
+    [](Block&, vtkUnstructuredGrid* g) { SetField(g, "NumberOfCavities", 1); });
+  failures += ExpectInvalid(
+    "no field data", b, [](Block&, vtkUnstructuredGrid* g) { g->GetFieldData()->Initialize(); });
   return failures;
 }
 }
@@ -404,8 +432,10 @@ int CheckBlock(const char* name, const Block& b)
 int TestMyocardiumMeshCheck(int, char*[])
 {
   int failures = 0;
-  failures += CheckBlock("closed block", MakeBlock({ 3, 3, 3 }, { 1, 1, 1 }, false, 10.0, { 0, 0, 0 }));
-  failures += CheckBlock("open block", MakeBlock({ 3, 3, 2 }, { 1, 1, 1 }, true, 10.0, { 0, 0, 0 }));
+  failures +=
+    CheckBlock("closed block", MakeBlock({ 3, 3, 3 }, { 1, 1, 1 }, false, 10.0, { 0, 0, 0 }));
+  failures +=
+    CheckBlock("open block", MakeBlock({ 3, 3, 2 }, { 1, 1, 1 }, true, 10.0, { 0, 0, 0 }));
   failures += CheckBlock(
     "far closed block", MakeBlock({ 3, 3, 3 }, { 1, 1, 1 }, false, 1.0, { 1e5, -1e5, 1e5 }));
   return failures == 0 ? 0 : 1;

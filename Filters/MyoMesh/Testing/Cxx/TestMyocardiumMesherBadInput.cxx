@@ -101,8 +101,8 @@ vtkSmartPointer<vtkPolyData> WithFin(vtkPolyData* closed)
   points.push_back({ m[0] + 5 * n[0] + 3 * u[0] / ul, m[1] + 5 * n[1] + 3 * u[1] / ul,
     m[2] + 5 * n[2] + 3 * u[2] / ul });
   const vtkIdType d = c + 1;
-  for (const Triangle& t : { Triangle{ a, b, c }, Triangle{ b, a, d }, Triangle{ a, c, d },
-         Triangle{ b, d, c } })
+  for (const Triangle& t :
+    { Triangle{ a, b, c }, Triangle{ b, a, d }, Triangle{ a, c, d }, Triangle{ b, d, c } })
   {
     triangles.push_back(t);
   }
@@ -164,8 +164,8 @@ std::vector<BadCase> BadCases()
   {
     std::vector<Triangle> triangles = Triangles(good.endocardium);
     triangles.erase(triangles.begin() + 7);
-    cases.push_back({ "hole in the endocardium",
-      MakeSurface(Points(good.endocardium), triangles), good.epicardium, { "hole" } });
+    cases.push_back({ "hole in the endocardium", MakeSurface(Points(good.endocardium), triangles),
+      good.epicardium, { "hole" } });
   }
   {
     // One endocardial vertex moved through the centre to the far side: its triangles cross the
@@ -174,10 +174,11 @@ std::vector<BadCase> BadCases()
     double p[3];
     folded->GetPoints()->GetPoint(0, p);
     folded->GetPoints()->SetPoint(0, -1.3 * p[0], -1.3 * p[1], -1.3 * p[2]);
-    cases.push_back({ "self-intersecting endocardium", folded, good.epicardium, { "self-intersect" } });
+    cases.push_back(
+      { "self-intersecting endocardium", folded, good.epicardium, { "self-intersect" } });
   }
-  cases.push_back({ "surfaces intersect", IcoEllipsoid(2, 16, 16, 45), good.epicardium,
-    { "intersect" } });
+  cases.push_back(
+    { "surfaces intersect", IcoEllipsoid(2, 16, 16, 45), good.epicardium, { "intersect" } });
   cases.push_back({ "swapped", good.epicardium, good.endocardium, { "swapped" } });
   cases.push_back({ "identical", Copy(good.epicardium), Copy(good.epicardium), { "identical" } });
   cases.push_back({ "zero-area triangle", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
@@ -191,7 +192,8 @@ int RunBadCase(vtkMyocardiumMesher* mesher, const BadCase& c)
   vtkNew<vtkTest::ErrorObserver> observer;
   // The filter reports the problem; its executive adds "returned failure" when RequestData fails.
   const unsigned long tag = mesher->AddObserver(vtkCommand::ErrorEvent, observer);
-  const unsigned long executiveTag = mesher->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  const unsigned long executiveTag =
+    mesher->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
   mesher->SetEndocardiumData(c.endocardium);
   mesher->SetEpicardiumData(c.epicardium);
   const auto start = std::chrono::steady_clock::now();
@@ -255,7 +257,8 @@ int TestMyocardiumMesherBadInput(int, char*[])
   reused->SetEndocardiumData(good.endocardium);
   reused->SetEpicardiumData(good.epicardium);
   reused->Update();
-  const MeshCheck check = CheckMyocardiumMesh(good.endocardium, good.epicardium, reused->GetOutput());
+  const MeshCheck check =
+    CheckMyocardiumMesh(good.endocardium, good.epicardium, reused->GetOutput());
   std::cout << "good input after bad: " << Summary(check) << std::endl;
   if (!check.valid)
   {

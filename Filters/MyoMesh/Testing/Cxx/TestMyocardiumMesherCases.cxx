@@ -24,7 +24,8 @@ using namespace myomesh_test;
 int CheckGenerators()
 {
   int failures = 0;
-  auto expect = [&failures](bool ok, const std::string& what) {
+  auto expect = [&failures](bool ok, const std::string& what)
+  {
     if (!ok)
     {
       std::cerr << "generator check failed: " << what << "\n";
@@ -32,14 +33,18 @@ int CheckGenerators()
     }
   };
   // Table 1 of the seed paper: epi/endo faces 48/30, 560/140, 986/270.
-  const std::pair<const char*, std::array<vtkIdType, 2>> faces[] = { { "paper-quadric1", { 48, 30 } },
-    { "paper-phantom", { 560, 140 } }, { "paper-quadric2", { 986, 270 } } };
+  struct FaceCounts
+  {
+    const char* name;
+    vtkIdType epi, endo;
+  };
+  const FaceCounts faces[] = { { "paper-quadric1", 48, 30 }, { "paper-phantom", 560, 140 },
+    { "paper-quadric2", 986, 270 } };
   for (const auto& f : faces)
   {
-    const SurfacePair c = MakeCase(f.first);
-    expect(c.epicardium->GetNumberOfPolys() == f.second[0] &&
-        c.endocardium->GetNumberOfPolys() == f.second[1],
-      std::string(f.first) + " face counts");
+    const SurfacePair c = MakeCase(f.name);
+    expect(c.epicardium->GetNumberOfPolys() == f.epi && c.endocardium->GetNumberOfPolys() == f.endo,
+      std::string(f.name) + " face counts");
   }
   // Convex surfaces have no reflex edge; the bumpy and Schoenhardt walls must have some.
   expect(CountReflexEdges(MakeCase("ico-m").epicardium) == 0, "icosphere convex");
@@ -48,8 +53,7 @@ int CheckGenerators()
   expect(CountReflexEdges(bumpy.endocardium) > 0, "bumpy endocardium non-convex");
   expect(CountReflexEdges(MakeCase("schoenhardt-core").epicardium) == 3,
     "Schoenhardt prism has its three reflex edges");
-  // Soup: three points per triangle; mixed orientation: the flipped triangles disagree with their
-  // neighbours, which shows up as "reflex" edges counted from inconsistent sides.
+  // Soup: three points per triangle, none shared.
   const SurfacePair soup = MakeCase("stl-soup");
   expect(soup.epicardium->GetNumberOfPoints() == 3 * soup.epicardium->GetNumberOfPolys(), "soup");
   expect(MakeCase("land-s").open && MakeCase("land-source").open, "land cases open");
@@ -72,7 +76,7 @@ public:
     }
   }
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
-  double Seconds = 60.0;
+  double Seconds = 30.0;
   bool Exceeded = false;
 };
 

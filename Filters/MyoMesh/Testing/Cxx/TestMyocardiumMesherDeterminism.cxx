@@ -27,7 +27,8 @@ vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* surface)
   return copy;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkMyocardiumMesher* mesher, vtkPolyData* endo, vtkPolyData* epi)
+vtkSmartPointer<vtkUnstructuredGrid> Mesh(
+  vtkMyocardiumMesher* mesher, vtkPolyData* endo, vtkPolyData* epi)
 {
   mesher->SetEndocardiumData(endo);
   mesher->SetEpicardiumData(epi);
@@ -46,8 +47,13 @@ bool SameBits(double a, double b)
 // Every component of every tuple, bit for bit.
 bool SameArray(vtkDataArray* a, vtkDataArray* b)
 {
+  if (!a && !b)
+  {
+    return true; // both missing (CheckMyocardiumMesh reports that)
+  }
   if (!a || !b || a->GetNumberOfTuples() != b->GetNumberOfTuples() ||
-    a->GetNumberOfComponents() != b->GetNumberOfComponents() || a->GetDataType() != b->GetDataType())
+    a->GetNumberOfComponents() != b->GetNumberOfComponents() ||
+    a->GetDataType() != b->GetDataType())
   {
     return false;
   }
@@ -67,7 +73,8 @@ bool SameArray(vtkDataArray* a, vtkDataArray* b)
 // Returns what differs, empty when nothing does.
 std::string Compare(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
 {
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() || a->GetNumberOfCells() != b->GetNumberOfCells())
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+    a->GetNumberOfCells() != b->GetNumberOfCells())
   {
     return "different sizes";
   }
@@ -93,7 +100,8 @@ std::string Compare(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
       return std::string("different cell array ") + name;
     }
   }
-  if (!SameArray(a->GetPointData()->GetArray("SurfaceLabel"), b->GetPointData()->GetArray("SurfaceLabel")))
+  if (!SameArray(
+        a->GetPointData()->GetArray("SurfaceLabel"), b->GetPointData()->GetArray("SurfaceLabel")))
   {
     return "different SurfaceLabel";
   }
@@ -118,7 +126,8 @@ std::string Compare(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
 int TestMyocardiumMesherDeterminism(int, char*[])
 {
   int failures = 0;
-  for (const char* name : { "paper-phantom", "land-s", "box-grid", "bumpy", "stl-soup", "schoenhardt-core" })
+  for (const char* name : { "paper-phantom", "land-s", "box-grid", "box-rotated", "bumpy",
+         "stl-soup", "schoenhardt-core" })
   {
     const SurfacePair c = MakeCase(name);
     vtkNew<vtkMyocardiumMesher> first, second;
@@ -128,7 +137,8 @@ int TestMyocardiumMesherDeterminism(int, char*[])
     const MeshCheck check = CheckMyocardiumMesh(c.endocardium, c.epicardium, a);
     const std::string fresh = Compare(a, b);
     const std::string rerun = Compare(a, again);
-    std::cout << name << ": " << Summary(check) << "; fresh filter: " << (fresh.empty() ? "same" : fresh)
+    std::cout << name << ": " << Summary(check)
+              << "; fresh filter: " << (fresh.empty() ? "same" : fresh)
               << "; second run: " << (rerun.empty() ? "same" : rerun) << std::endl;
     // An empty mesh is trivially reproducible: it must be a real one.
     if (!check.valid || !fresh.empty() || !rerun.empty())

@@ -46,7 +46,8 @@ double Field(vtkUnstructuredGrid* mesh, const char* name)
 int CheckPartial(const SurfacePair& c, vtkIdType steps)
 {
   int failures = 0;
-  auto fail = [&](const std::string& what) {
+  auto fail = [&](const std::string& what)
+  {
     std::cerr << c.name << ", " << steps << " steps: " << what << std::endl;
     ++failures;
   };

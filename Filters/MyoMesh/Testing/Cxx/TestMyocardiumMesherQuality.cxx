@@ -1,5 +1,6 @@
 // The filter's quality arrays against references that share no code with it:
-//  - RadiusRatio (3r/R) is the reciprocal of vtkMeshQuality's tet radius ratio R/(3r) (verdict: 1 for
+//  - RadiusRatio (3r/R) is the reciprocal of vtkMeshQuality's tet radius ratio R/(3r) (verdict: 1
+//  for
 //    the regular tetrahedron, larger is worse);
 //  - MinDihedralAngle equals the smallest of the six dihedral angles computed here edge by edge
 //    (the other two vertices projected onto the plane normal to the edge, vtkMath's angle).
@@ -111,8 +112,8 @@ Angles DihedralAngles(vtkUnstructuredGrid* mesh, vtkIdType cell)
       a.minimum = std::min(a.minimum, t[i][j]);
     }
   }
-  a.verdictLike = std::min(
-    { t[0][1], 180.0 - t[0][2], t[1][2], t[0][3], 180.0 - t[1][3], t[2][3] });
+  a.verdictLike =
+    std::min({ t[0][1], 180.0 - t[0][2], t[1][2], t[0][3], 180.0 - t[1][3], t[2][3] });
   return a;
 }
 
@@ -212,7 +213,8 @@ int TestMyocardiumMesherQuality(int, char*[])
     const double rr = VerdictQuality(rrQuality, corner, true)->GetTuple1(0);
     const double angle = VerdictQuality(angleQuality, corner, false)->GetTuple1(0);
     const double expectedAngle = vtkMath::DegreesFromRadians(std::atan(std::sqrt(2.0)));
-    if (!Near(rr, 1.0 / (std::sqrt(3.0) - 1.0), 1e-12, 0.0) || !Near(angle, expectedAngle, 1e-12, 0.0) ||
+    if (!Near(rr, 1.0 / (std::sqrt(3.0) - 1.0), 1e-12, 0.0) ||
+      !Near(angle, expectedAngle, 1e-12, 0.0) ||
       !Near(DihedralAngles(corner, 0).minimum, expectedAngle, 1e-12, 0.0))
     {
       std::cerr << "reference semantics: verdict radius ratio " << rr << ", min angle " << angle
@@ -220,7 +222,8 @@ int TestMyocardiumMesherQuality(int, char*[])
       ++failures;
     }
   }
-  for (const char* name : { "paper-phantom", "land-s", "bumpy", "box-grid", "schoenhardt-shell" })
+  for (const char* name :
+    { "paper-phantom", "land-s", "box-grid", "box-rotated", "schoenhardt-shell" })
   {
     failures += CheckCase(name);
   }
