@@ -16,8 +16,6 @@
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <fstream>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -545,17 +543,6 @@ std::vector<Id> CavityCloser::AbsorbAround(const std::vector<Id>& cavity)
 
 std::string CavityCloser::Describe(const std::vector<Id>& region) const
 {
-  if (const char* path = std::getenv("MYOMESH_DUMP"))
-  {
-    std::ofstream out(path);
-    out.precision(17);
-    out << "# vtk DataFile Version 3.0\ncavity\nASCII\nDATASET POLYDATA\nPOINTS " << M.Points.size() << " double\n";
-    for (const Vec3& p : M.Points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
-    out << "POLYGONS " << region.size() << " " << 4 * region.size() << "\n";
-    for (Id s : region) { const Tri& f = M.Front->Face(s).tri; out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n"; }
-    out << "CELL_DATA " << region.size() << "\nSCALARS owner int 1\nLOOKUP_TABLE default\n";
-    for (Id s : region) out << (M.Front->Face(s).owner >= 0 ? 1 : 0) << "\n";
-  }
   std::ostringstream os;
   os.precision(17);
   const std::vector<Id> verts = this->Vertices(region);

@@ -97,16 +97,14 @@ Shell HandShell(const TriangleSurface& endo, const TriangleSurface& epi)
   return shell;
 }
 
-void Check(const char* name, const Shell& shell)
+void Check(const char* name, const Shell& shell,
+  Objective objective = Objective::DistanceOverRadiusRatioSquared)
 {
   MeshResult result;
   std::string error;
   const auto t0 = std::chrono::steady_clock::now();
   MesherOptions options;
-  if (std::getenv("MYOMESH_OBJECTIVE"))
-  {
-    options.objective = static_cast<Objective>(std::atoi(std::getenv("MYOMESH_OBJECTIVE")));
-  }
+  options.objective = objective;
   const bool ok = MeshShell(shell, options, result, error);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -139,6 +137,11 @@ int main(int argc, char* argv[])
     const TriangleSurface epi = Scaled(Icosphere(level), { 25, 25, 40 });
     const TriangleSurface endo = Scaled(Icosphere(level), { 16, 16, 31 });
     Check(("icosphere shell level " + std::to_string(level)).c_str(), HandShell(endo, epi));
+    if (level <= 2) // level 3 takes minutes with this objective (see the issue notes)
+    {
+      Check(("icosphere shell level " + std::to_string(level) + ", scale-invariant objective").c_str(),
+        HandShell(endo, epi), Objective::InverseRadiusRatio);
+    }
   }
   {
     const TriangleSurface epi = Scaled(Icosphere(3), { 25, 25, 40 });

@@ -1,0 +1,9 @@
+#!/bin/bash
+# The whole test suite on a new machine: install, build, run CTest (under Xvfb: rendering tests
+# need an X server with this VTK).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${MYOMESH_BUILD:-$here/build}
+"$here/scripts/setup.sh"
+cd "$build"
+xvfb-run -a -s "-screen 0 1280x900x24" ctest --output-on-failure -j"${MYOMESH_JOBS:-2}" "$@"
