@@ -562,6 +562,10 @@ bool FrontMesher::RetryAuxiliaryFaces()
   for (Id slot = 0; slot < this->Front->Slots(); ++slot)
   {
     const FrontFace& face = this->Front->Face(slot);
+    if (this->Aborted())
+    {
+      return built;
+    }
     if (!face.alive)
     {
       continue;

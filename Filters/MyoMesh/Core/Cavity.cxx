@@ -149,6 +149,10 @@ void CavityCloser::FillFromVertices(std::vector<Id>& region, TetOrigin origin, I
       double bestValue = 0.0;
       for (Id slot : region)
       {
+        if (M.Aborted())
+        {
+          return;
+        }
         double value = 0.0;
         const Id d = M.BestCandidate(slot, candidates, rules, Objective::InverseRadiusRatio, &value);
         if (d >= 0 && (bestSlot < 0 || value < bestValue))
@@ -177,6 +181,10 @@ void CavityCloser::FillFromVertices(std::vector<Id>& region, TetOrigin origin, I
     for (std::size_t k = 0; k < region.size(); ++k)
     {
       const Id slot = region[k];
+      if (M.Aborted())
+      {
+        return;
+      }
       if (!M.Front->Face(slot).alive)
       {
         continue;
