@@ -605,6 +605,7 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
   int growth = 0;
   const Id pointsBefore = this->PointsAdded;
   const Id pointBudget = this->PointsAdded + 16 + static_cast<Id>(region.size());
+  const std::size_t initialSize = region.size();
   for (;;)
   {
     if (M.Aborted())
@@ -653,7 +654,8 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
     // faces, becomes an ordinary cavity once the tets next to it are taken out (first those
     // across its faces, then whole rings around its vertices); a small chunk of the shell is
     // star-shaped and takes one point.
-    if (growth < M.Options.maximumCavityGrowth)
+    // Past a few hundred faces the cavity is no longer local and growing further only costs time.
+    if (growth < M.Options.maximumCavityGrowth && region.size() <= 8 * initialSize + 400)
     {
       ++growth;
       ++M.Stats.cavityGrowths;
