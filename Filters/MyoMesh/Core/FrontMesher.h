@@ -6,7 +6,6 @@
 #include "Mesher.h"
 #include "TetComplex.h"
 
-#include <deque>
 #include <queue>
 #include <memory>
 
