@@ -13,30 +13,63 @@ Frontier::Frontier(const std::vector<Vec3>& points, double cellSize)
   : Points(points)
 {
   // The grid is anchored at the lower corner of the points so that far offsets cost nothing.
-  this->Origin = points.empty() ? Vec3{ 0, 0, 0 } : points[0];
+  Vec3 hi = points.empty() ? Vec3{ 0, 0, 0 } : points[0];
+  this->Origin = hi;
   for (const Vec3& p : points)
   {
     for (int d = 0; d < 3; ++d)
     {
       this->Origin[d] = std::min(this->Origin[d], p[d]);
+      hi[d] = std::max(hi[d], p[d]);
     }
   }
-  this->InverseCell = 1.0 / cellSize;
-}
-
-std::array<std::int64_t, 3> Frontier::CellOf(const Vec3& p) const
-{
-  std::array<std::int64_t, 3> c;
+  // Cells about the size of a triangle, but never more than a few per input point: a shell of
+  // tiny triangles in a huge box would otherwise cost memory for empty cells.
+  const double maximumCells = 8.0 * static_cast<double>(points.size()) + 4096.0;
+  double size = cellSize > 0.0 ? cellSize : 1.0;
+  auto cells = [&](double s) {
+    double n = 1.0;
+    for (int d = 0; d < 3; ++d)
+    {
+      n *= std::floor((hi[d] - this->Origin[d]) / s) + 1.0;
+    }
+    return n;
+  };
+  while (cells(size) > maximumCells)
+  {
+    size *= 1.25;
+  }
+  this->InverseCell = 1.0 / size;
   for (int d = 0; d < 3; ++d)
   {
-    c[d] = static_cast<std::int64_t>(std::floor((p[d] - this->Origin[d]) * this->InverseCell));
+    this->Dims[d] = static_cast<std::int64_t>(std::floor((hi[d] - this->Origin[d]) * this->InverseCell)) + 1;
   }
-  return c;
+  this->Grid.resize(static_cast<std::size_t>(this->Dims[0] * this->Dims[1] * this->Dims[2]));
 }
 
-void Frontier::Cells(const Tri& t, std::vector<CellKey>& out) const
+std::int64_t Frontier::Clamp(double x, int d) const
 {
-  out.clear();
+  const double c = std::floor((x - this->Origin[d]) * this->InverseCell);
+  if (!(c > 0.0))
+  {
+    return 0; // NaN too
+  }
+  return c >= static_cast<double>(this->Dims[d]) ? this->Dims[d] - 1 : static_cast<std::int64_t>(c);
+}
+
+void Frontier::CellRange(const Vec3& lo, const Vec3& hi, std::array<std::int64_t, 3>& a,
+  std::array<std::int64_t, 3>& b) const
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    a[d] = this->Clamp(lo[d], d);
+    b[d] = this->Clamp(hi[d], d);
+  }
+}
+
+template <typename F>
+void Frontier::ForCells(const Tri& t, F&& f)
+{
   Vec3 lo = this->Points[t[0]], hi = lo;
   for (int v = 1; v < 3; ++v)
   {
@@ -46,15 +79,15 @@ void Frontier::Cells(const Tri& t, std::vector<CellKey>& out) const
       hi[d] = std::max(hi[d], this->Points[t[v]][d]);
     }
   }
-  const auto a = this->CellOf(lo);
-  const auto b = this->CellOf(hi);
+  std::array<std::int64_t, 3> a, b;
+  this->CellRange(lo, hi, a, b);
   for (std::int64_t i = a[0]; i <= b[0]; ++i)
   {
     for (std::int64_t j = a[1]; j <= b[1]; ++j)
     {
       for (std::int64_t k = a[2]; k <= b[2]; ++k)
       {
-        out.push_back(Pack(i, j, k));
+        f(this->Grid[static_cast<std::size_t>((i * this->Dims[1] + j) * this->Dims[2] + k)]);
       }
     }
   }
@@ -86,11 +119,7 @@ Id Frontier::Add(const FrontFace& face)
     }
     this->ByVertex[v].push_back(slot);
   }
-  this->Cells(face.tri, this->Scratch);
-  for (CellKey c : this->Scratch)
-  {
-    this->Grid[c].push_back(slot);
-  }
+  this->ForCells(face.tri, [slot](std::vector<Id>& cell) { cell.push_back(slot); });
   ++this->Live;
   return slot;
 }
@@ -104,17 +133,9 @@ void Frontier::Remove(Id slot)
     auto& list = this->ByVertex[v];
     list.erase(std::find(list.begin(), list.end(), slot));
   }
-  this->Cells(face.tri, this->Scratch);
-  for (CellKey c : this->Scratch)
-  {
-    auto it = this->Grid.find(c);
-    auto& list = it->second;
-    list.erase(std::find(list.begin(), list.end(), slot));
-    if (list.empty())
-    {
-      this->Grid.erase(it);
-    }
-  }
+  this->ForCells(face.tri, [slot](std::vector<Id>& cell) {
+    cell.erase(std::find(cell.begin(), cell.end(), slot));
+  });
   face.alive = false;
   this->FreeSlots.push_back(slot);
   --this->Live;

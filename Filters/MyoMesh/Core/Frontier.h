@@ -85,27 +85,27 @@ public:
   const std::vector<Vec3>& Points;
 
 private:
-  using CellKey = std::uint64_t;
-  void Cells(const Tri& t, std::vector<CellKey>& out) const;
-  std::array<std::int64_t, 3> CellOf(const Vec3& p) const;
-  static CellKey Pack(std::int64_t i, std::int64_t j, std::int64_t k)
-  {
-    return (static_cast<CellKey>(i & 0x1FFFFF) << 42) | (static_cast<CellKey>(j & 0x1FFFFF) << 21) |
-      static_cast<CellKey>(k & 0x1FFFFF);
-  }
+  // Cell index range of a box, clamped to the grid: points outside it (none are expected) only
+  // share the border cells, which keeps every query a superset of the faces it must see.
+  void CellRange(const Vec3& lo, const Vec3& hi, std::array<std::int64_t, 3>& a,
+    std::array<std::int64_t, 3>& b) const;
+  template <typename F>
+  void ForCells(const Tri& t, F&& f);
+  std::int64_t Clamp(double x, int d) const;
 
   std::vector<FrontFace> Faces;
   std::vector<Id> FreeSlots;
   std::unordered_map<FaceKey, Id, FaceKeyHash> ByKey;
   std::vector<std::vector<Id>> ByVertex;
-  std::unordered_map<CellKey, std::vector<Id>> Grid;
+  // A dense grid over the shell's box: a lookup is an index, not a hash.
+  std::vector<std::vector<Id>> Grid;
+  std::array<std::int64_t, 3> Dims{ 1, 1, 1 };
   std::vector<std::uint32_t> Stamp;
   std::uint32_t CurrentStamp = 0;
   Vec3 Origin;
   double InverseCell;
   Id Live = 0;
   Id NextSerial = 0;
-  mutable std::vector<CellKey> Scratch;
 };
 
 template <typename F>
@@ -116,20 +116,16 @@ void Frontier::Query(const Vec3& lo, const Vec3& hi, F&& f)
     std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
     this->CurrentStamp = 1;
   }
-  const auto a = this->CellOf(lo);
-  const auto b = this->CellOf(hi);
+  std::array<std::int64_t, 3> a, b;
+  this->CellRange(lo, hi, a, b);
   for (std::int64_t i = a[0]; i <= b[0]; ++i)
   {
     for (std::int64_t j = a[1]; j <= b[1]; ++j)
     {
+      const std::int64_t row = (i * this->Dims[1] + j) * this->Dims[2];
       for (std::int64_t k = a[2]; k <= b[2]; ++k)
       {
-        auto it = this->Grid.find(Pack(i, j, k));
-        if (it == this->Grid.end())
-        {
-          continue;
-        }
-        for (Id slot : it->second)
+        for (Id slot : this->Grid[row + k])
         {
           if (this->Stamp[slot] != this->CurrentStamp)
           {
