@@ -488,6 +488,15 @@ bool FrontMesher::Intersects(const Tet& tet, const std::array<bool, 4>& newFace)
       return;
     }
     const Tri& g = this->Front->Face(slot).tri;
+    // The grid cells hold faces near the box, not in it: most are culled by their own box.
+    const Vec3 &g0 = this->Points[g[0]], &g1 = this->Points[g[1]], &g2 = this->Points[g[2]];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::max({ g0[k], g1[k], g2[k] }) < lo[k] || std::min({ g0[k], g1[k], g2[k] }) > hi[k])
+      {
+        return;
+      }
+    }
     for (int i = 0; i < count && !hit; ++i)
     {
       hit = exact::TrianglesConflict(this->Points, faces[i], g);
@@ -571,24 +580,51 @@ Id FrontMesher::BuildTet(Id slot, Id d, TetOrigin origin)
   this->NewSlots.clear();
   for (int i = 0; i < 3; ++i)
   {
-    const Tri face = OutwardFace(tet, i);
-    const Id match = this->Front->Find(face);
-    if (match >= 0)
-    {
-      const FrontFace& other = this->Front->Face(match);
-      if (other.owner >= 0)
-      {
-        this->Tets.Link(id, i, other.owner, other.ownerFace);
-      }
-      this->Front->Remove(match);
-      continue;
-    }
-    FrontFace created;
-    created.tri = face; // outward from the new tet: into the unmeshed region
-    created.owner = id;
-    created.ownerFace = i;
-    this->NewSlots.push_back(this->Front->Add(created));
+    this->JoinFace(id, i);
   }
+  this->Register(tet);
+  if (this->Callbacks.progress && (this->Tets.Size() % 1024) == 0 && this->ShellVolume > 0.0)
+  {
+    this->Callbacks.progress(std::min(1.0, std::max(0.0, this->FilledVolume / this->ShellVolume)));
+  }
+  return id;
+}
+
+Id FrontMesher::InsertTet(const Tet& tet, TetOrigin origin)
+{
+  const Id id = this->Tets.Add(tet, origin);
+  this->NewSlots.clear();
+  for (int i = 0; i < 4; ++i)
+  {
+    this->JoinFace(id, i);
+  }
+  this->Register(tet);
+  return id;
+}
+
+void FrontMesher::JoinFace(Id id, int i)
+{
+  const Tri face = OutwardFace(this->Tets.Vertices(id), i);
+  const Id match = this->Front->Find(face);
+  if (match >= 0)
+  {
+    const FrontFace& other = this->Front->Face(match);
+    if (other.owner >= 0)
+    {
+      this->Tets.Link(id, i, other.owner, other.ownerFace);
+    }
+    this->Front->Remove(match);
+    return;
+  }
+  FrontFace created;
+  created.tri = face; // outward from the new tet: into the unmeshed region
+  created.owner = id;
+  created.ownerFace = i;
+  this->NewSlots.push_back(this->Front->Add(created));
+}
+
+void FrontMesher::Register(const Tet& tet)
+{
   for (int i = 0; i < 4; ++i)
   {
     for (int j = i + 1; j < 4; ++j)
@@ -599,11 +635,6 @@ Id FrontMesher::BuildTet(Id slot, Id d, TetOrigin origin)
   }
   this->FilledVolume += SignedVolume(this->Points[tet[0]], this->Points[tet[1]],
     this->Points[tet[2]], this->Points[tet[3]]);
-  if (this->Callbacks.progress && (this->Tets.Size() % 1024) == 0 && this->ShellVolume > 0.0)
-  {
-    this->Callbacks.progress(std::min(1.0, std::max(0.0, this->FilledVolume / this->ShellVolume)));
-  }
-  return id;
 }
 
 void FrontMesher::RemoveTet(Id t)

@@ -55,6 +55,15 @@ private:
   // Otherwise the two tets behind one side are taken out (returned: their vertices), so the gap
   // is re-meshed from that side with the other diagonal.
   bool FlipFlatGap(const std::vector<Id>& region, std::vector<Id>& absorbed);
+  // The 2-2 flip of one side of a flat gap (four frontier faces on four coplanar points), when
+  // the two tets behind that side share their apex.
+  bool FlipQuad(const std::array<Id, 4>& quad);
+  // Otherwise the diagonal of one side goes: the tets around it (an open ring, from one face of
+  // the side to the other) are replaced by a triangulation of the ring's polygon, closed by the
+  // other side's diagonal, joined to the diagonal's two ends.
+  bool RemoveDiagonal(const std::array<Id, 4>& quad);
+  // Every flat gap inside a larger cavity; returns how many were flipped away.
+  Id FlipFlatQuads(const std::vector<Id>& region);
   bool ConeFromKernel(const std::vector<Id>& faces);
   bool KernelPoint(const std::vector<Id>& faces, Vec3& point) const;
   // A new point in front of one face (the face's ideal apex, pulled closer while it collides).
@@ -138,7 +147,7 @@ void CavityCloser::FillFromVertices(std::vector<Id>& region, TetOrigin origin, I
   rules.surfaceRule = false;
   rules.clippingPlanes = false;
   rules.closingBonus = 0.3;
-  rules.minimumRadiusRatio = 1e-6;
+  rules.minimumRadiusRatio = FlatRadiusRatio;
   for (bool progress = true; progress;)
   {
     progress = false;
@@ -266,6 +275,316 @@ std::vector<Id> CavityCloser::AbsorbCoplanarNeighbours(const std::vector<Id>& re
   return this->Absorb(owners);
 }
 
+bool CavityCloser::FlipQuad(const std::array<Id, 4>& quad)
+{
+  // Pair the faces: each face shares an edge with every other; a side is the pair whose
+  // shared edge is a diagonal, i.e. both faces have the same owner apex beyond the quad.
+  for (std::size_t i = 0; i < 4; ++i)
+  {
+    for (std::size_t j = i + 1; j < 4; ++j)
+    {
+      const FrontFace& f = M.Front->Face(quad[i]);
+      const FrontFace& g = M.Front->Face(quad[j]);
+      if (f.owner < 0 || g.owner < 0 || f.owner == g.owner)
+      {
+        continue;
+      }
+      const Tet& tf = M.Tets.Vertices(f.owner);
+      const Tet& tg = M.Tets.Vertices(g.owner);
+      const Id pf = tf[f.ownerFace], pg = tg[g.ownerFace];
+      if (pf != pg)
+      {
+        continue;
+      }
+      // The other two faces, closed from the common apex.
+      std::vector<Id> others;
+      for (std::size_t k = 0; k < 4; ++k)
+      {
+        if (k != i && k != j)
+        {
+          others.push_back(quad[k]);
+        }
+      }
+      bool positive = true;
+      for (Id o : others)
+      {
+        const Tri& t = M.Front->Face(o).tri;
+        positive = positive &&
+          exact::Orient3D(M.Points[t[0]], M.Points[t[1]], M.Points[t[2]], M.Points[pf]) > 0 &&
+          RadiusRatio(M.Points[t[0]], M.Points[t[1]], M.Points[t[2]], M.Points[pf]) >= FlatRadiusRatio;
+      }
+      if (!positive)
+      {
+        continue;
+      }
+      const Tri keep0 = M.Front->Face(others[0]).tri, keep1 = M.Front->Face(others[1]).tri;
+      M.RemoveTet(f.owner);
+      M.RemoveTet(g.owner);
+      for (const Tri& t : { keep0, keep1 })
+      {
+        const Id slot = M.Front->Find(t);
+        if (slot >= 0)
+        {
+          M.BuildTet(slot, pf, TetOrigin::Flip);
+        }
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+bool CavityCloser::RemoveDiagonal(const std::array<Id, 4>& quad)
+{
+  // The quad's points, and for each face the one point it lacks.
+  std::array<Id, 4> pts{};
+  std::array<Id, 4> missing{};
+  {
+    std::vector<Id> all;
+    for (Id s : quad)
+    {
+      const Tri& t = M.Front->Face(s).tri;
+      all.insert(all.end(), t.begin(), t.end());
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    if (all.size() != 4)
+    {
+      return false;
+    }
+    std::copy(all.begin(), all.end(), pts.begin());
+    for (int k = 0; k < 4; ++k)
+    {
+      const Tri& t = M.Front->Face(quad[k]).tri;
+      for (Id p : pts)
+      {
+        if (p != t[0] && p != t[1] && p != t[2])
+        {
+          missing[k] = p;
+        }
+      }
+    }
+  }
+  constexpr int MaximumRing = 12;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      // Faces i and j form one side when the diagonal they share is held by tets on both.
+      const FrontFace& fi = M.Front->Face(quad[i]);
+      const FrontFace& fj = M.Front->Face(quad[j]);
+      if (fi.owner < 0 || fj.owner < 0 || fi.owner == fj.owner)
+      {
+        continue;
+      }
+      const Id b = missing[j], d = missing[i]; // face i is (a, c, b), face j is (a, c, d)
+      Id a = -1, c = -1;
+      for (Id p : pts)
+      {
+        if (p != b && p != d)
+        {
+          (a < 0 ? a : c) = p;
+        }
+      }
+      // Walk around a-c from face i's tet to face j's tet.
+      std::vector<Id> ring{ fi.owner };
+      std::vector<Id> polygon{ b };
+      bool closed = false;
+      while (static_cast<int>(ring.size()) <= MaximumRing)
+      {
+        const Id current = ring.back();
+        const Tet& t = M.Tets.Vertices(current);
+        Id x = -1;
+        int prevIndex = -1;
+        for (int k = 0; k < 4; ++k)
+        {
+          if (t[k] == polygon.back())
+          {
+            prevIndex = k;
+          }
+          else if (t[k] != a && t[k] != c)
+          {
+            x = t[k];
+          }
+        }
+        if (x < 0 || prevIndex < 0)
+        {
+          break;
+        }
+        polygon.push_back(x);
+        if (x == d)
+        {
+          closed = current == fj.owner;
+          break;
+        }
+        const Id next = M.Tets.Neighbor(current, prevIndex);
+        if (next < 0 || !M.Tets.IsAlive(next) ||
+          std::find(ring.begin(), ring.end(), next) != ring.end())
+        {
+          break;
+        }
+        ring.push_back(next);
+      }
+      if (!closed || polygon.size() < 3)
+      {
+        continue;
+      }
+      // Best triangulation of the polygon (its closing edge d-b is the other side's diagonal):
+      // each triangle makes a tet with a and one with c, of opposite senses; the worst radius
+      // ratio is maximised.
+      const int n = static_cast<int>(polygon.size());
+      const Vec3 &pa = M.Points[a], &pc = M.Points[c];
+      for (int sense : { 1, -1 })
+      {
+        auto tetQuality = [&](int x, int y, int z) {
+          const Vec3 &p = M.Points[polygon[x]], &q = M.Points[polygon[y]], &r = M.Points[polygon[z]];
+          if (exact::Orient3D(p, q, r, pa) != sense || exact::Orient3D(p, q, r, pc) != -sense)
+          {
+            return -1.0;
+          }
+          return std::min(RadiusRatio(p, q, r, pa), RadiusRatio(p, q, r, pc));
+        };
+        std::vector<double> best(n * n, -1.0);
+        std::vector<int> split(n * n, -1);
+        for (int x = 0; x + 1 < n; ++x)
+        {
+          best[x * n + x + 1] = 2.0; // an edge of the polygon: nothing to fill
+        }
+        for (int len = 2; len < n; ++len)
+        {
+          for (int x = 0; x + len < n; ++x)
+          {
+            const int z = x + len;
+            for (int y = x + 1; y < z; ++y)
+            {
+              const double q = std::min({ best[x * n + y], best[y * n + z], tetQuality(x, y, z) });
+              if (q > best[x * n + z])
+              {
+                best[x * n + z] = q;
+                split[x * n + z] = y;
+              }
+            }
+          }
+        }
+        if (!(best[n - 1] >= FlatRadiusRatio))
+        {
+          continue;
+        }
+        std::vector<Tet> added;
+        std::vector<std::pair<int, int>> stack{ { 0, n - 1 } };
+        while (!stack.empty())
+        {
+          const auto [x, z] = stack.back();
+          stack.pop_back();
+          if (z - x < 2)
+          {
+            continue;
+          }
+          const int y = split[x * n + z];
+          const Id p = polygon[x], q = polygon[y], r = polygon[z];
+          added.push_back(sense > 0 ? Tet{ p, q, r, a } : Tet{ q, p, r, a });
+          added.push_back(sense > 0 ? Tet{ q, p, r, c } : Tet{ p, q, r, c });
+          stack.push_back({ x, y });
+          stack.push_back({ y, z });
+        }
+        for (Id t : ring)
+        {
+          M.RemoveTet(t);
+        }
+        for (const Tet& t : added)
+        {
+          M.InsertTet(t, TetOrigin::Flip);
+        }
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+Id CavityCloser::FlipFlatQuads(const std::vector<Id>& region)
+{
+  // Where two parts of the front met across a planar quad (a trapezoid between two rings at the
+  // same angles is planar in exact arithmetic), one side took one diagonal and the other side the
+  // other: four faces on four points enclosing no volume, inside a larger cavity. The 2-2 flip
+  // of one side removes them without touching the rest of the cavity.
+  Id flipped = 0;
+  std::set<std::array<Id, 4>> tried;
+  for (Id s : region)
+  {
+    if (!M.Front->Face(s).alive)
+    {
+      continue;
+    }
+    const Tri f = M.Front->Face(s).tri;
+    for (int e = 0; e < 3; ++e)
+    {
+      const Id u = f[e], v = f[(e + 1) % 3], w = f[(e + 2) % 3];
+      const std::vector<Id> incident = M.Front->Incident(u);
+      for (Id other : incident)
+      {
+        if (other == s || !M.Front->Face(other).alive)
+        {
+          continue;
+        }
+        const Tri& g = M.Front->Face(other).tri;
+        if (g[0] != v && g[1] != v && g[2] != v)
+        {
+          continue;
+        }
+        const Id x = g[0] != u && g[0] != v ? g[0] : (g[1] != u && g[1] != v ? g[1] : g[2]);
+        if (x == w)
+        {
+          continue;
+        }
+        const Vec3 &a = M.Points[u], &b = M.Points[v], &c = M.Points[w], &d = M.Points[x];
+        if (exact::Orient3D(a, b, c, d) != 0 && RadiusRatio(a, b, c, d) >= FlatRadiusRatio)
+        {
+          continue;
+        }
+        std::array<Id, 4> key{ u, v, w, x };
+        std::sort(key.begin(), key.end());
+        if (!tried.insert(key).second)
+        {
+          continue;
+        }
+        // The frontier faces on exactly these four points: a flat gap has four.
+        std::vector<Id> quad;
+        for (Id p : key)
+        {
+          for (Id h : M.Front->Incident(p))
+          {
+            const Tri& t = M.Front->Face(h).tri;
+            if (std::binary_search(key.begin(), key.end(), t[0]) &&
+              std::binary_search(key.begin(), key.end(), t[1]) &&
+              std::binary_search(key.begin(), key.end(), t[2]))
+            {
+              quad.push_back(h);
+            }
+          }
+        }
+        std::sort(quad.begin(), quad.end());
+        quad.erase(std::unique(quad.begin(), quad.end()), quad.end());
+        if (quad.size() == 4 &&
+          (this->FlipQuad({ quad[0], quad[1], quad[2], quad[3] }) ||
+            this->RemoveDiagonal({ quad[0], quad[1], quad[2], quad[3] })))
+        {
+          ++flipped;
+        }
+        if (!M.Front->Face(s).alive)
+        {
+          break;
+        }
+      }
+      if (!M.Front->Face(s).alive)
+      {
+        break;
+      }
+    }
+  }
+  return flipped;
+}
+
 bool CavityCloser::FlipFlatGap(const std::vector<Id>& region, std::vector<Id>& absorbed)
 {
   absorbed.clear();
@@ -273,63 +592,9 @@ bool CavityCloser::FlipFlatGap(const std::vector<Id>& region, std::vector<Id>& a
   {
     return false;
   }
-  for (int side = 0; side < 2; ++side)
+  if (this->FlipQuad({ region[0], region[1], region[2], region[3] }))
   {
-    // Pair the faces: each face shares an edge with every other; a side is the pair whose
-    // shared edge is a diagonal, i.e. both faces have the same owner apex beyond the quad.
-    for (std::size_t i = 0; i < 4; ++i)
-    {
-      for (std::size_t j = i + 1; j < 4; ++j)
-      {
-        const FrontFace& f = M.Front->Face(region[i]);
-        const FrontFace& g = M.Front->Face(region[j]);
-        if (f.owner < 0 || g.owner < 0 || f.owner == g.owner)
-        {
-          continue;
-        }
-        const Tet& tf = M.Tets.Vertices(f.owner);
-        const Tet& tg = M.Tets.Vertices(g.owner);
-        const Id pf = tf[f.ownerFace], pg = tg[g.ownerFace];
-        if (pf != pg)
-        {
-          continue;
-        }
-        // The other two faces, closed from the common apex.
-        std::vector<Id> others;
-        for (std::size_t k = 0; k < 4; ++k)
-        {
-          if (k != i && k != j)
-          {
-            others.push_back(region[k]);
-          }
-        }
-        bool positive = true;
-        for (Id o : others)
-        {
-          const Tri& t = M.Front->Face(o).tri;
-          positive = positive &&
-            exact::Orient3D(M.Points[t[0]], M.Points[t[1]], M.Points[t[2]], M.Points[pf]) > 0 &&
-            RadiusRatio(M.Points[t[0]], M.Points[t[1]], M.Points[t[2]], M.Points[pf]) >= FlatRadiusRatio;
-        }
-        if (!positive)
-        {
-          continue;
-        }
-        const Tri keep0 = M.Front->Face(others[0]).tri, keep1 = M.Front->Face(others[1]).tri;
-        M.RemoveTet(f.owner);
-        M.RemoveTet(g.owner);
-        for (const Tri& t : { keep0, keep1 })
-        {
-          const Id slot = M.Front->Find(t);
-          if (slot >= 0)
-          {
-            M.BuildTet(slot, pf, TetOrigin::Flip);
-          }
-        }
-        return true;
-      }
-    }
-    (void)side;
+    return true;
   }
   // No common apex: take out the tets behind the two faces of one side (normals alike).
   auto normal = [&](Id slot) {
@@ -719,6 +984,16 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       {
         region = this->Component(region[0]);
       }
+    }
+    if (this->FlipFlatQuads(region) > 0)
+    {
+      flipped = true;
+      region = this->Alive(region);
+      if (region.empty())
+      {
+        break;
+      }
+      region = this->Component(region[0]);
     }
     this->FillFromVertices(region, origin);
     if (region.empty())

@@ -64,6 +64,13 @@ private:
   double ObjectiveValue(const Tri& face, Id d, Objective objective) const;
   // Builds the tet on frontier face `slot` with apex d, updates frontier, adjacency and skirts.
   Id BuildTet(Id slot, Id d, TetOrigin origin);
+  // Adds a positive tet in the unmeshed region next to the frontier: those of its faces on the
+  // frontier are closed, the others join it (NewSlots).
+  Id InsertTet(const Tet& tet, TetOrigin origin);
+  // Face i of the new tet `id`: closes the frontier face it matches, or joins the frontier.
+  void JoinFace(Id id, int i);
+  // Skirts and filled volume of a new tet.
+  void Register(const Tet& tet);
   bool RetryAuxiliaryFaces();
   // Where the best existing node would make a poor tet (or there is none), a node near the ideal
   // apex of the face, or failing that a new point there; -1 when neither fits.
