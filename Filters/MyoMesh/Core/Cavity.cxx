@@ -570,6 +570,7 @@ Id CavityCloser::FlipFlatQuads(const std::vector<Id>& region)
             this->RemoveDiagonal({ quad[0], quad[1], quad[2], quad[3] })))
         {
           ++flipped;
+          ++M.Stats.flatGapsRemoved;
         }
         if (!M.Front->Face(s).alive)
         {
@@ -594,6 +595,7 @@ bool CavityCloser::FlipFlatGap(const std::vector<Id>& region, std::vector<Id>& a
   }
   if (this->FlipQuad({ region[0], region[1], region[2], region[3] }))
   {
+    ++M.Stats.flatGapsRemoved;
     return true;
   }
   // No common apex: take out the tets behind the two faces of one side (normals alike).

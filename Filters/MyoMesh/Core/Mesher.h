@@ -51,6 +51,7 @@ struct MesherStats
   Id cavitiesClosedByFlip = 0;
   Id cavitiesClosedBySteiner = 0;
   Id cavityGrowths = 0;
+  Id flatGapsRemoved = 0;      // four faces on four coplanar points, flipped away
   Id delaunayTets = 0;         // tets of cavities filled from their Delaunay tetrahedralization
   Id frontPoints = 0;          // interior points placed by the front itself
   Id attempts = 1;             // runs it took (failed runs are repeated with other variants)

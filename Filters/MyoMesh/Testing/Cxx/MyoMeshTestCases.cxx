@@ -439,7 +439,7 @@ int CountReflexEdges(vtkPolyData* surface)
 
 std::vector<std::string> CaseNames(bool quick)
 {
-  std::vector<std::string> names{ "paper-quadric1", "paper-phantom", "paper-quadric2", "ico-s",
+  std::vector<std::string> names{ "paper-quadric1", "paper-phantom", "paper-quadric2", "uv-same-angles", "ico-s",
     "ico-m", "land-s", "land-source", "thin", "bumpy", "box-2", "box-grid", "box-rotated",
     "off-centre", "schoenhardt-core", "schoenhardt-shell", "schoenhardt-thin", "mixed-orientation",
     "stl-soup", "land-soup", "far-offset", "land-far-offset", "tiny" };
@@ -457,11 +457,13 @@ SurfacePair MakeCase(const std::string& name)
   const Point origin{ 0, 0, 0 };
   // The seed paper's Table 1 quadrics: epi/endo faces 48/30, 560/140, 986/270.
   if (name == "paper-quadric1" || name == "paper-phantom" || name == "paper-quadric2" ||
-    name == "uv-fine")
+    name == "uv-fine" || name == "uv-same-angles")
   {
     const std::map<std::string, std::array<int, 4>> resolution{
       { "paper-quadric1", { 8, 5, 5, 5 } }, { "paper-phantom", { 20, 16, 10, 9 } },
-      { "paper-quadric2", { 17, 31, 15, 11 } }, { "uv-fine", { 48, 32, 32, 24 } }
+      { "paper-quadric2", { 17, 31, 15, 11 } }, { "uv-fine", { 48, 32, 32, 24 } },
+      // Both walls at the same angles: every two rings make planar trapezoids.
+      { "uv-same-angles", { 12, 8, 12, 8 } }
     };
     const auto& r = resolution.at(name);
     c.epicardium = UVEllipsoid(r[0], r[1], 25, 25, 40);

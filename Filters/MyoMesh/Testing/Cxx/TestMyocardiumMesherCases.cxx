@@ -105,7 +105,8 @@ int RunCase(const SurfacePair& c, int objective, vtkTypeUInt64 seed)
   vtkFieldData* fields = mesher->GetOutput()->GetFieldData();
   std::cout << "    ";
   for (const char* name : { "NumberOfAuxiliaryFrontFaces", "NumberOfCavities",
-         "CavitiesClosedDirectly", "CavitiesClosedByFlip", "CavitiesClosedBySteiner" })
+         "CavitiesClosedDirectly", "CavitiesClosedByFlip", "CavitiesClosedBySteiner",
+         "FlatGapsRemoved" })
   {
     vtkDataArray* a = fields ? fields->GetArray(name) : nullptr;
     std::cout << name << " " << (a && a->GetNumberOfTuples() == 1 ? a->GetTuple1(0) : -1) << " ";
@@ -114,6 +115,16 @@ int RunCase(const SurfacePair& c, int objective, vtkTypeUInt64 seed)
   if (budget->Exceeded)
   {
     std::cerr << c.name << ": aborted after " << budget->Seconds << " s" << std::endl;
+    return 1;
+  }
+  // Rings at the same angles make planar trapezoids; the case exists to meet the flat gaps they
+  // leave, so a run that met none no longer tests what its name says.
+  vtkDataArray* gaps = fields ? fields->GetArray("FlatGapsRemoved") : nullptr;
+  if (c.name == "uv-same-angles" && seed == 0 &&
+    objective == vtkMyocardiumMesher::DISTANCE_OVER_RADIUS_RATIO_SQUARED &&
+    !(gaps && gaps->GetTuple1(0) > 0))
+  {
+    std::cerr << c.name << ": no flat gap was met" << std::endl;
     return 1;
   }
   if (check.valid && check.numericallyFlatTets > 0)
