@@ -95,6 +95,9 @@ Output:
   --json                 print a JSON summary on stdout: every single-tuple field-data array of
                          the mesh (name -> value), "output", "seconds" (wall time of meshing)
 Mesher options (vtkMyocardiumMesher):
+  --method NAME          front (the paper's advancing front, default) or delaunay (the Delaunay
+                         cells inside the shell first, then the front); a failed run is
+                         repeated with the other
   --objective NAME       node-selection criterion: paper (DistPlane / RadiusRatio^2, default)
                          or inverse-radius-ratio (1 / RadiusRatio, scale invariant)
   --seed N               seed choosing the first epicardial triangle (default 0)
@@ -161,6 +164,7 @@ struct Options
   bool json = false;
   // Unset mesher options keep the filter's own defaults.
   std::optional<int> objective;
+  std::optional<int> method;
   std::optional<vtkTypeUInt64> seed;
   std::optional<vtkIdType> maximumNumberOfSteps;
   std::optional<int> maximumCavityGrowth;
@@ -290,6 +294,16 @@ Options ParseCommandLine(int argc, char* argv[])
       o.phantom = flag();
     else if (name == "--write-surfaces")
       o.surfacesDirectory = value();
+    else if (name == "--method")
+    {
+      const std::string v = value();
+      if (v == "front")
+        o.method = vtkMyocardiumMesher::ADVANCING_FRONT;
+      else if (v == "delaunay")
+        o.method = vtkMyocardiumMesher::DELAUNAY_THEN_FRONT;
+      else
+        throw UsageError("invalid value '" + v + "' for --method (expected front or delaunay)");
+    }
     else if (name == "--objective")
     {
       const std::string v = value();
@@ -964,6 +978,8 @@ int Run(const Options& o)
   if (o.minimumEdgeLength)
     mesher->SetMinimumEdgeLength(*o.minimumEdgeLength);
   mesher->SetComputePerfusionError(o.perfusionError);
+  if (o.method)
+    mesher->SetMethod(*o.method);
   if (o.objective)
     mesher->SetObjective(*o.objective);
   if (o.seed)

@@ -361,6 +361,21 @@
         </Hints>
       </InputProperty>
 
+      <IntVectorProperty name="Method"
+                         command="SetMethod"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Advancing front (paper)" />
+          <Entry value="1" text="Delaunay, then front" />
+        </EnumerationDomain>
+        <Documentation>
+          How the shell is filled before the cavities are closed: the paper's advancing front
+          from one tetrahedron, or first the Delaunay cells of the surface points that lie in the
+          shell (faster on fine surfaces), then the front. A run that fails with one is repeated
+          with the other; the field data MeshingMethod says which made the mesh.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Objective"
                          command="SetObjective"
                          number_of_elements="1"

@@ -153,7 +153,7 @@ def check_mesh_summary(summary, result, output):
 def mode_help(myomesh, workdir):
     result = run(myomesh, ["--help"], workdir)
     check(result.returncode == 0, "--help should exit 0")
-    for word in ["--endo", "--epi", "--perfusion", "--phantom", "--json", "--objective", "--seed",
+    for word in ["--endo", "--epi", "--perfusion", "--phantom", "--json", "--method", "--objective", "--seed",
                  "--max-steps", "--max-cavity-growth", "--front", "--phantom-shape",
                  "--phantom-scale", "--phantom-resolution", "--write-surfaces", "--version",
                  "--perfusion-array", "--perfusion-reference", "--defect-threshold",
@@ -185,6 +185,7 @@ def mode_usage(myomesh, workdir):
         (["--phantom", "--max-steps", "1.5", "-o", out], r"invalid value.*--max-steps"),
         (["--phantom", "--max-cavity-growth", "1001", "-o", out], r"invalid value.*--max-cavity-growth"),
         (["--phantom", "--objective", "fastest", "-o", out], r"invalid value 'fastest' for --objective"),
+        (["--phantom", "--method", "tetgen", "-o", out], r"invalid value 'tetgen' for --method"),
         (["--phantom", "--phantom-shape", "cube", "-o", out], r"--phantom-shape"),
         (["--phantom", "--phantom-scale", "0", "-o", out], r"invalid value '0' for --phantom-scale"),
         (["--phantom", "--phantom-resolution", "2", "-o", out], r"--phantom-resolution"),
@@ -248,7 +249,19 @@ def mode_phantom_default(myomesh, workdir):
     """Plain `myomesh --phantom --json -o OUT.vtu`: the source's default resolutions."""
     output = os.path.join(workdir, "default.vtu")
     result = run(myomesh, ["--phantom", "--json", "-o", output], workdir)
-    check_mesh_summary(parse_json(result), result, output)
+    summary = parse_json(result)
+    check_mesh_summary(summary, result, output)
+    if summary:
+        check(summary.get("MeshingMethod") == 0, "the default method is not the advancing front")
+    # The other method: its own mesh, and the summary says which method made it.
+    output = os.path.join(workdir, "delaunay.vtu")
+    result = run(myomesh, ["--phantom", "--no-perfusion", "--method", "delaunay", "--json", "-o",
+                           output], workdir)
+    summary = parse_json(result)
+    check_mesh_summary(summary, result, output)
+    if summary:
+        check(summary.get("MeshingMethod") == 1, "--method delaunay: MeshingMethod is not 1")
+        check(summary.get("DelaunayCavityTetrahedra", 0) > 0, "--method delaunay took no Delaunay cell")
 
 
 def mode_scale(myomesh, workdir):

@@ -436,6 +436,7 @@ int vtkMyocardiumMesher::RequestData(
   this->UpdateProgress(0.1);
 
   myomesh::MesherOptions options;
+  options.method = static_cast<myomesh::Method>(this->Method);
   options.objective = static_cast<myomesh::Objective>(this->Objective);
   options.seed = this->Seed;
   options.maximumNumberOfSteps = this->MaximumNumberOfSteps;
@@ -649,6 +650,7 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "FlatGapsRemoved", s.flatGapsRemoved);
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfFrontPoints", s.frontPoints);
   AddFieldValue<vtkIdTypeArray>(fd, "MesherAttempts", s.attempts);
+  AddFieldValue<vtkIdTypeArray>(fd, "MeshingMethod", static_cast<vtkIdType>(s.method));
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips23", s.flips23);
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips32", s.flips32);
   AddFieldValue<vtkIdTypeArray>(fd, "DelaunayCavityTetrahedra", s.delaunayTets);
@@ -735,6 +737,7 @@ void FillFront(const myomesh::MeshResult& mesh, vtkPolyData* front)
 void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << this->Method << "\n";
   os << indent << "Objective: " << this->Objective << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";

@@ -84,6 +84,27 @@ public:
   void SetPerfusionData(vtkImageData* image);
   ///@}
 
+  enum MethodType
+  {
+    ADVANCING_FRONT = 0,    // the paper's: one tetrahedron, then the front through the adjacency
+    DELAUNAY_THEN_FRONT = 1 // the Delaunay cells inside the shell first, the front for the rest
+  };
+
+  ///@{
+  /**
+   * How the shell is filled before the cavities are closed. ADVANCING_FRONT (default) is the
+   * paper's method. DELAUNAY_THEN_FRONT first takes the cells of the Delaunay tetrahedralization
+   * of the surface points that the front's own restrictions accept, then advances the front from
+   * every face they leave open: much faster on fine surfaces, often better worst tets, and no seam
+   * where two arms of a front meet. A run that fails with one method is repeated with the other
+   * (field data MeshingMethod says which made the mesh).
+   */
+  vtkSetClampMacro(Method, int, ADVANCING_FRONT, DELAUNAY_THEN_FRONT);
+  vtkGetMacro(Method, int);
+  void SetMethodToAdvancingFront() { this->SetMethod(ADVANCING_FRONT); }
+  void SetMethodToDelaunayThenFront() { this->SetMethod(DELAUNAY_THEN_FRONT); }
+  ///@}
+
   enum ObjectiveType
   {
     DISTANCE_OVER_RADIUS_RATIO_SQUARED = 0, // the paper's criterion
@@ -219,6 +240,7 @@ protected:
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  int Method = ADVANCING_FRONT;
   int Objective = DISTANCE_OVER_RADIUS_RATIO_SQUARED;
   vtkTypeUInt64 Seed = 0;
   vtkIdType MaximumNumberOfSteps = -1;

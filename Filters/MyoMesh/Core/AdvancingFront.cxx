@@ -871,6 +871,49 @@ bool FrontMesher::RetryAuxiliaryFaces()
   return built;
 }
 
+bool FrontMesher::StartFromDelaunay()
+{
+  if (this->Options.method != Method::DelaunayThenFront)
+  {
+    return false;
+  }
+  std::vector<Id> all;
+  for (Id s = 0; s < this->Front->Slots(); ++s)
+  {
+    if (this->Front->Face(s).alive)
+    {
+      all.push_back(s);
+    }
+  }
+  if (this->FillByDelaunay(all, 1e-6) == 0)
+  {
+    return false; // nothing to start from: the ordinary initial tetrahedron
+  }
+  // Every face the cells leave open is a front face, taken in order of distance from the centre
+  // of the shell's box: the open faces left near the surfaces go last.
+  Vec3 lo = this->Points[0], hi = lo;
+  for (const Vec3& p : this->Points)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    this->SeedPoint[k] = 0.5 * (lo[k] + hi[k]);
+  }
+  for (Id s = 0; s < this->Front->Slots(); ++s)
+  {
+    if (this->Front->Face(s).alive && this->Front->Face(s).owner >= 0)
+    {
+      this->Activate(s);
+    }
+  }
+  return true;
+}
+
 void FrontMesher::Snapshot(MeshResult& result)
 {
   FrontSnapshot& snap = result.front;
@@ -913,7 +956,7 @@ void FrontMesher::Snapshot(MeshResult& result)
 bool FrontMesher::Run(MeshResult& result, std::string& error)
 {
   result = MeshResult();
-  if (!this->PlaceInitialTet(error))
+  if (!this->StartFromDelaunay() && !this->PlaceInitialTet(error))
   {
     return false;
   }
@@ -1007,19 +1050,27 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // parts of the frontier, and a cavity that defeats every closing step in one run is often not
   // there in another. So a failed run is repeated, a fixed sequence of variants: the same input
   // still gives the same mesh. Only failures are repeated; an abort or a step limit is final.
+  // The last variant is the other method: the seams and cracks the front leaves where its arms
+  // meet are not there when the Delaunay cells fill the shell first, and the reverse.
   struct Variant
   {
     double clearance;
     std::uint64_t seedOffset;
+    Method method;
   };
   const double c = options.frontClearance;
-  const Variant variants[] = { { c, 0 }, { 0.0, 0 }, { c, 1 }, { 0.0, 1 }, { c, 2 } };
+  const Method m = options.method;
+  const Method other =
+    m == Method::AdvancingFront ? Method::DelaunayThenFront : Method::AdvancingFront;
+  const Variant variants[] = { { c, 0, m }, { 0.0, 0, m }, { c, 1, m }, { 0.0, 1, m }, { c, 2, m },
+    { c, 0, other } };
   const int attempts = options.retryFailedRuns ? static_cast<int>(std::size(variants)) : 1;
   std::string first;
   for (int k = 0; k < attempts; ++k)
   {
     if (std::find_if(variants, variants + k, [&](const Variant& v) {
-          return v.clearance == variants[k].clearance && v.seedOffset == variants[k].seedOffset;
+          return v.clearance == variants[k].clearance && v.seedOffset == variants[k].seedOffset &&
+            v.method == variants[k].method;
         }) != variants + k)
     {
       continue; // the same run again (frontClearance was already 0)
@@ -1027,10 +1078,12 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     MesherOptions o = options;
     o.frontClearance = variants[k].clearance;
     o.seed = options.seed + variants[k].seedOffset;
+    o.method = variants[k].method;
     FrontMesher mesher(shell, o, callbacks);
     if (mesher.Run(result, error))
     {
       result.stats.attempts = k + 1;
+      result.stats.method = o.method;
       if (options.improveQuality && result.complete)
       {
         const ImprovementStats improved =
@@ -1053,7 +1106,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   if (attempts > 1)
   {
     error = first + " (and in " + std::to_string(attempts - 1) +
-      " more runs from other starting triangles and front clearances)";
+      " more runs from other starting triangles, front clearances and the other method)";
   }
   return false;
 }

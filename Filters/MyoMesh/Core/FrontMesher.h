@@ -44,6 +44,9 @@ private:
 
   // --- advancing front (AdvancingFront.cxx)
   bool PlaceInitialTet(std::string& error);
+  // Method::DelaunayThenFront: the Delaunay cells in the shell, their open faces activated;
+  // false when the method is the front's own or no cell was taken.
+  bool StartFromDelaunay();
   // Advances while the active queue has faces; returns false when stopped (steps or abort).
   bool Advance(TetOrigin origin);
   // Best valid candidate for the frontier face, or -1. `candidates` are point ids.

@@ -15,8 +15,21 @@ enum class Objective : std::uint8_t
   InverseRadiusRatio = 1              // scale-invariant: 1 / RadiusRatio
 };
 
+// How the volume is filled before the cavities are closed.
+enum class Method : std::uint8_t
+{
+  // The paper's: one tetrahedron, then the front grows through the adjacency of what is built.
+  AdvancingFront = 0,
+  // The cells of the Delaunay tetrahedralization of the surface points that lie in the shell
+  // first (those a front would accept: restriction (b), no folds, no overlap with the frontier);
+  // the front then starts from every face they leave open. Much faster on fine surfaces, and it
+  // does not leave the seams where two arms of a front meet.
+  DelaunayThenFront = 1
+};
+
 struct MesherOptions
 {
+  Method method = Method::AdvancingFront;
   Objective objective = Objective::DistanceOverRadiusRatioSquared;
   // Picks the epicardial triangle of the initial tetrahedron (deterministically).
   std::uint64_t seed = 0;
@@ -33,7 +46,8 @@ struct MesherOptions
   // A new front face keeps this fraction of the active face's longest edge away from frontier
   // vertices that are not its own (0: no test): passing closer leaves cracks.
   double frontClearance = 0.05;
-  // Repeat a failed run with other starting triangles and clearances (a fixed sequence).
+  // Repeat a failed run with other starting triangles and clearances (a fixed sequence), then
+  // with the other method.
   bool retryFailedRuns = true;
   // 2-3 and 3-2 flips on the finished mesh, worst tet first (never touching the boundary);
   // false gives the paper's output as the front and the cavities left it.
@@ -55,6 +69,7 @@ struct MesherStats
   Id delaunayTets = 0;         // tets of cavities filled from their Delaunay tetrahedralization
   Id frontPoints = 0;          // interior points placed by the front itself
   Id attempts = 1;             // runs it took (failed runs are repeated with other variants)
+  Method method = Method::AdvancingFront; // the method of the run that made the mesh
   Id flips23 = 0;              // quality improvement
   Id flips32 = 0;
   Id candidateTests = 0;

@@ -195,7 +195,7 @@ vtkSmartPointer<vtkPolyData> IcoEllipsoid(
 }
 
 vtkSmartPointer<vtkPolyData> TruncatedEllipsoid(
-  double rs, double rl, double zBase, int around, int rings)
+  double rs, double rl, double zBase, int around, int rings, bool exactBase)
 {
   Surface s;
   s.points.push_back({ 0, 0, -rl }); // apex
@@ -205,9 +205,11 @@ vtkSmartPointer<vtkPolyData> TruncatedEllipsoid(
   {
     const double u = Pi - (Pi - uBase) * i / rings;
     // The base ring exactly on its plane, so both base loops are planar and coplanar.
-    const double z = i == rings ? zBase : rl * std::cos(u);
-    const double r =
-      i == rings ? rs * std::sqrt(1.0 - (zBase / rl) * (zBase / rl)) : rs * std::sin(u);
+    // Without it the top ring is rl cos(acos(zBase / rl)), as a generator would compute it: off
+    // the plane by an ulp or so, differently on the two walls.
+    const bool onPlane = exactBase && i == rings;
+    const double z = onPlane ? zBase : rl * std::cos(u);
+    const double r = onPlane ? rs * std::sqrt(1.0 - (zBase / rl) * (zBase / rl)) : rs * std::sin(u);
     // Odd rings turned by half a step: triangles closer to equilateral than a plain UV grid.
     const double turn = (i % 2) ? Pi / around : 0.0;
     for (int j = 0; j < around; ++j)
@@ -440,7 +442,7 @@ int CountReflexEdges(vtkPolyData* surface)
 std::vector<std::string> CaseNames(bool quick)
 {
   std::vector<std::string> names{ "paper-quadric1", "paper-phantom", "paper-quadric2", "uv-same-angles", "ico-s",
-    "ico-m", "land-s", "land-source", "thin", "bumpy", "box-2", "box-grid", "box-rotated",
+    "ico-m", "land-s", "land-same-angles", "land-source", "thin", "bumpy", "box-2", "box-grid", "box-rotated",
     "off-centre", "schoenhardt-core", "schoenhardt-shell", "schoenhardt-thin", "mixed-orientation",
     "stl-soup", "land-soup", "far-offset", "land-far-offset", "tiny" };
   if (!quick)
@@ -498,6 +500,16 @@ SurfacePair MakeCase(const std::string& name)
       c.endocardium = Transformed(c.endocardium, 1.0, { 1e5, 1e5, 1e5 });
       c.description += ", moved by +1e5 mm";
     }
+  }
+  else if (name == "land-same-angles")
+  {
+    // 16 points around both walls, so the rings of the two surfaces share their angles and every
+    // two rings of the same parity make planar trapezoids (flat gaps where the front meets
+    // itself), and top rings computed as a generator would, an ulp or so off the base plane.
+    c.epicardium = TruncatedEllipsoid(10, 20, 5, 16, 8, false);
+    c.endocardium = TruncatedEllipsoid(7, 17, 5, 16, 7, false);
+    c.open = true;
+    c.description = "Land et al. truncated ellipsoids, both walls at the same angles";
   }
   else if (name == "land-source")
   {

@@ -36,9 +36,10 @@ vtkSmartPointer<vtkPolyData> UVEllipsoid(int theta, int phi, double a, double b,
 vtkSmartPointer<vtkPolyData> IcoEllipsoid(
   int level, double a, double b, double c, const Point& centre = { 0, 0, 0 });
 // Land et al. 2015 style truncated prolate ellipsoid, apex at (0,0,-rl), open at the plane
-// z = zBase (exactly), `around` points per ring and `rings` rings from apex to base.
+// z = zBase (exactly, unless exactBase is false), `around` points per ring and `rings` rings
+// from apex to base.
 vtkSmartPointer<vtkPolyData> TruncatedEllipsoid(
-  double rs, double rl, double zBase, int around, int rings);
+  double rs, double rl, double zBase, int around, int rings, bool exactBase = true);
 // Axis-aligned box, each face an n x n grid of squares, each square cut into two triangles along
 // one diagonal (alternating: the direction alternates between neighbouring squares and faces), then
 // rotated about z by the angle of cosine c and sine s (3-4-5 values keep the coordinates exact, so

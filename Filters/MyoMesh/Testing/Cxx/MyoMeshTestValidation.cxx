@@ -561,11 +561,14 @@ MeshCheck CheckMyocardiumMesh(
     problems.Add() << "a complete mesh must have closed every cavity: " << cavities << " cavities, "
                    << closed << " closed\n";
   }
-  // Tetrahedra made by closing cavities need cavities to have been closed.
-  if (cavities == 0 && originCount[2] + originCount[3] + originCount[4] + originCount[6] > 0)
+  // Tetrahedra made by closing cavities need cavities to have been closed; Delaunay cells come
+  // from cavities too, unless the run started from them (MeshingMethod 1).
+  const double method = FieldValue(mesh, "MeshingMethod", problems);
+  const vtkIdType delaunayCells = method == 1 ? 0 : originCount[6];
+  if (cavities == 0 && originCount[2] + originCount[3] + originCount[4] + delaunayCells > 0)
   {
     problems.Add() << "no cavities reported but "
-                   << originCount[2] + originCount[3] + originCount[4] + originCount[6]
+                   << originCount[2] + originCount[3] + originCount[4] + delaunayCells
                    << " tets have a cavity origin\n";
   }
 

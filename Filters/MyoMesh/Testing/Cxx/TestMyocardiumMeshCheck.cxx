@@ -193,7 +193,7 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeGrid(const Block& b)
   grid->GetPointData()->AddArray(labels);
   const std::pair<const char*, double> fields[] = { { "NumberOfTetrahedra", double(b.tets.size()) },
     { "NumberOfPoints", double(b.points.size()) }, { "NumberOfSteinerPoints", double(steiner) },
-    { "NumberOfAuxiliaryFrontFaces", 0 }, { "NumberOfCavities", 0 },
+    { "NumberOfAuxiliaryFrontFaces", 0 }, { "NumberOfCavities", 0 }, { "MeshingMethod", 0 },
     { "CavitiesClosedDirectly", 0 }, { "CavitiesClosedByFlip", 0 },
     { "CavitiesClosedBySteiner", 0 }, { "RadiusRatioMean", sum / b.tets.size() },
     { "RadiusRatioMinimum", minimum }, { "MinDihedralAngleMinimum", minimumAngle },

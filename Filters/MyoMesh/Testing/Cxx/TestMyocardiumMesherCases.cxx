@@ -83,9 +83,11 @@ public:
   bool Exceeded = false;
 };
 
-int RunCase(const SurfacePair& c, int objective, vtkTypeUInt64 seed)
+int RunCase(const SurfacePair& c, int objective, vtkTypeUInt64 seed,
+  int method = vtkMyocardiumMesher::ADVANCING_FRONT)
 {
   vtkNew<vtkMyocardiumMesher> mesher;
+  mesher->SetMethod(method);
   mesher->SetEndocardiumData(c.endocardium);
   mesher->SetEpicardiumData(c.epicardium);
   mesher->SetObjective(objective);
@@ -100,13 +102,14 @@ int RunCase(const SurfacePair& c, int objective, vtkTypeUInt64 seed)
   const MeshCheck check = CheckMyocardiumMesh(c.endocardium, c.epicardium, mesher->GetOutput());
   std::cout << c.name << " (" << c.description << "; endo " << c.endocardium->GetNumberOfPolys()
             << " / epi " << c.epicardium->GetNumberOfPolys() << " faces, objective " << objective
-            << ", seed " << seed << ", " << seconds << " s): " << Summary(check) << std::endl;
+            << ", seed " << seed << ", method " << method << ", " << seconds
+            << " s): " << Summary(check) << std::endl;
   // Which parts of the mesher the case exercised.
   vtkFieldData* fields = mesher->GetOutput()->GetFieldData();
   std::cout << "    ";
   for (const char* name : { "NumberOfAuxiliaryFrontFaces", "NumberOfCavities",
          "CavitiesClosedDirectly", "CavitiesClosedByFlip", "CavitiesClosedBySteiner",
-         "FlatGapsRemoved" })
+         "FlatGapsRemoved", "MesherAttempts", "MeshingMethod" })
   {
     vtkDataArray* a = fields ? fields->GetArray(name) : nullptr;
     std::cout << name << " " << (a && a->GetNumberOfTuples() == 1 ? a->GetTuple1(0) : -1) << " ";
@@ -120,7 +123,7 @@ int RunCase(const SurfacePair& c, int objective, vtkTypeUInt64 seed)
   // Rings at the same angles make planar trapezoids; the case exists to meet the flat gaps they
   // leave, so a run that met none no longer tests what its name says.
   vtkDataArray* gaps = fields ? fields->GetArray("FlatGapsRemoved") : nullptr;
-  if (c.name == "uv-same-angles" && seed == 0 &&
+  if (c.name == "uv-same-angles" && seed == 0 && method == vtkMyocardiumMesher::ADVANCING_FRONT &&
     objective == vtkMyocardiumMesher::DISTANCE_OVER_RADIUS_RATIO_SQUARED &&
     !(gaps && gaps->GetTuple1(0) > 0))
   {
@@ -170,6 +173,14 @@ int TestMyocardiumMesherCases(int argc, char* argv[])
     if (RunCase(MakeCase(name), objective, 0))
     {
       failed.push_back(name);
+    }
+  }
+  // The other method on every case: valid too.
+  for (const std::string& name : names)
+  {
+    if (variants && RunCase(MakeCase(name), objective, 0, vtkMyocardiumMesher::DELAUNAY_THEN_FRONT))
+    {
+      failed.push_back(name + " (Delaunay then front)");
     }
   }
   // The other objective and other seeds (other starting triangles) must give valid meshes too.
