@@ -194,7 +194,7 @@ MAIN = list(PAPER) + ["ico-s", "ico-m", "ico-l", "ico-xl"] + list(LAND_H) + list
 SCALING = ["ico-s", "ico-3", "ico-4", "ico-l", "ico-xl", "ico-7"]  # equal levels on both walls
 QUICK = ["paper-quadric1", "paper-phantom", "paper-quadric2", "ico-s", "ico-3", "land-s", "land-m", "phantom-24"]
 ALL = MAIN + [c for c in SCALING if c not in MAIN]
-TOOLS = ["myomesh", "tetgen-pY", "tetgen-pq", "gmsh-del3d", "gmsh-hxt"]
+TOOLS = ["myomesh", "myomesh-delaunay", "tetgen-pY", "tetgen-pq", "gmsh-del3d", "gmsh-hxt"]
 
 
 def make_case(name, myomesh, work):
@@ -531,8 +531,10 @@ def run_case(name, case, tools, args, work):
         for f in ("plc.smesh", "surf.msh", "mesh.geo"):
             if not os.path.exists(os.path.join(td, f)):
                 os.link(os.path.join(d, f), os.path.join(td, f))
-        if tool == "myomesh":
+        if tool.startswith("myomesh"):
             cmd = [args.myomesh, "--endo", "../endo.vtp", "--epi", "../epi.vtp", "-o", "out.vtu", "--json"]
+            if tool == "myomesh-delaunay":
+                cmd += ["--method", "delaunay"]
         elif tool == "tetgen-pY":
             cmd = ["tetgen", "-pY", "plc.smesh"]
         elif tool == "tetgen-pq":
@@ -545,7 +547,7 @@ def run_case(name, case, tools, args, work):
                    timeout=args.timeouts[tool])
         if status == "ok":
             try:
-                if tool == "myomesh":
+                if tool.startswith("myomesh"):
                     p, t = read_vtu(os.path.join(td, "out.vtu"))
                     row["myomesh_json"] = json.loads(out)
                 elif tool.startswith("tetgen"):
@@ -572,6 +574,35 @@ def g(x, f="%.3g"):
     return "-" if x is None else (f % x)
 
 
+def ratios(by, mine):
+    """The goal ratios of one MyoMesh row against TetGen -pY and the quality-mode peers."""
+    lines = []
+    label = "MyoMesh" if mine == "myomesh" else "MyoMesh --method delaunay"
+    m, t = by.get(mine), by.get("tetgen-pY")
+    if m and t and m["status"] == "ok" and t["status"] == "ok" and m.get("tets") and t.get("tets"):
+        ratio = lambda a, b: a / b if b else float("inf")  # noqa: E731
+        lines.append("")
+        lines.append(label + " / TetGen -pY: RR p01 %.3gx (goal >= 5x), RR mean %.3f vs %.3f (%s), tets/s %.3gx "
+                     "(goal >= 3x), peak memory %.2fx (goal <= 1)" % (
+                         ratio(m["rr_p01"], t["rr_p01"]), m["rr_mean"], t["rr_mean"],
+                         "above" if m["rr_mean"] > t["rr_mean"] else "NOT above",
+                         ratio(m["tets"] / m["seconds"], t["tets"] / t["seconds"]), ratio(m["peak_mb"], t["peak_mb"])))
+        if "seconds" in m.get("myomesh_json", {}):
+            lines.append(label + " meshing alone (its --json \"seconds\", no start-up or I/O): %.2f s, %.0f tets/s" % (
+                m["myomesh_json"]["seconds"], m["tets"] / max(m["myomesh_json"]["seconds"], 1e-9)))
+        others = [by[k] for k in ("tetgen-pq", "gmsh-del3d", "gmsh-hxt") if k in by and by[k]["status"] == "ok"
+                  and by[k].get("tets")]
+        if others:
+            best_d = max(o["dihedral_min"] for o in others)
+            best_n = min(o["dihedral_below_10"] for o in others)
+            lines.append(label + " vs best of TetGen -pq / gmsh: min dihedral %.2f° vs %.2f° (goal >=), tets < 10° %d vs "
+                         "%d (goal <= half)" % (m["dihedral_min"], best_d, m["dihedral_below_10"], best_n))
+    elif m and t:
+        lines.append("")
+        lines.append(label + " / TetGen -pY: no ratio (MyoMesh %s, TetGen -pY %s)" % (m["status"], t["status"]))
+    return lines
+
+
 def table(name, case, rows):
     ni, ne = len(case["endo"][1]), len(case["epi"][1])
     lines = ["### %s: %d endo + %d epi faces (%s%s)" % (name, ni, ne, case["note"], ", open base" if case["open"] else ""),
@@ -590,28 +621,8 @@ def table(name, case, rows):
             "-" if math.isnan(r["peak_mb"]) else "%.0f" % r["peak_mb"],
             ("yes" if r["valid"] else "NO: " + r["why"]) if ok and "valid" in r else "-"))
     by = {r["tool"]: r for r in rows}
-    m, t = by.get("myomesh"), by.get("tetgen-pY")
-    if m and t and m["status"] == "ok" and t["status"] == "ok" and m.get("tets") and t.get("tets"):
-        ratio = lambda a, b: a / b if b else float("inf")  # noqa: E731
-        lines.append("")
-        lines.append("MyoMesh / TetGen -pY: RR p01 %.3gx (goal >= 5x), RR mean %.3f vs %.3f (%s), tets/s %.3gx "
-                     "(goal >= 3x), peak memory %.2fx (goal <= 1)" % (
-                         ratio(m["rr_p01"], t["rr_p01"]), m["rr_mean"], t["rr_mean"],
-                         "above" if m["rr_mean"] > t["rr_mean"] else "NOT above",
-                         ratio(m["tets"] / m["seconds"], t["tets"] / t["seconds"]), ratio(m["peak_mb"], t["peak_mb"])))
-        if "seconds" in m.get("myomesh_json", {}):
-            lines.append("MyoMesh meshing alone (its --json \"seconds\", no start-up or I/O): %.2f s, %.0f tets/s" % (
-                m["myomesh_json"]["seconds"], m["tets"] / max(m["myomesh_json"]["seconds"], 1e-9)))
-        others = [by[k] for k in ("tetgen-pq", "gmsh-del3d", "gmsh-hxt") if k in by and by[k]["status"] == "ok"
-                  and by[k].get("tets")]
-        if others:
-            best_d = max(o["dihedral_min"] for o in others)
-            best_n = min(o["dihedral_below_10"] for o in others)
-            lines.append("MyoMesh vs best of TetGen -pq / gmsh: min dihedral %.2f° vs %.2f° (goal >=), tets < 10° %d vs "
-                         "%d (goal <= half)" % (m["dihedral_min"], best_d, m["dihedral_below_10"], best_n))
-    elif m and t:
-        lines.append("")
-        lines.append("MyoMesh / TetGen -pY: no ratio (MyoMesh %s, TetGen -pY %s)" % (m["status"], t["status"]))
+    for mine in ("myomesh", "myomesh-delaunay"):
+        lines += ratios(by, mine)
     return "\n".join(lines) + "\n"
 
 
@@ -620,7 +631,7 @@ def plot(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for tool, marker in zip(TOOLS, "osD^v"):
+    for tool, marker in zip(TOOLS, "o*sD^v"):
         pts = sorted((r["tets"], r["seconds"] / r["tets"] * 1e6) for r in rows
                      if r["tool"] == tool and r["case"] in SCALING and r["status"] == "ok" and r.get("tets"))
         failed = [r["case"] for r in rows if r["tool"] == tool and r["case"] in SCALING and r["status"] != "ok"]

@@ -1050,31 +1050,46 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // parts of the frontier, and a cavity that defeats every closing step in one run is often not
   // there in another. So a failed run is repeated, a fixed sequence of variants: the same input
   // still gives the same mesh. Only failures are repeated; an abort or a step limit is final.
-  // The last variant is the other method: the seams and cracks the front leaves where its arms
-  // meet are not there when the Delaunay cells fill the shell first, and the reverse.
+  // Then the other method: the seams and cracks the front leaves where its arms meet are not
+  // there when the Delaunay cells fill the shell first, and the reverse. A Delaunay start does
+  // not use the seed, so its variants differ in clearance only.
   struct Variant
   {
     double clearance;
     std::uint64_t seedOffset;
     Method method;
+    bool operator==(const Variant& v) const
+    {
+      return clearance == v.clearance && seedOffset == v.seedOffset && method == v.method;
+    }
   };
   const double c = options.frontClearance;
-  const Method m = options.method;
-  const Method other =
-    m == Method::AdvancingFront ? Method::DelaunayThenFront : Method::AdvancingFront;
-  const Variant variants[] = { { c, 0, m }, { 0.0, 0, m }, { c, 1, m }, { 0.0, 1, m }, { c, 2, m },
-    { c, 0, other } };
-  const int attempts = options.retryFailedRuns ? static_cast<int>(std::size(variants)) : 1;
+  std::vector<Variant> variants;
+  auto add = [&](Method method) {
+    std::vector<Variant> sequence{ { c, 0, method }, { 0.0, 0, method } };
+    if (method == Method::AdvancingFront)
+    {
+      sequence.insert(sequence.end(), { { c, 1, method }, { 0.0, 1, method }, { c, 2, method } });
+    }
+    for (const Variant& v : sequence)
+    {
+      // frontClearance 0 makes some variants the same run again.
+      if (std::find(variants.begin(), variants.end(), v) == variants.end())
+      {
+        variants.push_back(v);
+      }
+    }
+  };
+  add(options.method);
+  if (options.retryFailedRuns)
+  {
+    add(options.method == Method::AdvancingFront ? Method::DelaunayThenFront
+                                                 : Method::AdvancingFront);
+  }
+  const int attempts = options.retryFailedRuns ? static_cast<int>(variants.size()) : 1;
   std::string first;
   for (int k = 0; k < attempts; ++k)
   {
-    if (std::find_if(variants, variants + k, [&](const Variant& v) {
-          return v.clearance == variants[k].clearance && v.seedOffset == variants[k].seedOffset &&
-            v.method == variants[k].method;
-        }) != variants + k)
-    {
-      continue; // the same run again (frontClearance was already 0)
-    }
     MesherOptions o = options;
     o.frontClearance = variants[k].clearance;
     o.seed = options.seed + variants[k].seedOffset;
