@@ -126,18 +126,23 @@ std::string Compare(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
 int TestMyocardiumMesherDeterminism(int, char*[])
 {
   int failures = 0;
+  // Both methods: the Delaunay start depends on CGAL's spatial sort being the same every run.
+  for (int method :
+    { vtkMyocardiumMesher::ADVANCING_FRONT, vtkMyocardiumMesher::DELAUNAY_THEN_FRONT })
   for (const char* name : { "paper-phantom", "land-s", "box-grid", "box-rotated", "bumpy",
          "stl-soup", "schoenhardt-core" })
   {
     const SurfacePair c = MakeCase(name);
     vtkNew<vtkMyocardiumMesher> first, second;
+    first->SetMethod(method);
+    second->SetMethod(method);
     const auto a = Mesh(first, c.endocardium, c.epicardium);
     const auto b = Mesh(second, Copy(c.endocardium), Copy(c.epicardium));
     const auto again = Mesh(first, c.endocardium, c.epicardium);
     const MeshCheck check = CheckMyocardiumMesh(c.endocardium, c.epicardium, a);
     const std::string fresh = Compare(a, b);
     const std::string rerun = Compare(a, again);
-    std::cout << name << ": " << Summary(check)
+    std::cout << name << " (method " << method << "): " << Summary(check)
               << "; fresh filter: " << (fresh.empty() ? "same" : fresh)
               << "; second run: " << (rerun.empty() ? "same" : rerun) << std::endl;
     // An empty mesh is trivially reproducible: it must be a real one.
