@@ -885,7 +885,10 @@ bool FrontMesher::StartFromDelaunay()
       all.push_back(s);
     }
   }
-  if (this->FillByDelaunay(all, 1e-6) == 0)
+  // Folds tighter than 0.05 degrees only: the 2 degrees of the cavity stage reject most cells
+  // next to fine curved surfaces (ico-l: 5049 cells, a tenth of the volume, left to a slow front),
+  // while the folds that matter, over a rounded planar quad, are at rounding level.
+  if (this->FillByDelaunay(all, 1e-6, 0.99999961923064) == 0)
   {
     return false; // nothing to start from: the ordinary initial tetrahedron
   }

@@ -79,6 +79,8 @@ private:
   std::vector<Id> Alive(const std::vector<Id>& region) const;
   std::string Describe(const std::vector<Id>& region) const;
 
+  // A Delaunay cell folded onto a cavity face by less than 2 degrees would leave a gap no tet fills.
+  static constexpr double CavityFoldCosine = 0.99939082701909576;
   // Four points whose tet is flatter than this count as coplanar for the flip.
   static constexpr double FlatRadiusRatio = 1e-6;
   // Up to this many faces a cavity is filled by the best tet over all its faces and vertices.
@@ -980,7 +982,7 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
     if (region.size() > SmallCavity)
     {
       // Large: what the Delaunay cells cover first, then the small pieces left.
-      M.FillByDelaunay(region, 1e-6);
+      M.FillByDelaunay(region, 1e-6, CavityFoldCosine);
       region = this->Alive(region);
       if (!region.empty())
       {

@@ -35,7 +35,8 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 }
 
 
-Id FrontMesher::FillByDelaunay(const std::vector<Id>& region, double minimumRadiusRatio)
+Id FrontMesher::FillByDelaunay(
+  const std::vector<Id>& region, double minimumRadiusRatio, double foldCosine)
 {
   std::vector<Id> verts;
   for (Id s : region)
@@ -98,12 +99,12 @@ Id FrontMesher::FillByDelaunay(const std::vector<Id>& region, double minimumRadi
     }
   }
 
-  // The front's rule (b) and a fold test (2 degrees) hold here: Delaunay cells readily take the
-  // other diagonal of a (rounded) planar quad of an input surface. No clipping planes: the cells
-  // do not overlap, whatever their shape.
+  // The front's rule (b) and a fold test hold here: Delaunay cells readily take the other
+  // diagonal of a (rounded) planar quad of an input surface. No clipping planes: the cells do not
+  // overlap, whatever their shape.
   CandidateRules rules;
   rules.clippingPlanes = false;
-  rules.minimumGapCosine = 0.99939082701909576;
+  rules.minimumGapCosine = foldCosine;
 
   std::deque<Id> queue;
   auto offer = [&](const Tri& frontierFace) {

@@ -86,8 +86,9 @@ private:
 
   // --- cavities (Cavity.cxx, DelaunayFill.cxx)
   // Builds the Delaunay cells of the region's vertices that lie inside the unmeshed region;
-  // returns how many.
-  Id FillByDelaunay(const std::vector<Id>& region, double minimumRadiusRatio);
+  // returns how many. A cell whose new face folds onto a frontier face sharing an edge by less
+  // than the angle of `foldCosine` is left out.
+  Id FillByDelaunay(const std::vector<Id>& region, double minimumRadiusRatio, double foldCosine);
   bool CloseCavities(std::string& error);
 
   // Removes a tet: its frontier faces go, its other faces join the frontier facing into it.
