@@ -1,5 +1,6 @@
 // Closing what the fronts leave: connected cavities of frontier faces (Schönhardt prisms and
-// other regions no skirt node can fill). Each is tried, in order of preference:
+// other regions no skirt node can fill). First the flat gaps in it (four faces on four coplanar
+// points) are flipped away; then each is tried, in order of preference:
 //   1. directly, from its own vertices (best radius ratio first);
 //   2. after a flip: when two adjacent cavity faces are coplanar, the tets behind them are
 //      absorbed and the larger cavity re-meshed from its vertices — no new point;
