@@ -1055,24 +1055,38 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // still gives the same mesh. Only failures are repeated; an abort or a step limit is final.
   // Then the other method: the seams and cracks the front leaves where its arms meet are not
   // there when the Delaunay cells fill the shell first, and the reverse. A Delaunay start does
-  // not use the seed, so its variants differ in clearance only.
+  // not use the seed; its variants differ in clearance and in whether the front that finishes it
+  // may place points (what it leaves are gaps next to the surfaces, where a placed point can make
+  // a thin region thinner: ico-l meshes in 35 s without them and not in 300 s with them).
   struct Variant
   {
     double clearance;
     std::uint64_t seedOffset;
     Method method;
+    bool frontPoints;
     bool operator==(const Variant& v) const
     {
-      return clearance == v.clearance && seedOffset == v.seedOffset && method == v.method;
+      return clearance == v.clearance && seedOffset == v.seedOffset && method == v.method &&
+        frontPoints == v.frontPoints;
     }
   };
   const double c = options.frontClearance;
   std::vector<Variant> variants;
   auto add = [&](Method method) {
-    std::vector<Variant> sequence{ { c, 0, method }, { 0.0, 0, method } };
+    std::vector<Variant> sequence;
     if (method == Method::AdvancingFront)
     {
-      sequence.insert(sequence.end(), { { c, 1, method }, { 0.0, 1, method }, { c, 2, method } });
+      sequence = { { c, 0, method, true }, { 0.0, 0, method, true }, { c, 1, method, true },
+        { 0.0, 1, method, true }, { c, 2, method, true } };
+    }
+    else if (options.frontPointRadiusRatio > 0.0)
+    {
+      sequence = { { c, 0, method, true }, { c, 0, method, false }, { 0.0, 0, method, true },
+        { 0.0, 0, method, false } };
+    }
+    else
+    {
+      sequence = { { c, 0, method, true }, { 0.0, 0, method, true } }; // points already off
     }
     for (const Variant& v : sequence)
     {
@@ -1097,6 +1111,10 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     o.frontClearance = variants[k].clearance;
     o.seed = options.seed + variants[k].seedOffset;
     o.method = variants[k].method;
+    if (!variants[k].frontPoints)
+    {
+      o.frontPointRadiusRatio = 0.0;
+    }
     FrontMesher mesher(shell, o, callbacks);
     if (mesher.Run(result, error))
     {
