@@ -2,7 +2,11 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkExtractGeometry.h"
 #include "vtkNew.h"
+#include "vtkPlane.h"
+#include "vtkPolyData.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -10,11 +14,29 @@
 #include "vtkScalarBarActor.h"
 #include "vtkScalarsToColors.h"
 #include "vtkTextProperty.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <cstdlib>
 
 namespace myomesh_test
 {
+vtkSmartPointer<vtkPolyData> CutAtLongAxis(vtkUnstructuredGrid* mesh)
+{
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(0.0, 0.0, 0.0);
+  plane->SetNormal(0.0, 1.0, 0.0);
+  vtkNew<vtkExtractGeometry> cut;
+  cut->SetInputData(mesh);
+  cut->SetImplicitFunction(plane);
+  cut->ExtractInsideOn();
+  cut->ExtractBoundaryCellsOn();
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputConnection(cut->GetOutputPort());
+  surface->Update();
+  vtkSmartPointer<vtkPolyData> out = surface->GetOutput();
+  return out;
+}
+
 int RenderCutViewAndCompare(int argc, char* argv[], vtkScalarsToColors* colors, const char* title,
   std::initializer_list<vtkActor*> actors)
 {

@@ -14,14 +14,12 @@
 #include "vtkActor.h"
 #include "vtkContourFilter.h"
 #include "vtkDataArray.h"
-#include "vtkDataSetSurfaceFilter.h"
-#include "vtkExtractGeometry.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
-#include "vtkPlane.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkUnstructuredGrid.h"
@@ -56,17 +54,7 @@ int TestMyocardiumMesherPerfusionCut(int argc, char* argv[])
             << " refined), DefectExtent " << extent->GetTuple1(0) << " % (true " << truth
             << " %)" << std::endl;
 
-  // Keep the tetrahedra with a point on the y <= 0 side of the plane through the long axis.
-  vtkNew<vtkPlane> plane;
-  plane->SetOrigin(0.0, 0.0, 0.0);
-  plane->SetNormal(0.0, 1.0, 0.0);
-  vtkNew<vtkExtractGeometry> cut;
-  cut->SetInputData(mesh);
-  cut->SetImplicitFunction(plane);
-  cut->ExtractInsideOn();
-  cut->ExtractBoundaryCellsOn();
-  vtkNew<vtkDataSetSurfaceFilter> surface;
-  surface->SetInputConnection(cut->GetOutputPort());
+  const vtkSmartPointer<vtkPolyData> surface = myomesh_test::CutAtLongAxis(mesh);
 
   // Percent of the reference (the normal wall), 0 to 100 (values above are clamped), fixed so
   // that the colours mean the same in every run: blue the defect, red the normal wall.
@@ -77,7 +65,7 @@ int TestMyocardiumMesherPerfusionCut(int argc, char* argv[])
   lut->Build();
 
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(surface->GetOutputPort());
+  mapper->SetInputData(surface);
   mapper->SetScalarModeToUsePointFieldData();
   mapper->SelectColorArray("PerfusionPercent");
   mapper->SetLookupTable(lut);
@@ -91,7 +79,7 @@ int TestMyocardiumMesherPerfusionCut(int argc, char* argv[])
 
   // The defect's border on the cut surface: the isoline at DefectThreshold (60 %).
   vtkNew<vtkContourFilter> border;
-  border->SetInputConnection(surface->GetOutputPort());
+  border->SetInputData(surface);
   border->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "PerfusionPercent");
   border->SetValue(0, mesher->GetDefectThreshold());

@@ -9,12 +9,10 @@
 
 #include "vtkActor.h"
 #include "vtkCellData.h"
-#include "vtkDataSetSurfaceFilter.h"
-#include "vtkExtractGeometry.h"
 #include "vtkFieldData.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
-#include "vtkPlane.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkUnstructuredGrid.h"
@@ -37,17 +35,7 @@ int TestMyocardiumMesherQualityCut(int argc, char* argv[])
     return EXIT_FAILURE;
   }
 
-  // Keep the tetrahedra with a point on the y <= 0 side of the plane through the long axis.
-  vtkNew<vtkPlane> plane;
-  plane->SetOrigin(0.0, 0.0, 0.0);
-  plane->SetNormal(0.0, 1.0, 0.0);
-  vtkNew<vtkExtractGeometry> cut;
-  cut->SetInputData(mesh);
-  cut->SetImplicitFunction(plane);
-  cut->ExtractInsideOn();
-  cut->ExtractBoundaryCellsOn();
-  vtkNew<vtkDataSetSurfaceFilter> surface;
-  surface->SetInputConnection(cut->GetOutputPort());
+  const vtkSmartPointer<vtkPolyData> surface = myomesh_test::CutAtLongAxis(mesh);
 
   // 0 (degenerate) red to 1 (regular tetrahedron) blue, the range fixed so that the colours mean
   // the same in every run.
@@ -58,7 +46,7 @@ int TestMyocardiumMesherQualityCut(int argc, char* argv[])
   lut->Build();
 
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(surface->GetOutputPort());
+  mapper->SetInputData(surface);
   mapper->SetScalarModeToUseCellFieldData();
   mapper->SelectColorArray("RadiusRatio");
   mapper->SetLookupTable(lut);
