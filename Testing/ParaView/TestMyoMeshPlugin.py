@@ -34,6 +34,18 @@ def close(value, expected, tolerance=1e-9):
     return value is not None and abs(value - expected) <= tolerance * max(1.0, abs(expected))
 
 
+def check_defaults(proxy, label, defaults):
+    """Each property exists, has the class's default value and is documented."""
+    for name, expected in defaults.items():
+        prop = proxy.GetProperty(name)
+        check(prop is not None, "%s has no property %s" % (label, name))
+        if prop is None:
+            continue
+        check(close(proxy.GetPropertyValue(name), expected),
+              "%s %s = %r, expected %r" % (label, name, proxy.GetPropertyValue(name), expected))
+        check(prop.SMProperty.GetDocumentation() is not None, "%s %s undocumented" % (label, name))
+
+
 def check_perfusion(proxies, phantom, unperfused_cells):
     """The perfusion side: the phantom's third output (the SPECT) and the mesher's perfusion
     properties (defaults, documentation, group), then phantom -> mesher with the Perfusion input
@@ -44,14 +56,7 @@ def check_perfusion(proxies, phantom, unperfused_cells):
         "MyocardialUptake": 100.0, "BloodUptake": 15.0, "BackgroundUptake": 5.0,
         "DefectAngle": 30.0, "DefectTransmurality": 1.0, "DefectSeverity": 60.0,
         "PoissonNoise": 0, "NoiseSeed": 0}
-    for name, expected in phantom_defaults.items():
-        prop = phantom.GetProperty(name)
-        check(prop is not None, "phantom has no property %s" % name)
-        if prop is None:
-            continue
-        check(close(phantom.GetPropertyValue(name), expected),
-              "phantom %s = %r, expected %r" % (name, phantom.GetPropertyValue(name), expected))
-        check(prop.SMProperty.GetDocumentation() is not None, "phantom %s undocumented" % name)
+    check_defaults(phantom, "phantom", phantom_defaults)
     check([round(v, 12) for v in phantom.DefectDirection] == [1.0, 0.0, -0.8],
           "DefectDirection %s" % list(phantom.DefectDirection))
     check(phantom.GetProperty("DefectDirection").SMProperty.GetDocumentation() is not None,
@@ -86,14 +91,7 @@ def check_perfusion(proxies, phantom, unperfused_cells):
     mesher_defaults = {
         "PerfusionReference": 0.0, "DefectThreshold": 60.0, "PerfusionVarianceThreshold": 100.0,
         "MaximumSubdivisionLevel": 3, "MinimumEdgeLength": 0.0, "ComputePerfusionError": 0}
-    for name, expected in mesher_defaults.items():
-        prop = plain.GetProperty(name)
-        check(prop is not None, "mesher has no property %s" % name)
-        if prop is None:
-            continue
-        check(close(plain.GetPropertyValue(name), expected),
-              "mesher %s = %r, expected %r" % (name, plain.GetPropertyValue(name), expected))
-        check(prop.SMProperty.GetDocumentation() is not None, "mesher %s undocumented" % name)
+    check_defaults(plain, "mesher", mesher_defaults)
     # Without a Perfusion input the array list is empty and the name stays '' (active scalars).
     check(plain.PerfusionArrayName == "", "PerfusionArrayName %r" % plain.PerfusionArrayName)
     check(plain.GetProperty("PerfusionArrayName").SMProperty.GetDocumentation() is not None,
