@@ -372,7 +372,7 @@
         <Documentation>
           How the shell is filled before the cavities are closed: the paper's advancing front
           from one tetrahedron, or first the Delaunay cells of the surface points that lie in the
-          shell (faster on fine surfaces), then the front. A run that fails with one is repeated
+          shell (faster on walls several elements thick), then the front. A run that fails with one is repeated
           with the other; the field data MeshingMethod says which made the mesh.
         </Documentation>
       </IntVectorProperty>

@@ -95,8 +95,8 @@ public:
    * How the shell is filled before the cavities are closed. ADVANCING_FRONT (default) is the
    * paper's method. DELAUNAY_THEN_FRONT first takes the cells of the Delaunay tetrahedralization
    * of the surface points that the front's own restrictions accept, then advances the front from
-   * every face they leave open: much faster on fine surfaces, often better worst tets, and no seam
-   * where two arms of a front meet. A run that fails with one method is repeated with the other
+   * every face they leave open: much faster on walls several elements thick, often better worst
+   * tets, and no seam where two arms of a front meet. A run that fails with one method is repeated with the other
    * (field data MeshingMethod says which made the mesh).
    */
   vtkSetClampMacro(Method, int, ADVANCING_FRONT, DELAUNAY_THEN_FRONT);

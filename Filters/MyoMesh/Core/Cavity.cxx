@@ -50,12 +50,10 @@ private:
   void FillFromVertices(std::vector<Id>& region, TetOrigin origin, Id pointLimit = 0);
   // Both return the vertices of the absorbed tets (empty when there were none).
   std::vector<Id> AbsorbCoplanarNeighbours(const std::vector<Id>& region);
-  // A flat gap: four faces on four (nearly) coplanar points, the two diagonals of one quad facing
-  // each other. The two tets behind one diagonal are re-split along the other (a 2-2 flip), when
-  // they share their apex.
-  // Otherwise the two tets behind one side are taken out (returned: their vertices), so the gap
+  // A cavity that is only a flat gap (four faces on four coplanar points) that FlipFlatQuads could
+  // not remove: the two tets behind one side are taken out (returned: their vertices), so the gap
   // is re-meshed from that side with the other diagonal.
-  bool FlipFlatGap(const std::vector<Id>& region, std::vector<Id>& absorbed);
+  std::vector<Id> AbsorbFlatGapSide(const std::vector<Id>& region);
   // The 2-2 flip of one side of a flat gap (four frontier faces on four coplanar points), when
   // the two tets behind that side share their apex.
   bool FlipQuad(const std::array<Id, 4>& quad);
@@ -589,19 +587,19 @@ Id CavityCloser::FlipFlatQuads(const std::vector<Id>& region)
   return flipped;
 }
 
-bool CavityCloser::FlipFlatGap(const std::vector<Id>& region, std::vector<Id>& absorbed)
+std::vector<Id> CavityCloser::AbsorbFlatGapSide(const std::vector<Id>& region)
 {
-  absorbed.clear();
-  if (region.size() != 4 || this->Vertices(region).size() != 4)
+  const std::vector<Id> v = this->Vertices(region);
+  if (region.size() != 4 || v.size() != 4)
   {
-    return false;
+    return {};
   }
-  if (this->FlipQuad({ region[0], region[1], region[2], region[3] }))
+  const Vec3 &p0 = M.Points[v[0]], &p1 = M.Points[v[1]], &p2 = M.Points[v[2]], &p3 = M.Points[v[3]];
+  if (exact::Orient3D(p0, p1, p2, p3) != 0 && RadiusRatio(p0, p1, p2, p3) >= FlatRadiusRatio)
   {
-    ++M.Stats.flatGapsRemoved;
-    return true;
+    return {}; // a tet-shaped hole: one tet fills it
   }
-  // No common apex: take out the tets behind the two faces of one side (normals alike).
+  // Take out the tets behind the two faces of one side (normals alike).
   auto normal = [&](Id slot) {
     const Tri& t = M.Front->Face(slot).tri;
     const Vec3 &a = M.Points[t[0]], &b = M.Points[t[1]], &c = M.Points[t[2]];
@@ -615,11 +613,10 @@ bool CavityCloser::FlipFlatGap(const std::vector<Id>& region, std::vector<Id>& a
     const FrontFace& g = M.Front->Face(region[j]);
     if (n0[0] * nj[0] + n0[1] * nj[1] + n0[2] * nj[2] > 0 && f.owner >= 0 && g.owner >= 0)
     {
-      absorbed = this->Absorb({ f.owner, g.owner });
-      return false;
+      return this->Absorb({ f.owner, g.owner });
     }
   }
-  return false;
+  return {};
 }
 
 std::vector<Id> CavityCloser::Absorb(const std::set<Id>& owners)
@@ -966,18 +963,24 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       return Outcome::Failed;
     }
     const TetOrigin origin = flipped || growth > 0 ? TetOrigin::Flip : TetOrigin::Cavity;
+    if (this->FlipFlatQuads(region) > 0)
+    {
+      flipped = true;
+      region = this->Alive(region);
+      if (region.empty())
+      {
+        break;
+      }
+      region = this->Component(region[0]);
+    }
     if (!flipped && growth == 0)
     {
-      std::vector<Id> absorbed;
-      const bool done = this->FlipFlatGap(region, absorbed);
-      if (done || !absorbed.empty())
+      // A cavity that is nothing but a flat gap neither flip could remove.
+      const std::vector<Id> absorbed = this->AbsorbFlatGapSide(region);
+      if (!absorbed.empty())
       {
         flipped = true;
-        region = done ? this->Alive(region) : this->Regrown(region, absorbed);
-        if (region.empty())
-        {
-          break;
-        }
+        region = this->Regrown(region, absorbed);
       }
     }
     if (region.size() > SmallCavity)
@@ -989,16 +992,6 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       {
         region = this->Component(region[0]);
       }
-    }
-    if (this->FlipFlatQuads(region) > 0)
-    {
-      flipped = true;
-      region = this->Alive(region);
-      if (region.empty())
-      {
-        break;
-      }
-      region = this->Component(region[0]);
     }
     this->FillFromVertices(region, origin);
     if (region.empty())

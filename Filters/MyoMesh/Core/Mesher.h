@@ -22,8 +22,8 @@ enum class Method : std::uint8_t
   AdvancingFront = 0,
   // The cells of the Delaunay tetrahedralization of the surface points that lie in the shell
   // first (those a front would accept: restriction (b), no folds, no overlap with the frontier);
-  // the front then starts from every face they leave open. Much faster on fine surfaces, and it
-  // does not leave the seams where two arms of a front meet.
+  // the front then starts from every face they leave open. Much faster on walls several
+  // elements thick, and it does not leave the seams where two arms of a front meet.
   DelaunayThenFront = 1
 };
 
