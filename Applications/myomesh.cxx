@@ -104,6 +104,10 @@ Mesher options (vtkMyocardiumMesher):
   --max-steps N          stop after N tetrahedra (default -1: no limit); the partial mesh is
                          still written
   --max-cavity-growth N  times a cavity may absorb neighbouring tetrahedra (0..1000, default 8)
+  --max-tests-per-face N work budget of one run: candidate tests (a node judged, or an
+                         intersection test) per input face, at least 250 faces counted
+                         (default 4000; successful runs take 40..1100); a run that uses it
+                         up fails and the next variant starts
   --front-point-radius-ratio R
                          the front places a new interior point where the best existing node
                          gives a radius ratio below R (0..1, default 0.1; 0: the paper's pure
@@ -168,6 +172,7 @@ struct Options
   std::optional<vtkTypeUInt64> seed;
   std::optional<vtkIdType> maximumNumberOfSteps;
   std::optional<int> maximumCavityGrowth;
+  std::optional<vtkIdType> maximumTestsPerFace;
   std::optional<double> frontPointRadiusRatio;
   bool noImprove = false;
   std::optional<int> phantomShape;
@@ -321,6 +326,8 @@ Options ParseCommandLine(int argc, char* argv[])
         std::numeric_limits<vtkIdType>::min(), std::numeric_limits<vtkIdType>::max());
     else if (name == "--max-cavity-growth")
       o.maximumCavityGrowth = ParseInteger<int>(name, value(), 0, 1000);
+    else if (name == "--max-tests-per-face")
+      o.maximumTestsPerFace = ParseInteger<vtkIdType>(name, value(), 1, VTK_ID_MAX / 1000000);
     else if (name == "--no-improve")
       o.noImprove = true;
     else if (name == "--front-point-radius-ratio")
@@ -988,6 +995,8 @@ int Run(const Options& o)
     mesher->SetMaximumNumberOfSteps(*o.maximumNumberOfSteps);
   if (o.maximumCavityGrowth)
     mesher->SetMaximumCavityGrowth(*o.maximumCavityGrowth);
+  if (o.maximumTestsPerFace)
+    mesher->SetMaximumTestsPerFace(*o.maximumTestsPerFace);
   if (o.frontPointRadiusRatio)
     mesher->SetFrontPointRadiusRatio(*o.frontPointRadiusRatio);
   if (o.noImprove)

@@ -423,6 +423,19 @@
           Larger values rescue harder inputs at the cost of time.
         </Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="MaximumTestsPerFace"
+                            label="Maximum Tests Per Face"
+                            command="SetMaximumTestsPerFace"
+                            number_of_elements="1"
+                            default_values="4000"
+                            panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>
+          Work budget of one meshing run, in candidate tests (a candidate node judged, or one
+          intersection test) per input face, counting at least 250 faces. A run that uses it up
+          fails and the next retry variant starts. Successful runs take 40 to 1100 per face.
+        </Documentation>
+      </IdTypeVectorProperty>
 
       <IntVectorProperty name="ImproveQuality"
                          label="Improve Quality"

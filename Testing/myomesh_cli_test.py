@@ -154,7 +154,7 @@ def mode_help(myomesh, workdir):
     result = run(myomesh, ["--help"], workdir)
     check(result.returncode == 0, "--help should exit 0")
     for word in ["--endo", "--epi", "--perfusion", "--phantom", "--json", "--method", "--objective", "--seed",
-                 "--max-steps", "--max-cavity-growth", "--front", "--phantom-shape",
+                 "--max-steps", "--max-cavity-growth", "--max-tests-per-face", "--front", "--phantom-shape",
                  "--phantom-scale", "--phantom-resolution", "--write-surfaces", "--version",
                  "--perfusion-array", "--perfusion-reference", "--defect-threshold",
                  "--variance-threshold", "--max-subdivision-level", "--min-edge-length",
@@ -184,6 +184,7 @@ def mode_usage(myomesh, workdir):
         (["--phantom", "--seed", "-1", "-o", out], r"invalid value '-1' for --seed"),
         (["--phantom", "--max-steps", "1.5", "-o", out], r"invalid value.*--max-steps"),
         (["--phantom", "--max-cavity-growth", "1001", "-o", out], r"invalid value.*--max-cavity-growth"),
+        (["--phantom", "--max-tests-per-face", "0", "-o", out], r"invalid value '0' for --max-tests-per-face"),
         (["--phantom", "--objective", "fastest", "-o", out], r"invalid value 'fastest' for --objective"),
         (["--phantom", "--method", "tetgen", "-o", out], r"invalid value 'tetgen' for --method"),
         (["--phantom", "--phantom-shape", "cube", "-o", out], r"--phantom-shape"),
@@ -262,6 +263,14 @@ def mode_phantom_default(myomesh, workdir):
     if summary:
         check(summary.get("MeshingMethod") == 1, "--method delaunay: MeshingMethod is not 1")
         check(summary.get("DelaunayCavityTetrahedra", 0) > 0, "--method delaunay took no Delaunay cell")
+    # A work budget too small for any run: every variant fails, the tool says why, and no mesh.
+    output = os.path.join(workdir, "budget.vtu")
+    result = run(myomesh, ["--phantom", "--no-perfusion", "--max-tests-per-face", "1", "-o", output],
+                 workdir)
+    check(result.returncode != 0, "--max-tests-per-face 1 should fail")
+    check(re.search(r"work limit .*MaximumTestsPerFace 1 per input face.*more runs", result.stderr)
+          is not None, "--max-tests-per-face 1: unexpected error %r" % result.stderr[-300:])
+    check(not os.path.exists(output), "--max-tests-per-face 1 wrote a mesh")
 
 
 def mode_scale(myomesh, workdir):

@@ -441,6 +441,7 @@ int vtkMyocardiumMesher::RequestData(
   options.seed = this->Seed;
   options.maximumNumberOfSteps = this->MaximumNumberOfSteps;
   options.maximumCavityGrowth = this->MaximumCavityGrowth;
+  options.maximumTestsPerFace = this->MaximumTestsPerFace;
   options.frontPointRadiusRatio = this->FrontPointRadiusRatio;
   options.improveQuality = this->ImproveQuality;
   options.recordFront = this->MaximumNumberOfSteps >= 0;
@@ -742,6 +743,7 @@ void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "MaximumCavityGrowth: " << this->MaximumCavityGrowth << "\n";
+  os << indent << "MaximumTestsPerFace: " << this->MaximumTestsPerFace << "\n";
   os << indent << "FrontPointRadiusRatio: " << this->FrontPointRadiusRatio << "\n";
   os << indent << "ImproveQuality: " << this->ImproveQuality << "\n";
   os << indent << "PerfusionArrayName: "

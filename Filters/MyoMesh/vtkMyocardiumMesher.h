@@ -153,6 +153,19 @@ public:
 
   ///@{
   /**
+   * Work budget of one meshing run, in candidate tests (a candidate node judged against the
+   * front's restrictions, or one exact intersection test) per input face, counting at least 250
+   * faces; default 4000. A run that uses it up fails and the next retry variant starts; when every
+   * variant has failed the filter reports an error. Successful runs take 40 to 1100 per face; the
+   * budget bounds the time a surface the mesher cannot handle takes to be refused, and being a
+   * count rather than a clock, the outcome does not depend on the machine.
+   */
+  vtkSetClampMacro(MaximumTestsPerFace, vtkIdType, 1, VTK_ID_MAX / 1000000);
+  vtkGetMacro(MaximumTestsPerFace, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Where the best existing node for a front face would make a tetrahedron with a radius ratio
    * below this value, the front places a new interior point (or uses a node near the ideal apex)
    * instead. Walls several triangles thick cannot be filled well from the surface nodes alone.
@@ -245,6 +258,7 @@ protected:
   vtkTypeUInt64 Seed = 0;
   vtkIdType MaximumNumberOfSteps = -1;
   int MaximumCavityGrowth = 8;
+  vtkIdType MaximumTestsPerFace = 4000;
   double FrontPointRadiusRatio = 0.1;
   bool ImproveQuality = true;
   char* PerfusionArrayName = nullptr;

@@ -232,7 +232,9 @@ def main():
               "no input property %s" % name)
     check(phantom.Shape == "Truncated ellipsoid" and phantom.Scale == 1.0, "phantom defaults")
     check(abs(mesher.FrontPointRadiusRatio - 0.1) < 1e-12, "FrontPointRadiusRatio %s" % mesher.FrontPointRadiusRatio)
-    for name in ("MaximumCavityGrowth", "Seed", "MaximumNumberOfSteps", "FrontPointRadiusRatio"):
+    check(mesher.MaximumTestsPerFace == 4000, "MaximumTestsPerFace %s" % mesher.MaximumTestsPerFace)
+    for name in ("MaximumCavityGrowth", "MaximumTestsPerFace", "Seed", "MaximumNumberOfSteps",
+                 "FrontPointRadiusRatio"):
         check(mesher.GetProperty(name).SMProperty.GetDocumentation() is not None,
               "%s has no documentation" % name)
 

@@ -64,8 +64,8 @@ def main():
     check(isinstance(mesher, vtkAlgorithm), "vtkMyocardiumMesher is no vtkAlgorithm in Python")
     check(mesher.GetNumberOfInputPorts() == 3 and mesher.GetNumberOfOutputPorts() == 2,
           "ports: %d in, %d out" % (mesher.GetNumberOfInputPorts(), mesher.GetNumberOfOutputPorts()))
-    check(mesher.GetMaximumNumberOfSteps() == -1 and mesher.GetMaximumCavityGrowth() == 8,
-          "unexpected defaults")
+    check(mesher.GetMaximumNumberOfSteps() == -1 and mesher.GetMaximumCavityGrowth() == 8
+          and mesher.GetMaximumTestsPerFace() == 4000, "unexpected defaults")
 
     progress = []
     mesher.AddObserver(vtkCommand.ProgressEvent,

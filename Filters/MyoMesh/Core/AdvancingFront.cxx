@@ -98,6 +98,8 @@ FrontMesher::FrontMesher(
     this->ShellVolume += SignedVolume(o, a, b, c);
   }
   this->WorkLimit = 40 * static_cast<Id>(shell.faces.size()) + 100000;
+  // Small shells get the budget of 250 faces: their cavities cost more per face.
+  this->TestLimit = options.maximumTestsPerFace * std::max<Id>(250, static_cast<Id>(shell.faces.size()));
   this->PointLimit = 8 * n + 1000;
 }
 
@@ -211,7 +213,11 @@ bool FrontMesher::Aborted()
   {
     this->Stopped = true;
   }
-  return this->Stopped;
+  if (this->Stats.candidateTests > this->TestLimit)
+  {
+    this->Exhausted = true;
+  }
+  return this->Stopped || this->Exhausted;
 }
 
 double FrontMesher::ObjectiveValue(const Tri& face, Id d, Objective objective) const
@@ -525,6 +531,7 @@ Id FrontMesher::BestCandidate(Id slot, const std::vector<Id>& candidates, const 
     std::array<bool, 4> newFace;
   };
   std::vector<Ranked> ranked;
+  this->Stats.candidateTests += static_cast<Id>(candidates.size());
   for (Id d : candidates)
   {
     Ranked r;
@@ -956,6 +963,13 @@ void FrontMesher::Snapshot(MeshResult& result)
   }
 }
 
+std::string FrontMesher::ExhaustedMessage() const
+{
+  return "the run exceeded its work limit (" + std::to_string(this->TestLimit) +
+    " candidate tests, MaximumTestsPerFace " + std::to_string(this->Options.maximumTestsPerFace) +
+    " per input face)";
+}
+
 bool FrontMesher::Run(MeshResult& result, std::string& error)
 {
   result = MeshResult();
@@ -966,7 +980,7 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
   bool finished = this->Advance(TetOrigin::Front);
   while (finished && this->Front->Count() > 0 && this->RetryAuxiliaryFaces())
   {
-    finished = !this->StepLimitReached() && !this->Stopped;
+    finished = !this->StepLimitReached() && !this->Stopped && !this->Exhausted;
   }
   if (this->Tets.Size() > this->WorkLimit)
   {
@@ -978,8 +992,18 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
   {
     if (!this->CloseCavities(error))
     {
+      if (this->Exhausted)
+      {
+        error = this->ExhaustedMessage() + " while closing cavities, " +
+          std::to_string(this->Front->Count()) + " frontier faces left";
+      }
       return false;
     }
+  }
+  if (this->Exhausted)
+  {
+    error = this->ExhaustedMessage();
+    return false;
   }
   if (this->Stopped)
   {

@@ -82,7 +82,9 @@ private:
   void DropLastPoint();
   void Snapshot(MeshResult& result);
   bool StepLimitReached() const;
+  // True once the user aborted or the run used up its budget of intersection tests.
   bool Aborted();
+  std::string ExhaustedMessage() const;
 
   // --- cavities (Cavity.cxx, DelaunayFill.cxx)
   // Builds the Delaunay cells of the region's vertices that lie inside the unmeshed region;
@@ -129,7 +131,9 @@ private:
   double MeanEdge = 1.0;
   Vec3 SeedPoint{ 0, 0, 0 }; // centre of the initial tetrahedron's epicardial face
   Id PendingFace = -1; // the face that would have been advanced next when a step limit hit
-  bool Stopped = false;
+  bool Stopped = false;   // the user aborted
+  bool Exhausted = false; // the run's work budget is spent: it fails, and the next variant runs
+  Id TestLimit = 0;
   Id WorkLimit = 0;
   Id PointLimit = 0; // cap on the points the front may place
 };

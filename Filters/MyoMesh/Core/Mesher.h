@@ -49,6 +49,12 @@ struct MesherOptions
   // Repeat a failed run with other starting triangles and clearances (a fixed sequence), then
   // with the other method.
   bool retryFailedRuns = true;
+  // Work budget of one run, in candidate tests (a candidate node judged against the restrictions,
+  // or one intersection test) per input face (at least 250 faces): past it the run fails and the
+  // next variant starts. Successful runs take 40 to 1100 per face (thin, ico-m); failing ones go on
+  // for many thousands. It keeps an input the mesher cannot handle from running for hours, and
+  // being a count, not a clock, it gives the same outcome on every machine.
+  Id maximumTestsPerFace = 4000;
   // 2-3 and 3-2 flips on the finished mesh, worst tet first (never touching the boundary);
   // false gives the paper's output as the front and the cavities left it.
   bool improveQuality = true;
@@ -72,7 +78,7 @@ struct MesherStats
   Method method = Method::AdvancingFront; // the method of the run that made the mesh
   Id flips23 = 0;              // quality improvement
   Id flips32 = 0;
-  Id candidateTests = 0;
+  Id candidateTests = 0;       // candidate nodes judged plus intersection tests: the work budget's unit
 };
 
 // The front as it was when the mesher stopped early (for construction-step pictures).

@@ -158,5 +158,22 @@ int main(int argc, char* argv[])
     const TriangleSurface endo = Scaled(Icosphere(2), { 16e-5, 16e-5, 31e-5 }, { 1e5, 1e5, 1e5 });
     Check("tiny and far", HandShell(endo, epi));
   }
+  {
+    // The work budget: a run that cannot finish within it fails with an error saying so (after
+    // every retry variant), instead of running on; the same shell meshes with the default budget.
+    const Shell shell = HandShell(Scaled(Icosphere(2), { 16, 16, 31 }), Scaled(Icosphere(2), { 25, 25, 40 }));
+    MesherOptions options;
+    options.maximumTestsPerFace = 1;
+    MeshResult result;
+    std::string error;
+    const bool ok = MeshShell(shell, options, result, error);
+    std::cout << "budget of 1 test per face: " << (ok ? "meshed" : error) << "\n";
+    MYOMESH_CHECK(!ok);
+    MYOMESH_CHECK(error.find("work limit") != std::string::npos);
+    MYOMESH_CHECK(error.find("more runs") != std::string::npos);
+    options.maximumTestsPerFace = MesherOptions().maximumTestsPerFace;
+    MYOMESH_CHECK(MeshShell(shell, options, result, error));
+    MYOMESH_CHECK(result.stats.candidateTests < options.maximumTestsPerFace * 250);
+  }
   return MYOMESH_TEST_RESULT();
 }
