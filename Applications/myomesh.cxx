@@ -112,8 +112,8 @@ Mesher options (vtkMyocardiumMesher):
                          the front places a new interior point where the best existing node
                          gives a radius ratio below R (0..1, default 0.1; 0: the paper's pure
                          method, interior points only in cavities)
-  --no-improve           no quality-improving flips or edge removal after meshing (the
-                         paper's output)
+  --no-improve           no quality-improving flips, edge removal or smoothing of interior
+                         points after meshing (the paper's output)
 Perfusion options (with --perfusion or --phantom):
   --perfusion-array NAME point array of the image to sample (default: the active scalars)
   --perfusion-reference C counts that make 100 % (default: 95th percentile of the samples)

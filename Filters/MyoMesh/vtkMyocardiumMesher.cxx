@@ -654,6 +654,7 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "MeshingMethod", static_cast<vtkIdType>(s.method));
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips23", s.flips23);
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips32", s.flips32);
+  AddFieldValue<vtkIdTypeArray>(fd, "SmoothingMoves", s.smoothingMoves);
   AddFieldValue<vtkIdTypeArray>(fd, "DelaunayCavityTetrahedra", s.delaunayTets);
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfBoundaryFaces", static_cast<vtkIdType>(shell.faces.size()));
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfBaseRingFaces", prepStats.baseRingTriangles);

@@ -178,9 +178,10 @@ public:
   ///@{
   /**
    * After meshing, 2-3 flips and edge removal (3-2, 4-4 and rings of up to 7 tets), worst
-   * tetrahedron first, raise the smallest radius ratios; they never touch the two surfaces or the
-   * base ring and add no point. Off gives the paper's
-   * output as the front and the cavities left it. Default on.
+   * tetrahedron first, raise the smallest radius ratios; then the interior (Steiner) points move
+   * where that raises the worst tet around them, and the flips run again. None of it touches the
+   * two surfaces or the base ring or adds a point. Off gives the paper's output as the front and
+   * the cavities left it. Default on.
    */
   vtkSetMacro(ImproveQuality, bool);
   vtkGetMacro(ImproveQuality, bool);

@@ -3,6 +3,7 @@
 #include "FrontMesher.h"
 
 #include "Improvement.h"
+#include "Smoothing.h"
 #include "Predicates.h"
 #include "Quality.h"
 
@@ -1146,8 +1147,18 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       result.stats.method = o.method;
       if (options.improveQuality && result.complete)
       {
-        const ImprovementStats improved =
-          ImproveByFlips(result.points, result.tets, result.tetOrigins);
+        ImprovementStats improved = ImproveByFlips(result.points, result.tets, result.tetOrigins);
+        // Flips first (they leave the points alone), then the interior points move, then the
+        // flips their new positions allow.
+        const SmoothingStats smoothed = SmoothInteriorPoints(
+          result.points, result.tets, static_cast<Id>(shell.points.size()));
+        result.stats.smoothingMoves = smoothed.moved;
+        if (smoothed.moved > 0)
+        {
+          const ImprovementStats again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
+          improved.flips23 += again.flips23;
+          improved.flips32 += again.flips32;
+        }
         result.stats.flips23 = improved.flips23;
         result.stats.flips32 = improved.flips32;
         result.stats.tets = static_cast<Id>(result.tets.size());

@@ -15,6 +15,7 @@ add_library(MyoMeshCore STATIC
   Refinement.cxx
   ShellDiagnostics.cxx
   ShellPreparation.cxx
+  Smoothing.cxx
   SurfaceCleaning.cxx
   SurfaceEnclosure.cxx
   SurfaceIntersection.cxx

@@ -55,8 +55,9 @@ struct MesherOptions
   // for many thousands. It keeps an input the mesher cannot handle from running for hours, and
   // being a count, not a clock, it gives the same outcome on every machine.
   Id maximumTestsPerFace = 4000;
-  // 2-3 and 3-2 flips on the finished mesh, worst tet first (never touching the boundary);
-  // false gives the paper's output as the front and the cavities left it.
+  // 2-3 and 3-2 flips and edge removal on the finished mesh, worst tet first (never touching the
+  // boundary), and smoothing of the interior points; false gives the paper's output as the front
+  // and the cavities left it.
   bool improveQuality = true;
 };
 
@@ -78,6 +79,7 @@ struct MesherStats
   Method method = Method::AdvancingFront; // the method of the run that made the mesh
   Id flips23 = 0;              // quality improvement
   Id flips32 = 0;
+  Id smoothingMoves = 0;       // interior points moved to raise the worst tet around them
   Id candidateTests = 0;       // candidate nodes judged plus intersection tests: the work budget's unit
 };
 

@@ -1,8 +1,13 @@
 // Minimal checking helpers for the core's unit tests (no framework: a failed check sets the exit code).
 #pragma once
 
+#include "Quality.h"
+#include "Types.h"
+
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <vector>
 
 namespace myomesh_test
 {
@@ -10,6 +15,16 @@ inline int& Failures()
 {
   static int failures = 0;
   return failures;
+}
+
+inline double WorstRadiusRatio(const std::vector<myomesh::Vec3>& p, const std::vector<myomesh::Tet>& tets)
+{
+  double worst = 1.0;
+  for (const myomesh::Tet& t : tets)
+  {
+    worst = std::min(worst, myomesh::RadiusRatio(p[t[0]], p[t[1]], p[t[2]], p[t[3]]));
+  }
+  return worst;
 }
 }
 

@@ -16,16 +16,6 @@ using namespace myomesh;
 
 namespace
 {
-double WorstRadiusRatio(const std::vector<Vec3>& p, const std::vector<Tet>& tets)
-{
-  double worst = 1.0;
-  for (const Tet& t : tets)
-  {
-    worst = std::min(worst, RadiusRatio(p[t[0]], p[t[1]], p[t[2]], p[t[3]]));
-  }
-  return worst;
-}
-
 void CheckPhantom(int around)
 {
   TruncatedEllipsoidParameters endo, epi;
@@ -49,12 +39,12 @@ void CheckPhantom(int around)
     std::cerr << "mesher: " << error << "\n";
     return;
   }
-  const double before = WorstRadiusRatio(mesh.points, mesh.tets);
+  const double before = myomesh_test::WorstRadiusRatio(mesh.points, mesh.tets);
   std::vector<Tet> tets = mesh.tets;
   std::vector<TetOrigin> origins = mesh.tetOrigins;
   const ImprovementStats stats = ImproveByFlips(mesh.points, tets, origins);
   const ValidationReport report = ValidateMesh(mesh.points, tets, shell.faces);
-  const double after = WorstRadiusRatio(mesh.points, tets);
+  const double after = myomesh_test::WorstRadiusRatio(mesh.points, tets);
   std::cout << "phantom " << around << " around: " << mesh.tets.size() << " -> " << tets.size()
             << " tets, " << stats.flips23 << " 2-3 flips and " << stats.flips32
             << " edge removals (" << stats.edgeRemovals << " of 4+ tets) in "
@@ -83,9 +73,9 @@ void CheckHandMade()
   const std::vector<Tri> boundary = { { 0, 1, 3 }, { 1, 2, 3 }, { 2, 0, 3 }, { 0, 4, 1 },
     { 1, 4, 2 }, { 2, 4, 0 } };
   MYOMESH_CHECK(ValidateMesh(p, tets, boundary).valid);
-  const double before = WorstRadiusRatio(p, tets);
+  const double before = myomesh_test::WorstRadiusRatio(p, tets);
   const ImprovementStats stats = ImproveByFlips(p, tets, origins, 1.0);
-  const double after = WorstRadiusRatio(p, tets);
+  const double after = myomesh_test::WorstRadiusRatio(p, tets);
   std::cout << "hand-made pair: " << stats.flips23 << " 2-3 flips, " << tets.size()
             << " tets, worst radius ratio " << before << " -> " << after << "\n";
   MYOMESH_CHECK(stats.flips23 == 1 && tets.size() == 3);

@@ -1,0 +1,22 @@
+// Moving the interior points (Steiner points of the front and of the cavities) to raise the worst
+// tetrahedron around each. Input points never move: both surfaces keep their geometry.
+#pragma once
+
+#include "Types.h"
+
+namespace myomesh
+{
+struct SmoothingStats
+{
+  Id moved = 0;  // accepted moves, over all passes
+  Id passes = 0;
+};
+
+// Points with id >= firstMovable may move. Each pass visits them in id order and tries, for each,
+// a few positions: towards the mean of its neighbours (Laplacian, line-searched) and away from
+// the face opposite it in its worst tet. A position is taken only when every tet of the point's
+// star stays positively oriented (exact test) and the star's smallest radius ratio rises, so the
+// mesh stays valid and its worst element never gets worse. Passes stop when one moves nothing.
+SmoothingStats SmoothInteriorPoints(
+  std::vector<Vec3>& points, const std::vector<Tet>& tets, Id firstMovable, int maximumPasses = 4);
+}
