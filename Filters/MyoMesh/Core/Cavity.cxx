@@ -963,15 +963,26 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       return Outcome::Failed;
     }
     const TetOrigin origin = flipped || growth > 0 ? TetOrigin::Flip : TetOrigin::Cavity;
-    if (this->FlipFlatQuads(region) > 0)
+    // Flat gaps first in a small cavity; a large one is mostly filled by its Delaunay cells first
+    // (flipping there first cost the benchmark's ico-l its 61 s run: no mesh in 600 s).
+    auto flipFlatGaps = [&]() {
+      if (this->FlipFlatQuads(region) > 0)
+      {
+        flipped = true;
+        region = this->Alive(region);
+        if (!region.empty())
+        {
+          region = this->Component(region[0]);
+        }
+      }
+    };
+    if (region.size() <= SmallCavity)
     {
-      flipped = true;
-      region = this->Alive(region);
+      flipFlatGaps();
       if (region.empty())
       {
         break;
       }
-      region = this->Component(region[0]);
     }
     if (!flipped && growth == 0)
     {
@@ -991,6 +1002,11 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       if (!region.empty())
       {
         region = this->Component(region[0]);
+        flipFlatGaps();
+      }
+      if (region.empty())
+      {
+        break;
       }
     }
     this->FillFromVertices(region, origin);
