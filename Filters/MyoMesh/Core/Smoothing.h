@@ -13,8 +13,8 @@ struct SmoothingStats
 };
 
 // Points with id >= firstMovable may move. Each pass visits them in id order and tries, for each,
-// a few positions: towards the mean of its neighbours (Laplacian, line-searched) and away from
-// the face opposite it in its worst tet. A position is taken only when every tet of the point's
+// a few positions: towards the mean of the other vertices of its tets, each counted once per tet
+// (a Laplacian step, line-searched), and away from the face opposite it in its worst tet. A position is taken only when every tet of the point's
 // star stays positively oriented (exact test) and the star's smallest radius ratio rises, so the
 // mesh stays valid and its worst element never gets worse. Passes stop when one moves nothing.
 SmoothingStats SmoothInteriorPoints(
