@@ -254,6 +254,15 @@ def mode_phantom_default(myomesh, workdir):
     check_mesh_summary(summary, result, output)
     if summary:
         check(summary.get("MeshingMethod") == 0, "the default method is not the advancing front")
+        check(summary.get("SmoothingMoves", 0) > 0, "the default run smoothed no interior point")
+    # The paper's output: no flips, no smoothing.
+    output = os.path.join(workdir, "paper.vtu")
+    result = run(myomesh, ["--phantom", "--no-perfusion", "--no-improve", "--json", "-o", output], workdir)
+    summary = parse_json(result)
+    check_mesh_summary(summary, result, output)
+    if summary:
+        check(summary.get("SmoothingMoves") == 0 and summary.get("ImprovementFlips23") == 0
+              and summary.get("ImprovementFlips32") == 0, "--no-improve still flipped or smoothed")
     # The other method: its own mesh, and the summary says which method made it.
     output = os.path.join(workdir, "delaunay.vtu")
     result = run(myomesh, ["--phantom", "--no-perfusion", "--method", "delaunay", "--json", "-o",
