@@ -52,8 +52,8 @@ struct MesherOptions
   // Work budget of one run, in candidate tests (a candidate node judged against the restrictions,
   // or one intersection test) per input face (at least 250 faces): past it the run fails and the
   // next variant starts. Successful runs take 40 to 1100 per face (thin, ico-m); failing ones go on
-  // for many thousands. It keeps an input the mesher cannot handle from running on for an hour or more, and
-  // being a count, not a clock, it gives the same outcome on every machine.
+  // for many thousands. It keeps an input the mesher cannot handle from running on for an hour or
+  // more, and being a count, not a clock, it gives the same outcome on every machine.
   Id maximumTestsPerFace = 4000;
   // 2-3 and 3-2 flips and edge removal on the finished mesh, worst tet first (never touching the
   // boundary), and smoothing of the interior points; false gives the paper's output as the front
