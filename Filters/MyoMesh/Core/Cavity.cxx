@@ -76,6 +76,9 @@ private:
   // The grown cavity: the component of a surviving region face or of a face around the absorbed tets.
   std::vector<Id> Regrown(const std::vector<Id>& region, const std::vector<Id>& absorbed) const;
   std::vector<Id> Alive(const std::vector<Id>& region) const;
+  // What is still open of the region after a step closed part of it: the connected part of its
+  // live faces that holds the first of them (empty when all are closed).
+  std::vector<Id> StillOpen(const std::vector<Id>& region) const;
   std::string Describe(const std::vector<Id>& region) const;
 
   // A Delaunay cell folded onto a cavity face by less than 2 degrees would leave a gap no tet fills.
@@ -125,6 +128,12 @@ std::vector<Id> CavityCloser::Vertices(const std::vector<Id>& faces) const
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+std::vector<Id> CavityCloser::StillOpen(const std::vector<Id>& region) const
+{
+  const std::vector<Id> alive = this->Alive(region);
+  return alive.empty() ? alive : this->Component(alive[0]);
 }
 
 std::vector<Id> CavityCloser::Alive(const std::vector<Id>& region) const
@@ -969,11 +978,7 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       if (this->FlipFlatQuads(region) > 0)
       {
         flipped = true;
-        region = this->Alive(region);
-        if (!region.empty())
-        {
-          region = this->Component(region[0]);
-        }
+        region = this->StillOpen(region);
       }
     };
     if (region.size() <= SmallCavity)
@@ -998,12 +1003,8 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
     {
       // Large: what the Delaunay cells cover first, then the small pieces left.
       M.FillByDelaunay(region, 1e-6, CavityFoldCosine);
-      region = this->Alive(region);
-      if (!region.empty())
-      {
-        region = this->Component(region[0]);
-        flipFlatGaps();
-      }
+      region = this->StillOpen(region);
+      flipFlatGaps();
       if (region.empty())
       {
         break;

@@ -82,7 +82,7 @@ private:
   void DropLastPoint();
   void Snapshot(MeshResult& result);
   bool StepLimitReached() const;
-  // True once the user aborted or the run used up its budget of intersection tests.
+  // True once the user aborted or the run used up its budget of candidate tests.
   bool Aborted();
   std::string ExhaustedMessage() const;
 

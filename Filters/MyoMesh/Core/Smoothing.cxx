@@ -66,8 +66,8 @@ SmoothingStats SmoothInteriorPoints(
         continue;
       }
       const Vec3 x = points[v];
-      const double current = StarQuality(points, tets, star, v, x);
-      // The neighbours' mean, the worst tet, and the star's mean edge to scale the steps.
+      // The neighbours' mean, the worst tet (its quality is the star's), and the star's mean edge
+      // to scale the steps. The mesh is valid, so every tet of the star is positive here.
       Vec3 mean{ 0, 0, 0 };
       int count = 0;
       double edge = 0.0, worstQuality = std::numeric_limits<double>::max();
@@ -130,6 +130,7 @@ SmoothingStats SmoothInteriorPoints(
           tries.push_back({ x[0] + step * normal[0], x[1] + step * normal[1], x[2] + step * normal[2] });
         }
       }
+      const double current = worstQuality;
       double best = current;
       Vec3 bestPosition = x;
       for (const Vec3& p : tries)

@@ -72,7 +72,7 @@ int main()
   MYOMESH_CHECK(AllPositive(points, tets));
   MYOMESH_CHECK(std::equal(before.begin(), before.begin() + 8, points.begin()));
 
-  // At the centre the star is symmetric: no try raises its worst tet, nothing moves.
+  // At the centre of the cube no try raises the star's worst tet: nothing moves.
   Cube({ 0.5, 0.5, 0.5 }, points, tets);
   const SmoothingStats still = SmoothInteriorPoints(points, tets, 8);
   MYOMESH_CHECK(still.moved == 0);
