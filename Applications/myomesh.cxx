@@ -122,6 +122,10 @@ Perfusion options (with --perfusion or --phantom):
                          default 100; negative: refine every tetrahedron)
   --max-subdivision-level N  bisection levels of adaptive subdivision (0..30, default 3; 0: off)
   --min-edge-length L    do not refine tetrahedra whose longest edge is below 2 L (default 0)
+  --subdivision-criterion NAME  variance (the paper's, default: vertex-value variance above
+                         --variance-threshold) or interpolation-error (an edge misses the image
+                         at its midpoint by more than --interpolation-error-threshold)
+  --interpolation-error-threshold P  percentage points (default 5)
   --perfusion-error      add PerfusionL2Error (RMS of mesh field minus image, % points)
   --write-perfusion FILE also write the perfusion image used (.vti)
   --no-perfusion         with --phantom: mesh the phantom without its perfusion image
@@ -181,6 +185,8 @@ struct Options
   // Perfusion.
   std::optional<std::string> perfusionArray;
   std::optional<double> perfusionReference, defectThreshold, varianceThreshold, minimumEdgeLength;
+  std::optional<int> subdivisionCriterion;
+  std::optional<double> interpolationErrorThreshold;
   std::optional<int> maximumSubdivisionLevel;
   bool perfusionError = false;
   bool noPerfusion = false;
@@ -358,6 +364,19 @@ Options ParseCommandLine(int argc, char* argv[])
       o.maximumSubdivisionLevel = ParseInteger<int>(name, value(), 0, 30);
     else if (name == "--min-edge-length")
       o.minimumEdgeLength = ParsePositive(name, value(), 0.0, 1e300);
+    else if (name == "--subdivision-criterion")
+    {
+      const std::string v = value();
+      if (v == "variance")
+        o.subdivisionCriterion = vtkMyocardiumMesher::VERTEX_VARIANCE;
+      else if (v == "interpolation-error")
+        o.subdivisionCriterion = vtkMyocardiumMesher::INTERPOLATION_ERROR;
+      else
+        throw UsageError("invalid value '" + v +
+          "' for --subdivision-criterion (expected variance or interpolation-error)");
+    }
+    else if (name == "--interpolation-error-threshold")
+      o.interpolationErrorThreshold = ParsePositive(name, value(), 0.0, 1e300);
     else if (name == "--perfusion-error")
       o.perfusionError = flag();
     else if (name == "--no-perfusion")
@@ -984,6 +1003,10 @@ int Run(const Options& o)
     mesher->SetMaximumSubdivisionLevel(*o.maximumSubdivisionLevel);
   if (o.minimumEdgeLength)
     mesher->SetMinimumEdgeLength(*o.minimumEdgeLength);
+  if (o.subdivisionCriterion)
+    mesher->SetSubdivisionCriterion(*o.subdivisionCriterion);
+  if (o.interpolationErrorThreshold)
+    mesher->SetInterpolationErrorThreshold(*o.interpolationErrorThreshold);
   mesher->SetComputePerfusionError(o.perfusionError);
   if (o.method)
     mesher->SetMethod(*o.method);

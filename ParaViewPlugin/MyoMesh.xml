@@ -543,6 +543,37 @@
           (world units, mm). 0: no bound besides Maximum Subdivision Level.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SubdivisionCriterion"
+                         label="Subdivision Criterion"
+                         command="SetSubdivisionCriterion"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Vertex variance (paper)" />
+          <Entry value="1" text="Interpolation error" />
+        </EnumerationDomain>
+        <Documentation>
+          Which tetrahedra adaptive subdivision bisects. Vertex variance (the paper's):
+          PerfusionVariance above Perfusion Variance Threshold, which flags every steep region,
+          also where the field is linear. Interpolation error: the image is sampled at each
+          edge's midpoint and a tetrahedron is bisected while an edge misses it by more than
+          Interpolation Error Threshold; it flags where the field bends (a blurred wall's
+          mid-wall peak) and reaches a given L2 error with fewer tetrahedra.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="InterpolationErrorThreshold"
+                            label="Interpolation Error Threshold"
+                            command="SetInterpolationErrorThreshold"
+                            number_of_elements="1"
+                            default_values="5.0">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          With the interpolation-error criterion: the largest tolerated difference (percentage
+          points of the reference) between the image at an edge's midpoint and the mean of the
+          edge's two vertex values, in a tetrahedron of the mean size before refinement (a
+          smaller one tolerates more, by the square root of the volume ratio).
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ComputePerfusionError"
                          label="Compute Perfusion Error"
                          command="SetComputePerfusionError"
@@ -564,6 +595,8 @@
         <Property name="PerfusionVarianceThreshold" />
         <Property name="MaximumSubdivisionLevel" />
         <Property name="MinimumEdgeLength" />
+        <Property name="SubdivisionCriterion" />
+        <Property name="InterpolationErrorThreshold" />
         <Property name="ComputePerfusionError" />
       </PropertyGroup>
 

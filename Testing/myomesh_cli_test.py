@@ -158,6 +158,7 @@ def mode_help(myomesh, workdir):
                  "--phantom-scale", "--phantom-resolution", "--write-surfaces", "--version",
                  "--perfusion-array", "--perfusion-reference", "--defect-threshold",
                  "--variance-threshold", "--max-subdivision-level", "--min-edge-length",
+                 "--subdivision-criterion", "--interpolation-error-threshold",
                  "--write-perfusion", "--no-perfusion", "--phantom-fwhm", "--phantom-noise",
                  "--phantom-defect-angle", "--phantom-defect-severity", ".nii.gz", ".nrrd", ".mha"]:
         check(word in result.stdout, "--help does not document " + word)
@@ -198,6 +199,10 @@ def mode_usage(myomesh, workdir):
          r"unsupported perfusion format"),
         (["--phantom", "--defect-threshold", "-5", "-o", out], r"invalid value '-5' for --defect-threshold"),
         (["--phantom", "--max-subdivision-level", "31", "-o", out], r"--max-subdivision-level"),
+        (["--phantom", "--subdivision-criterion", "gradient", "-o", out],
+         r"invalid value 'gradient' for --subdivision-criterion"),
+        (["--phantom", "--interpolation-error-threshold", "-1", "-o", out],
+         r"invalid value '-1' for --interpolation-error-threshold"),
         (["--phantom", "--phantom-defect-direction", "1,2", "-o", out], r"--phantom-defect-direction"),
         (["--phantom", "--write-perfusion", os.path.join(workdir, "p.mha"), "-o", out], r"--write-perfusion"),
         (["--endo", endo, "--epi", epi, "--phantom-fwhm", "0", "-o", out], r"need --phantom"),
@@ -416,6 +421,22 @@ def mode_phantom_quantification(myomesh, workdir):
             check(grid.GetPointData().GetArray(name) is not None, "point array %s missing" % name)
         for name in ("PerfusionMean", "PerfusionVariance", "Origin"):
             check(grid.GetCellData().GetArray(name) is not None, "cell array %s missing" % name)
+    # The interpolation-error criterion meets the same goal, and refinement by it more than
+    # halves the L2 error of the unrefined mesh (measured 2.77 -> 0.66 points, README).
+    result = run(myomesh, ["--phantom", "--phantom-fwhm", "0", "--max-subdivision-level", "0",
+                           "--perfusion-error", "--json", "-o", output], workdir)
+    unrefined = parse_json(result).get("PerfusionL2Error")
+    result = run(myomesh, ["--phantom", "--phantom-fwhm", "0", "--subdivision-criterion", "interpolation-error",
+                           "--interpolation-error-threshold", "2.5", "--max-subdivision-level", "8",
+                           "--perfusion-error", "--json", "-o", output], workdir)
+    summary = parse_json(result)
+    check_mesh_summary(summary, result, output)
+    measured, error = summary.get("DefectExtent"), summary.get("PerfusionL2Error")
+    if check(isinstance(measured, float), "DefectExtent missing"):
+        check(abs(measured - truth) < 2.0, "interpolation error: defect extent %r, true %r" % (measured, truth))
+    check(summary.get("NumberOfRefinedTetrahedra", 0) > 0, "interpolation error: no refinement happened")
+    if check(isinstance(unrefined, float) and isinstance(error, float), "PerfusionL2Error missing"):
+        check(error < 0.5 * unrefined, "interpolation error: L2 error %r, unrefined %r" % (error, unrefined))
     result = run(myomesh, ["--phantom", "--no-perfusion", "--json", "-o", output], workdir)
     summary = parse_json(result)
     check_mesh_summary(summary, result, output)

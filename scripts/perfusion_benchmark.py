@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Adaptive subdivision against uniform refinement of the same mesh: tetrahedra needed to reach a
 given L2 error of the mesh-interpolated perfusion against the image (PerfusionL2Error, RMS in
-percentage points of the reference, by quadrature in the filter), and the defect extent against
-the variance threshold. Runs the built myomesh CLI on the phantom with its synthetic SPECT.
+percentage points of the reference, by quadrature in the filter), with either subdivision
+criterion (vertex variance, the paper's; interpolation error at edge midpoints), and the defect
+extent against the thresholds. Runs the built myomesh CLI on the phantom with its synthetic SPECT.
 
     /usr/bin/python3 scripts/perfusion_benchmark.py [--myomesh build/bin/myomesh]
 
@@ -49,37 +50,44 @@ def main():
         for level in range(0, args.max_level + 1):
             j = run(args.myomesh, image + ["--variance-threshold", "-1", "--max-subdivision-level", str(level)])
             uniform.append((j["NumberOfTetrahedra"], j["PerfusionL2Error"], j["DefectExtent"]))
-        adaptive = []
-        for threshold in (400, 100, 25, 5, 1, 0.2):
-            j = run(args.myomesh, image + ["--variance-threshold", str(threshold),
-                                            "--max-subdivision-level", str(args.max_level + 4)])
-            adaptive.append((threshold, j["NumberOfTetrahedra"], j["PerfusionL2Error"], j["DefectExtent"],
-                             j["TrueDefectExtent"]))
-        truth = adaptive[0][4]
+        criteria = [("variance > %g", "variance", "--variance-threshold", (400, 100, 25, 5, 1, 0.2)),
+                    ("interpolation error > %g", "interpolation-error", "--interpolation-error-threshold",
+                     (20, 10, 5, 2.5, 1.25, 0.6, 0.3))]
+        adaptive = {}
+        for label, criterion, option, thresholds in criteria:
+            adaptive[label] = []
+            for threshold in thresholds:
+                j = run(args.myomesh, image + ["--subdivision-criterion", criterion, option, str(threshold),
+                                                "--max-subdivision-level", str(args.max_level + 4)])
+                adaptive[label].append((threshold, j["NumberOfTetrahedra"], j["PerfusionL2Error"],
+                                        j["DefectExtent"], j["TrueDefectExtent"]))
+        truth = adaptive[criteria[0][0]][0][4]
         print("### %s; true defect extent %.3f %%\n" % (title, truth))
         print("| refinement | tets | L2 error (% points) | defect extent % | error (pp) |")
         print("|---|---:|---:|---:|---:|")
         for level, (n, e, x) in enumerate(uniform):
             print("| uniform, level %d | %d | %.3f | %.3f | %+.3f |" % (level, n, e, x, x - truth))
-        for threshold, n, e, x, _ in adaptive:
-            print("| adaptive, variance > %g | %d | %.3f | %.3f | %+.3f |" % (threshold, n, e, x, x - truth))
+        for label, series in adaptive.items():
+            for threshold, n, e, x, _ in series:
+                print("| adaptive, %s | %d | %.3f | %.3f | %+.3f |" % (label % threshold, n, e, x, x - truth))
         print()
         ucurve = [(n, e) for n, e, _ in uniform]
-        acurve = [(n, e) for _, n, e, _, _ in adaptive] + [(uniform[0][0], uniform[0][1])]
-        print("| target L2 error | uniform tets | adaptive tets | ratio |")
-        print("|---:|---:|---:|---:|")
-        lo = max(min(e for _, e in ucurve), min(e for _, e in acurve))
+        acurves = {label: [(n, e) for _, n, e, _, _ in series] + [(uniform[0][0], uniform[0][1])]
+                   for label, series in adaptive.items()}
+        names = [label.split(" >")[0] for label in acurves]
+        print("| target L2 error | uniform tets | " + " | ".join("%s tets | ratio" % n for n in names) + " |")
+        print("|---:|---:|" + "---:|---:|" * len(names))
+        lo = max(min(e for _, e in ucurve), max(min(e for _, e in c) for c in acurves.values()))
         hi = uniform[0][1]
         for k in range(1, 5):
             target = hi * (lo / hi) ** (k / 4.0)
-            u, a = tets_for(ucurve, target), tets_for(acurve, target)
-            if u and a:
-                print("| %.3f | %.0f | %.0f | %.1f |" % (target, u, a, u / a))
-            else:
-                print("| %.3f | %s | %s | - |" % (target, "%.0f" % u if u else "not reached",
-                                                    "%.0f" % a if a else "not reached"))
+            u = tets_for(ucurve, target)
+            cells = ["%.3f" % target, "%.0f" % u if u else "not reached"]
+            for curve in acurves.values():
+                a = tets_for(curve, target)
+                cells += ["%.0f" % a if a else "not reached", "%.1f" % (u / a) if u and a else "-"]
+            print("| " + " | ".join(cells) + " |")
         print()
-
 
 if __name__ == "__main__":
     main()

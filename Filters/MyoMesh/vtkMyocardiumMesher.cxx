@@ -540,10 +540,14 @@ int vtkMyocardiumMesher::RequestData(
       work.numberOfShellPoints = static_cast<myomesh::Id>(shell.points.size());
       myomesh::RefinementOptions refineOptions;
       refineOptions.varianceThreshold = this->PerfusionVarianceThreshold;
+      refineOptions.criterion = this->SubdivisionCriterion == INTERPOLATION_ERROR
+        ? myomesh::RefinementCriterion::InterpolationError
+        : myomesh::RefinementCriterion::VertexVariance;
+      refineOptions.interpolationErrorThreshold = this->InterpolationErrorThreshold;
       refineOptions.maximumLevel = this->MaximumSubdivisionLevel;
       refineOptions.minimumEdgeLength = this->MinimumEdgeLength;
       const std::size_t before = work.points.size();
-      refinement = myomesh::RefineByVariance(work, refineOptions,
+      refinement = myomesh::RefineInhomogeneous(work, refineOptions,
         [&sampler, reference](const myomesh::Vec3& p)
         {
           double value = 0.0;
@@ -754,5 +758,7 @@ void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PerfusionVarianceThreshold: " << this->PerfusionVarianceThreshold << "\n";
   os << indent << "MaximumSubdivisionLevel: " << this->MaximumSubdivisionLevel << "\n";
   os << indent << "MinimumEdgeLength: " << this->MinimumEdgeLength << "\n";
+  os << indent << "SubdivisionCriterion: " << this->SubdivisionCriterion << "\n";
+  os << indent << "InterpolationErrorThreshold: " << this->InterpolationErrorThreshold << "\n";
   os << indent << "ComputePerfusionError: " << this->ComputePerfusionError << "\n";
 }

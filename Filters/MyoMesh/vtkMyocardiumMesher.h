@@ -46,8 +46,9 @@
  *    wall as long as it is more than 5 % of the samples, and it is insensitive to a few outliers.
  *    The reference stays fixed during refinement.
  *  - Adaptive subdivision (MaximumSubdivisionLevel > 0): tetrahedra whose PerfusionVariance exceeds
- *    PerfusionVarianceThreshold are bisected across their longest edge with conforming closure
- *    (myomesh::RefineByVariance), new points sampled from the image; new boundary points lie on
+ *    PerfusionVarianceThreshold (or, with SubdivisionCriterion INTERPOLATION_ERROR, whose edges
+ *    miss the image at their midpoints by more than InterpolationErrorThreshold) are bisected across their longest edge with conforming closure
+ *    (myomesh::RefineInhomogeneous), new points sampled from the image; new boundary points lie on
  *    the input triangles (boundary faces become a refinement of them). Refined tetrahedra get
  *    Origin 5 (myomesh::TetOrigin::Refined).
  *  - Quantification (field data, exact integration of the piecewise-linear PerfusionPercent, no
@@ -233,6 +234,38 @@ public:
   vtkGetMacro(MinimumEdgeLength, double);
   ///@}
 
+  enum SubdivisionCriterionType
+  {
+    VERTEX_VARIANCE = 0,    // the paper's: variance of the four vertex values
+    INTERPOLATION_ERROR = 1 // the largest edge-midpoint surplus |f(mid) - mean of the ends|
+  };
+
+  ///@{
+  /**
+   * Which tetrahedra adaptive subdivision bisects. VERTEX_VARIANCE (default, the paper's):
+   * PerfusionVariance above PerfusionVarianceThreshold; it flags every steep region, also where
+   * the field is linear and the mesh already reproduces it. INTERPOLATION_ERROR: the image is
+   * sampled at the midpoint of each edge, and a tetrahedron is bisected while one of its edges
+   * misses the midpoint value by more than InterpolationErrorThreshold (percentage points,
+   * default 5) times sqrt(mean tetrahedron volume before refinement / its volume): the threshold
+   * holds for a tetrahedron of mean size, and a smaller one, whose share of the L2 error is
+   * smaller, tolerates more. It flags where the field bends, including a peak inside a
+   * tetrahedron whose vertices agree (the middle of a blurred wall), not where it is steep but
+   * linear, and reaches a given L2 error with fewer tetrahedra (README,
+   * scripts/perfusion_benchmark.py). A negative PerfusionVarianceThreshold still means uniform
+   * refinement.
+   */
+  vtkSetClampMacro(SubdivisionCriterion, int, VERTEX_VARIANCE, INTERPOLATION_ERROR);
+  vtkGetMacro(SubdivisionCriterion, int);
+  void SetSubdivisionCriterionToVertexVariance() { this->SetSubdivisionCriterion(VERTEX_VARIANCE); }
+  void SetSubdivisionCriterionToInterpolationError()
+  {
+    this->SetSubdivisionCriterion(INTERPOLATION_ERROR);
+  }
+  vtkSetClampMacro(InterpolationErrorThreshold, double, 0.0, 1e300);
+  vtkGetMacro(InterpolationErrorThreshold, double);
+  ///@}
+
   ///@{
   /**
    * When on, field data PerfusionL2Error gets the root-mean-square difference (percentage points)
@@ -268,6 +301,8 @@ protected:
   double PerfusionVarianceThreshold = 100.0;
   int MaximumSubdivisionLevel = 3;
   double MinimumEdgeLength = 0.0;
+  int SubdivisionCriterion = VERTEX_VARIANCE;
+  double InterpolationErrorThreshold = 5.0;
   bool ComputePerfusionError = false;
 
 private:

@@ -31,6 +31,8 @@ def field(data, name):
 
 
 def close(value, expected, tolerance=1e-9):
+    if isinstance(expected, str):  # an enumeration: its entry's text
+        return getattr(value, "GetData", lambda: value)() == expected
     return value is not None and abs(value - expected) <= tolerance * max(1.0, abs(expected))
 
 
@@ -90,7 +92,8 @@ def check_perfusion(proxies, phantom, unperfused_cells):
                                         Epicardium=simple.OutputPort(phantom, 1))
     mesher_defaults = {
         "PerfusionReference": 0.0, "DefectThreshold": 60.0, "PerfusionVarianceThreshold": 100.0,
-        "MaximumSubdivisionLevel": 3, "MinimumEdgeLength": 0.0, "ComputePerfusionError": 0}
+        "MaximumSubdivisionLevel": 3, "MinimumEdgeLength": 0.0, "SubdivisionCriterion": "Vertex variance (paper)",
+        "InterpolationErrorThreshold": 5.0, "ComputePerfusionError": 0}
     check_defaults(plain, "mesher", mesher_defaults)
     # Without a Perfusion input the array list is empty and the name stays '' (active scalars).
     check(plain.PerfusionArrayName == "", "PerfusionArrayName %r" % plain.PerfusionArrayName)

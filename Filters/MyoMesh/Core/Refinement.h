@@ -9,11 +9,33 @@
 
 namespace myomesh
 {
+// What makes a tetrahedron "inhomogeneous" enough to be bisected.
+enum class RefinementCriterion
+{
+  // The seed paper's: the population variance of its four vertex values exceeds
+  // varianceThreshold. Large on any steep field, also on a linear one the mesh already
+  // represents exactly.
+  VertexVariance = 0,
+  // The interpolation error the mesh makes: the largest |f(midpoint) - mean of the two ends| over
+  // its six edges (the hierarchical surplus, f sampled at the midpoint), times
+  // sqrt(volume / mean volume of the tetrahedra before refinement), exceeds
+  // interpolationErrorThreshold. Zero on a linear field, large where the field bends, also
+  // inside a tetrahedron whose vertices agree (a peak in the middle of the wall). The weight
+  // makes the threshold the surplus tolerated in a tetrahedron of mean size, and smaller
+  // tetrahedra tolerate more in proportion to their smaller share of the L2 error.
+  InterpolationError = 1,
+};
+
 struct RefinementOptions
 {
+  RefinementCriterion criterion = RefinementCriterion::VertexVariance;
   // A tetrahedron is refined while the (population) variance of its four vertex values exceeds
-  // this. A negative value refines every tetrahedron (uniform refinement, for comparisons).
+  // this. A negative value refines every tetrahedron (uniform refinement, for comparisons),
+  // whatever the criterion.
   double varianceThreshold = 100.0;
+  // For RefinementCriterion::InterpolationError: the largest edge-midpoint surplus tolerated
+  // (units of the field).
+  double interpolationErrorThreshold = 5.0;
   // Only tetrahedra made by fewer than this many bisections are chosen (0: no refinement). The
   // conforming closure may still split a tetrahedron that was not chosen.
   int maximumLevel = 3;
@@ -40,14 +62,14 @@ struct RefinableMesh
   // Points with ids below this are the shell's points: they never move, and new boundary points
   // are computed from them (see Refinement.cxx).
   Id numberOfShellPoints = 0;
-  // Bisection level of every tetrahedron (0 for the mesher's); filled by RefineByVariance.
+  // Bisection level of every tetrahedron (0 for the mesher's); filled by RefineInhomogeneous.
   std::vector<int> tetLevels;
 };
 
 struct RefinementStats
 {
   Id passes = 0;
-  Id chosenTets = 0;      // tetrahedra chosen for their variance
+  Id chosenTets = 0;      // tetrahedra chosen by the criterion
   Id splitEdges = 0;      // edges bisected (one new point each)
   Id boundarySplits = 0;  // of those, edges on the boundary (new point on an input triangle)
   Id closureSplits = 0;   // edges split only to keep the longest-edge rule (Rivara's LEPP)
@@ -62,9 +84,12 @@ using FieldSampler = std::function<double(const Vec3&)>;
 // Refines `mesh` in place. Every tetrahedron split keeps its orientation, every face stays shared
 // by the same number of tetrahedra (no hanging nodes), split tetrahedra get TetOrigin::Refined,
 // and a boundary edge is cut at its midpoint computed from the input triangle's own vertices.
-RefinementStats RefineByVariance(
+RefinementStats RefineInhomogeneous(
   RefinableMesh& mesh, const RefinementOptions& options, const FieldSampler& sample);
 
 // Population variance of four values.
 double VertexVariance(double a, double b, double c, double d);
+
+// |f(midpoint) - (fa + fb) / 2|: what linear interpolation along an edge misses at its middle.
+double MidpointSurplus(double fa, double fb, double fMidpoint);
 }

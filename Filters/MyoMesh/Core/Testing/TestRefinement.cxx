@@ -7,6 +7,7 @@
 #include "MeshValidation.h"
 #include "Mesher.h"
 #include "PerfusionQuantification.h"
+#include "Quality.h"
 #include "Refinement.h"
 #include "ShellPreparation.h"
 
@@ -107,7 +108,7 @@ int main()
   options.varianceThreshold = 100.0;
   options.maximumLevel = 6;
   options.minimumEdgeLength = 0.0;
-  const RefinementStats stats = RefineByVariance(refined, options, step);
+  const RefinementStats stats = RefineInhomogeneous(refined, options, step);
   std::cout << "step refinement: " << stats.tetsBefore << " -> " << stats.tetsAfter << " tets in "
             << stats.passes << " passes, " << stats.splitEdges << " edges split ("
             << stats.boundarySplits << " on the boundary, " << stats.closureSplits
@@ -276,7 +277,7 @@ int main()
     RefinementOptions all;
     all.varianceThreshold = -1.0;
     all.maximumLevel = 2;
-    const RefinementStats s = RefineByVariance(uniform, all, step);
+    const RefinementStats s = RefineInhomogeneous(uniform, all, step);
     const RefinedValidationReport u =
       ValidateRefinedMesh(uniform.points, uniform.tets, shell.points, shell.faces);
     std::cout << "uniform 2 levels: " << s.tetsBefore << " -> " << s.tetsAfter << " tets, valid "
@@ -287,8 +288,76 @@ int main()
     RefinableMesh none = ToRefinable(shell, mesh, step);
     RefinementOptions tooShort = options;
     tooShort.minimumEdgeLength = longestInitialEdge;
-    const RefinementStats n = RefineByVariance(none, tooShort, step);
+    const RefinementStats n = RefineInhomogeneous(none, tooShort, step);
     MYOMESH_CHECK(n.tetsAfter == n.tetsBefore);
+  }
+
+  // The interpolation-error criterion looks at what the mesh misses, not at how steep the field
+  // is. A steep linear field (20 % per mm) is interpolated exactly: the variance criterion
+  // refines it, this one leaves it alone. A field that bends (a ridge across the ventricle) is
+  // refined until every tetrahedron meets the threshold or is at the maximum level, and the
+  // refined mesh is valid.
+  {
+    const FieldSampler linear = [](const Vec3& p) { return 60.0 + 20.0 * p[0]; };
+    RefinementOptions byError;
+    byError.criterion = RefinementCriterion::InterpolationError;
+    byError.interpolationErrorThreshold = 1.0;
+    byError.maximumLevel = 4;
+    RefinableMesh flat = ToRefinable(shell, mesh, linear);
+    const RefinementStats e = RefineInhomogeneous(flat, byError, linear);
+    RefinableMesh flatByVariance = ToRefinable(shell, mesh, linear);
+    const RefinementStats v = RefineInhomogeneous(flatByVariance, options, linear);
+    std::cout << "linear field: interpolation error " << e.tetsBefore << " -> " << e.tetsAfter
+              << " tets, variance " << v.tetsBefore << " -> " << v.tetsAfter << "\n";
+    MYOMESH_CHECK(e.tetsAfter == e.tetsBefore);
+    MYOMESH_CHECK(v.tetsAfter > 2 * v.tetsBefore);
+
+    const FieldSampler ridge = [](const Vec3& p) { return 100.0 - p[0] * p[0]; };
+    double meanVolume = 0;
+    for (const Tet& t : mesh.tets)
+      meanVolume += SignedVolume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]],
+                      mesh.points[t[3]]) / mesh.tets.size();
+    // The criterion's measure, recomputed here from its definition: the largest midpoint surplus
+    // of the tetrahedron's edges times sqrt(volume / mean volume before refinement).
+    auto indicator = [&](const RefinableMesh& m, const Tet& t) {
+      double worst = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+        {
+          const Vec3 &a = m.points[t[i]], &b = m.points[t[j]];
+          const Vec3 mid{ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
+          worst = std::max(worst, MidpointSurplus(ridge(a), ridge(b), ridge(mid)));
+        }
+      return worst *
+        std::sqrt(SignedVolume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) /
+          meanVolume);
+    };
+    RefinableMesh bent = ToRefinable(shell, mesh, ridge);
+    Id above = 0;
+    for (const Tet& t : bent.tets)
+      above += indicator(bent, t) > byError.interpolationErrorThreshold;
+    const RefinementStats b = RefineInhomogeneous(bent, byError, ridge);
+    const RefinedValidationReport br =
+      ValidateRefinedMesh(bent.points, bent.tets, shell.points, shell.faces);
+    Id left = 0;
+    for (std::size_t t = 0; t < bent.tets.size(); ++t)
+    {
+      if (indicator(bent, bent.tets[t]) > byError.interpolationErrorThreshold)
+      {
+        ++left;
+        MYOMESH_CHECK(bent.tetLevels[t] >= byError.maximumLevel);
+      }
+    }
+    std::cout << "ridge field: " << b.tetsBefore << " -> " << b.tetsAfter << " tets; above the "
+              << "threshold " << above << " before, " << left << " after (at the maximum level); valid "
+              << br.valid << "\n" << br.message;
+    MYOMESH_CHECK(above > 0);
+    MYOMESH_CHECK(br.valid);
+    MYOMESH_CHECK(b.tetsAfter > 2 * b.tetsBefore);
+    MYOMESH_CHECK(left < above);
+    for (std::size_t q = 0; q < bent.points.size(); ++q)
+      MYOMESH_CHECK(bent.values[q] == ridge(bent.points[q])); // new points sampled, not interpolated
+    MYOMESH_CHECK(MidpointSurplus(10.0, 20.0, 17.0) == 2.0);
   }
   return MYOMESH_TEST_RESULT();
 }
