@@ -765,7 +765,7 @@ bool FrontMesher::Advance(TetOrigin origin)
   // The last look at a face: any frontier vertex near it, and flatter tets, so that a thin crack
   // where two parts of the front meet is closed while the front is still there.
   CandidateRules lastLook;
-  lastLook.minimumRadiusRatio = 1e-6;
+  lastLook.minimumRadiusRatio = this->Options.flatRadiusRatio;
   std::vector<Id> candidates;
   while (const ActiveEntry* top = this->TopActive())
   {
@@ -896,7 +896,7 @@ bool FrontMesher::StartFromDelaunay()
   // Folds tighter than 0.05 degrees only: the 2 degrees of the cavity stage reject most cells
   // next to fine curved surfaces (ico-l: 5049 cells, a tenth of the volume, left to a slow front),
   // while the folds that matter, over a rounded planar quad, are at rounding level.
-  if (this->FillByDelaunay(all, 1e-6, 0.99999961923064) == 0)
+  if (this->FillByDelaunay(all, this->Options.flatRadiusRatio, 0.99999961923064) == 0)
   {
     return false; // nothing to start from: the ordinary initial tetrahedron
   }
@@ -1083,16 +1083,26 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // not use the seed; its variants differ in clearance and in whether the front that finishes it
   // may place points (what it leaves are gaps next to the surfaces, where a placed point can make
   // a thin region thinner: ico-l meshes in 35 s without them and not in 300 s with them).
+  // Last, runs that accept any positive tet (exactly positive orientation, radius ratio not
+  // rounded to 0) where a cavity or the Delaunay start would refuse one flatter than
+  // flatRadiusRatio. Where two parts of the front meet along points that
+  // are coplanar in exact arithmetic but off the plane by rounding (the shared land-m: endo- and
+  // epicardial rings at the same angles put whole meridians in one plane), the crack left is
+  // that flat, only such tets fill it, and the quality pass flips most of them away afterwards
+  // (land-m: minimum radius ratio 1e-3 in the result). Not the default: elsewhere a flat tet
+  // taken early stays where growing the cavity would have closed it well (paper-quadric2: a
+  // 0.00 degree tet, 1st-percentile radius ratio 0.194 -> 0.015).
   struct Variant
   {
     double clearance;
     std::uint64_t seedOffset;
     Method method;
     bool frontPoints;
+    bool anyPositive = false;
     bool operator==(const Variant& v) const
     {
       return clearance == v.clearance && seedOffset == v.seedOffset && method == v.method &&
-        frontPoints == v.frontPoints;
+        frontPoints == v.frontPoints && anyPositive == v.anyPositive;
     }
   };
   const double c = options.frontClearance;
@@ -1128,6 +1138,20 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     add(options.method == Method::AdvancingFront ? Method::DelaunayThenFront
                                                  : Method::AdvancingFront);
   }
+  if (options.retryFailedRuns && options.flatRadiusRatio > 0.0)
+  {
+    // Measured on land-m: the Delaunay start without front points meshes it (with them it does
+    // not), so it goes first.
+    const Method d = Method::DelaunayThenFront;
+    for (const Variant& v : { Variant{ c, 0, d, false, true }, Variant{ c, 0, d, true, true },
+           Variant{ 0.0, 0, d, false, true }, Variant{ c, 0, Method::AdvancingFront, true, true } })
+    {
+      if (std::find(variants.begin(), variants.end(), v) == variants.end())
+      {
+        variants.push_back(v);
+      }
+    }
+  }
   const int attempts = options.retryFailedRuns ? static_cast<int>(variants.size()) : 1;
   std::string first;
   for (int k = 0; k < attempts; ++k)
@@ -1139,6 +1163,12 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     if (!variants[k].frontPoints)
     {
       o.frontPointRadiusRatio = 0.0;
+    }
+    if (variants[k].anyPositive)
+    {
+      // Not 0: a tet so flat that its radius ratio rounds to 0 is refused even then (measured on
+      // land-m: with 0 a 0.00 degree tet was left, with this the worst is 0.24 degrees).
+      o.flatRadiusRatio = std::numeric_limits<double>::min();
     }
     FrontMesher mesher(shell, o, callbacks);
     if (mesher.Run(result, error))

@@ -85,6 +85,8 @@ private:
   static constexpr double CavityFoldCosine = 0.99939082701909576;
   // Four points whose tet is flatter than this count as coplanar for the flip.
   static constexpr double FlatRadiusRatio = 1e-6;
+  // The flattest tet the closing steps make (MesherOptions::flatRadiusRatio).
+  double Accepted() const { return M.Options.flatRadiusRatio; }
   // Up to this many faces a cavity is filled by the best tet over all its faces and vertices.
   static constexpr std::size_t SmallCavity = 64;
   FrontMesher& M;
@@ -157,7 +159,7 @@ void CavityCloser::FillFromVertices(std::vector<Id>& region, TetOrigin origin, I
   rules.surfaceRule = false;
   rules.clippingPlanes = false;
   rules.closingBonus = 0.3;
-  rules.minimumRadiusRatio = FlatRadiusRatio;
+  rules.minimumRadiusRatio = this->Accepted();
   for (bool progress = true; progress;)
   {
     progress = false;
@@ -321,7 +323,8 @@ bool CavityCloser::FlipQuad(const std::array<Id, 4>& quad)
         const Tri& t = M.Front->Face(o).tri;
         positive = positive &&
           exact::Orient3D(M.Points[t[0]], M.Points[t[1]], M.Points[t[2]], M.Points[pf]) > 0 &&
-          RadiusRatio(M.Points[t[0]], M.Points[t[1]], M.Points[t[2]], M.Points[pf]) >= FlatRadiusRatio;
+          RadiusRatio(M.Points[t[0]], M.Points[t[1]], M.Points[t[2]], M.Points[pf]) >=
+            this->Accepted();
       }
       if (!positive)
       {
@@ -476,7 +479,7 @@ bool CavityCloser::RemoveDiagonal(const std::array<Id, 4>& quad)
             }
           }
         }
-        if (!(best[n - 1] >= FlatRadiusRatio))
+        if (!(best[n - 1] >= this->Accepted()))
         {
           continue;
         }
@@ -1002,7 +1005,7 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
     if (region.size() > SmallCavity)
     {
       // Large: what the Delaunay cells cover first, then the small pieces left.
-      M.FillByDelaunay(region, 1e-6, CavityFoldCosine);
+      M.FillByDelaunay(region, this->Accepted(), CavityFoldCosine);
       region = this->StillOpen(region);
       flipFlatGaps();
       if (region.empty())

@@ -46,8 +46,11 @@ struct MesherOptions
   // A new front face keeps this fraction of the active face's longest edge away from frontier
   // vertices that are not its own (0: no test): passing closer leaves cracks.
   double frontClearance = 0.05;
+  // The flattest tet (radius ratio) the cavity stage, the Delaunay start and the front's last
+  // look at a face accept (the orientation is always checked exactly).
+  double flatRadiusRatio = 1e-6;
   // Repeat a failed run with other starting triangles and clearances (a fixed sequence), then
-  // with the other method.
+  // with the other method, then (last) with flatRadiusRatio the smallest positive double.
   bool retryFailedRuns = true;
   // Work budget of one run, in candidate tests (a candidate node judged against the restrictions,
   // or one intersection test) per input face (at least 250 faces): past it the run fails and the
