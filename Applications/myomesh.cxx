@@ -114,6 +114,8 @@ Mesher options (vtkMyocardiumMesher):
                          method, interior points only in cavities)
   --no-improve           no quality-improving flips, edge removal or smoothing of interior
                          points after meshing (the paper's output)
+  --max-edge-length H    quality mode: bisect interior edges longer than H after meshing (default 0:
+                         the paper's minimal mesh; surface edges are never split)
 Perfusion options (with --perfusion or --phantom):
   --perfusion-array NAME point array of the image to sample (default: the active scalars)
   --perfusion-reference C counts that make 100 % (default: 95th percentile of the samples)
@@ -179,6 +181,7 @@ struct Options
   std::optional<vtkIdType> maximumTestsPerFace;
   std::optional<double> frontPointRadiusRatio;
   bool noImprove = false;
+  std::optional<double> maximumEdgeLength;
   std::optional<int> phantomShape;
   std::optional<double> phantomScale;
   std::optional<int> phantomResolution;
@@ -336,6 +339,8 @@ Options ParseCommandLine(int argc, char* argv[])
       o.maximumTestsPerFace = ParseInteger<vtkIdType>(name, value(), 1, VTK_ID_MAX / 1000000);
     else if (name == "--no-improve")
       o.noImprove = true;
+    else if (name == "--max-edge-length")
+      o.maximumEdgeLength = ParsePositive(name, value(), 0.0, 1e300);
     else if (name == "--front-point-radius-ratio")
       o.frontPointRadiusRatio = ParsePositive(name, value(), 0.0, 1.0);
     else if (name == "--phantom-shape")
@@ -1022,6 +1027,8 @@ int Run(const Options& o)
     mesher->SetMaximumTestsPerFace(*o.maximumTestsPerFace);
   if (o.frontPointRadiusRatio)
     mesher->SetFrontPointRadiusRatio(*o.frontPointRadiusRatio);
+  if (o.maximumEdgeLength)
+    mesher->SetMaximumEdgeLength(*o.maximumEdgeLength);
   if (o.noImprove)
     mesher->SetImproveQuality(false);
 

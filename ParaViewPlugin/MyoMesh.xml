@@ -451,6 +451,18 @@
           as the front and the cavities left it.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumEdgeLength"
+                            label="Maximum Edge Length"
+                            command="SetMaximumEdgeLength"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Quality mode: above 0, interior edges longer than this (world units) are bisected,
+          longest first, after meshing, and the new interior points take part in the quality
+          improvement. Surface and base-ring edges are never split. 0: the paper's minimal mesh.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <DoubleVectorProperty name="FrontPointRadiusRatio"
                             label="Front Point Radius Ratio"

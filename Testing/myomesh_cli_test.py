@@ -158,7 +158,7 @@ def mode_help(myomesh, workdir):
                  "--phantom-scale", "--phantom-resolution", "--write-surfaces", "--version",
                  "--perfusion-array", "--perfusion-reference", "--defect-threshold",
                  "--variance-threshold", "--max-subdivision-level", "--min-edge-length",
-                 "--subdivision-criterion", "--interpolation-error-threshold",
+                 "--subdivision-criterion", "--interpolation-error-threshold", "--max-edge-length",
                  "--write-perfusion", "--no-perfusion", "--phantom-fwhm", "--phantom-noise",
                  "--phantom-defect-angle", "--phantom-defect-severity", ".nii.gz", ".nrrd", ".mha"]:
         check(word in result.stdout, "--help does not document " + word)
@@ -199,6 +199,7 @@ def mode_usage(myomesh, workdir):
          r"unsupported perfusion format"),
         (["--phantom", "--defect-threshold", "-5", "-o", out], r"invalid value '-5' for --defect-threshold"),
         (["--phantom", "--max-subdivision-level", "31", "-o", out], r"--max-subdivision-level"),
+        (["--phantom", "--max-edge-length", "-2", "-o", out], r"invalid value '-2' for --max-edge-length"),
         (["--phantom", "--subdivision-criterion", "gradient", "-o", out],
          r"invalid value 'gradient' for --subdivision-criterion"),
         (["--phantom", "--interpolation-error-threshold", "-1", "-o", out],
@@ -268,6 +269,16 @@ def mode_phantom_default(myomesh, workdir):
     if summary:
         check(summary.get("SmoothingMoves") == 0 and summary.get("ImprovementFlips23") == 0
               and summary.get("ImprovementFlips32") == 0, "--no-improve still flipped or smoothed")
+    # Quality mode: interior points inserted, the mesh still valid against the same surfaces.
+    output = os.path.join(workdir, "quality.vtu")
+    result = run(myomesh, ["--phantom", "--no-perfusion", "--max-edge-length", "2", "--json", "-o", output],
+                 workdir)
+    summary = parse_json(result)
+    check_mesh_summary(summary, result, output)
+    if summary:
+        check(summary.get("InteriorEdgeSplits", 0) > 0, "--max-edge-length 2 inserted no point")
+        check(summary.get("NumberOfSteinerPoints", 0) >= summary.get("InteriorEdgeSplits", 0),
+              "the inserted points are not counted as Steiner points")
     # The other method: its own mesh, and the summary says which method made it.
     output = os.path.join(workdir, "delaunay.vtu")
     result = run(myomesh, ["--phantom", "--no-perfusion", "--method", "delaunay", "--json", "-o",

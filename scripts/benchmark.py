@@ -194,7 +194,7 @@ MAIN = list(PAPER) + ["ico-s", "ico-m", "ico-l", "ico-xl"] + list(LAND_H) + list
 SCALING = ["ico-s", "ico-3", "ico-4", "ico-l", "ico-xl", "ico-7"]  # equal levels on both walls
 QUICK = ["paper-quadric1", "paper-phantom", "paper-quadric2", "ico-s", "ico-3", "land-s", "land-m", "phantom-24"]
 ALL = MAIN + [c for c in SCALING if c not in MAIN]
-TOOLS = ["myomesh", "myomesh-delaunay", "tetgen-pY", "tetgen-pq", "gmsh-del3d", "gmsh-hxt"]
+TOOLS = ["myomesh", "myomesh-delaunay", "myomesh-quality", "tetgen-pY", "tetgen-pq", "gmsh-del3d", "gmsh-hxt"]
 
 
 def make_case(name, myomesh, work):
@@ -230,6 +230,14 @@ def make_case(name, myomesh, work):
         return dict(endo=endo, epi=epi, open=base_loop(*endo) is not None,
                     note="myomesh --phantom --phantom-resolution %d surfaces" % PHANTOM[name])
     raise SystemExit("unknown case %s (known: %s)" % (name, " ".join(ALL)))
+
+
+def mean_edge_length(points, triangles):
+    """Mean length of the surface triangles' edges (each edge once per triangle)."""
+    t = np.asarray(triangles)
+    e = np.concatenate([points[t[:, 1]] - points[t[:, 0]], points[t[:, 2]] - points[t[:, 1]],
+                        points[t[:, 0]] - points[t[:, 2]]])
+    return float(np.linalg.norm(e, axis=1).mean())
 
 
 def annulus(case):
@@ -535,6 +543,11 @@ def run_case(name, case, tools, args, work):
             cmd = [args.myomesh, "--endo", "../endo.vtp", "--epi", "../epi.vtp", "-o", "out.vtu", "--json"]
             if tool == "myomesh-delaunay":
                 cmd += ["--method", "delaunay"]
+            elif tool == "myomesh-quality":
+                # Quality mode: interior edges down to 1.5 x the surfaces' mean edge length (at 1 x
+                # the mesh grew 20-40 times).
+                h = 1.5 * mean_edge_length(P, np.vstack([it, et + len(ip)]))
+                cmd += ["--method", "delaunay", "--max-edge-length", "%.6g" % h]
         elif tool == "tetgen-pY":
             cmd = ["tetgen", "-pY", "plc.smesh"]
         elif tool == "tetgen-pq":
@@ -577,7 +590,8 @@ def g(x, f="%.3g"):
 def ratios(by, mine):
     """The goal ratios of one MyoMesh row against TetGen -pY and the quality-mode peers."""
     lines = []
-    label = "MyoMesh" if mine == "myomesh" else "MyoMesh --method delaunay"
+    label = {"myomesh": "MyoMesh", "myomesh-delaunay": "MyoMesh --method delaunay",
+             "myomesh-quality": "MyoMesh quality mode"}[mine]
     m, t = by.get(mine), by.get("tetgen-pY")
     if m and t and m["status"] == "ok" and t["status"] == "ok" and m.get("tets") and t.get("tets"):
         ratio = lambda a, b: a / b if b else float("inf")  # noqa: E731
@@ -621,7 +635,7 @@ def table(name, case, rows):
             "-" if math.isnan(r["peak_mb"]) else "%.0f" % r["peak_mb"],
             ("yes" if r["valid"] else "NO: " + r["why"]) if ok and "valid" in r else "-"))
     by = {r["tool"]: r for r in rows}
-    for mine in ("myomesh", "myomesh-delaunay"):
+    for mine in ("myomesh", "myomesh-delaunay", "myomesh-quality"):
         lines += ratios(by, mine)
     return "\n".join(lines) + "\n"
 
@@ -631,7 +645,7 @@ def plot(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for tool, marker in zip(TOOLS, "o*sD^v"):
+    for tool, marker in zip(TOOLS, "o*xsD^v"):
         pts = sorted((r["tets"], r["seconds"] / r["tets"] * 1e6) for r in rows
                      if r["tool"] == tool and r["case"] in SCALING and r["status"] == "ok" and r.get("tets"))
         failed = [r["case"] for r in rows if r["tool"] == tool and r["case"] in SCALING and r["status"] != "ok"]

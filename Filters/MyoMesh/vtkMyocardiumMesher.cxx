@@ -444,6 +444,7 @@ int vtkMyocardiumMesher::RequestData(
   options.maximumTestsPerFace = this->MaximumTestsPerFace;
   options.frontPointRadiusRatio = this->FrontPointRadiusRatio;
   options.improveQuality = this->ImproveQuality;
+  options.maximumEdgeLength = this->MaximumEdgeLength;
   options.recordFront = this->MaximumNumberOfSteps >= 0;
   myomesh::MesherCallbacks callbacks;
   callbacks.progress = [this](double f) { this->UpdateProgress(0.1 + 0.85 * f); };
@@ -659,6 +660,7 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips23", s.flips23);
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips32", s.flips32);
   AddFieldValue<vtkIdTypeArray>(fd, "SmoothingMoves", s.smoothingMoves);
+  AddFieldValue<vtkIdTypeArray>(fd, "InteriorEdgeSplits", s.interiorEdgeSplits);
   AddFieldValue<vtkIdTypeArray>(fd, "DelaunayCavityTetrahedra", s.delaunayTets);
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfBoundaryFaces", static_cast<vtkIdType>(shell.faces.size()));
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfBaseRingFaces", prepStats.baseRingTriangles);
@@ -751,6 +753,7 @@ void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumTestsPerFace: " << this->MaximumTestsPerFace << "\n";
   os << indent << "FrontPointRadiusRatio: " << this->FrontPointRadiusRatio << "\n";
   os << indent << "ImproveQuality: " << this->ImproveQuality << "\n";
+  os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
   os << indent << "PerfusionArrayName: "
      << (this->PerfusionArrayName ? this->PerfusionArrayName : "(active scalars)") << "\n";
   os << indent << "PerfusionReference: " << this->PerfusionReference << "\n";

@@ -191,6 +191,19 @@ public:
 
   ///@{
   /**
+   * Quality mode: above 0, after meshing, interior edges longer than this (world units) are
+   * bisected, longest first, until none is; the new interior points then take part in the
+   * quality improvement (flips and smoothing). Edges of the surfaces and of the base ring are
+   * never split, so the boundary stays the input triangles. Default 0: the paper's minimal mesh.
+   * Field data InteriorEdgeSplits counts the points inserted; a value asking for more than 20
+   * million tetrahedra is an error.
+   */
+  vtkSetClampMacro(MaximumEdgeLength, double, 0.0, 1e300);
+  vtkGetMacro(MaximumEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
    * Name of the point array of the perfusion image to sample; empty or null (default) uses the
    * active point scalars.
    */
@@ -295,6 +308,7 @@ protected:
   vtkIdType MaximumTestsPerFace = 4000;
   double FrontPointRadiusRatio = 0.1;
   bool ImproveQuality = true;
+  double MaximumEdgeLength = 0.0;
   char* PerfusionArrayName = nullptr;
   double PerfusionReference = 0.0;
   double DefectThreshold = 60.0;

@@ -236,8 +236,9 @@ def main():
     check(phantom.Shape == "Truncated ellipsoid" and phantom.Scale == 1.0, "phantom defaults")
     check(abs(mesher.FrontPointRadiusRatio - 0.1) < 1e-12, "FrontPointRadiusRatio %s" % mesher.FrontPointRadiusRatio)
     check(mesher.MaximumTestsPerFace == 4000, "MaximumTestsPerFace %s" % mesher.MaximumTestsPerFace)
+    check(mesher.MaximumEdgeLength == 0.0, "MaximumEdgeLength %s" % mesher.MaximumEdgeLength)
     for name in ("MaximumCavityGrowth", "MaximumTestsPerFace", "Seed", "MaximumNumberOfSteps",
-                 "FrontPointRadiusRatio"):
+                 "FrontPointRadiusRatio", "MaximumEdgeLength"):
         check(mesher.GetProperty(name).SMProperty.GetDocumentation() is not None,
               "%s has no documentation" % name)
 

@@ -67,7 +67,8 @@ def main():
     check(mesher.GetMaximumNumberOfSteps() == -1 and mesher.GetMaximumCavityGrowth() == 8
           and mesher.GetMaximumTestsPerFace() == 4000
           and mesher.GetSubdivisionCriterion() == mesher.VERTEX_VARIANCE
-          and mesher.GetInterpolationErrorThreshold() == 5.0, "unexpected defaults")
+          and mesher.GetInterpolationErrorThreshold() == 5.0
+          and mesher.GetMaximumEdgeLength() == 0.0, "unexpected defaults")
 
     progress = []
     mesher.AddObserver(vtkCommand.ProgressEvent,

@@ -2,6 +2,7 @@
 // what is already built, node candidates from the skirts of the active face's vertices.
 #include "FrontMesher.h"
 
+#include "EdgeSplitting.h"
 #include "Improvement.h"
 #include "Smoothing.h"
 #include "Predicates.h"
@@ -1071,6 +1072,13 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
   return true;
 }
 
+namespace
+{
+// Bound of the interior point insertion (about 2 GB of mesh): a MaximumEdgeLength far below the
+// triangles' size is refused with an error rather than exhausting memory.
+constexpr std::size_t MaximumSplitTets = 20000000;
+}
+
 bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& result,
   std::string& error, const MesherCallbacks& callbacks)
 {
@@ -1175,6 +1183,23 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       result.stats.attempts = k + 1;
       result.stats.method = o.method;
+      if (options.maximumEdgeLength > 0.0 && result.complete)
+      {
+        const EdgeSplittingStats split = SplitLongInteriorEdges(result.points, result.tets,
+          result.tetOrigins, shell.faces, options.maximumEdgeLength, MaximumSplitTets);
+        result.pointLabels.resize(result.points.size(), PointLabel::Interior);
+        result.stats.interiorEdgeSplits = split.splitEdges;
+        result.stats.steinerPoints =
+          static_cast<Id>(result.points.size() - shell.points.size());
+        result.stats.points = static_cast<Id>(result.points.size());
+        result.stats.tets = static_cast<Id>(result.tets.size());
+        if (split.stoppedBySize)
+        {
+          error = "MaximumEdgeLength " + std::to_string(options.maximumEdgeLength) +
+            " asks for more than " + std::to_string(MaximumSplitTets) + " tetrahedra";
+          return false;
+        }
+      }
       if (options.improveQuality && result.complete)
       {
         ImprovementStats improved = ImproveByFlips(result.points, result.tets, result.tetOrigins);

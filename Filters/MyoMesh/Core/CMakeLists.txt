@@ -4,6 +4,7 @@ add_library(MyoMeshCore STATIC
   BaseRing.cxx
   Cavity.cxx
   DelaunayFill.cxx
+  EdgeSplitting.cxx
   Frontier.cxx
   Improvement.cxx
   LeftVentricleGeometry.cxx

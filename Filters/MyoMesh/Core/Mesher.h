@@ -62,6 +62,11 @@ struct MesherOptions
   // boundary), and smoothing of the interior points; false gives the paper's output as the front
   // and the cavities left it.
   bool improveQuality = true;
+  // Above 0: after meshing, interior edges longer than this are bisected, longest first, until
+  // none is (EdgeSplitting.h), before the flips and the smoothing; the surfaces are not touched.
+  // 0 (default): the paper's minimal mesh, interior points only where the front or a cavity
+  // needs one.
+  double maximumEdgeLength = 0.0;
 };
 
 struct MesherStats
@@ -82,6 +87,7 @@ struct MesherStats
   Method method = Method::AdvancingFront; // the method of the run that made the mesh
   Id flips23 = 0;              // quality improvement
   Id flips32 = 0;
+  Id interiorEdgeSplits = 0;   // points inserted for maximumEdgeLength
   Id smoothingMoves = 0;       // interior points moved to raise the worst tet around them
   Id candidateTests = 0;       // candidate nodes judged plus intersection tests: the work budget's unit
 };
