@@ -24,15 +24,6 @@ namespace myomesh
 {
 namespace
 {
-using EdgeKey = std::uint64_t;
-
-EdgeKey Key(Id a, Id b)
-{
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (lo << 32) | hi;
-}
-
 // An edge is split only when it is at least this fraction of the longest edge of every tet
 // around it.
 constexpr double LongestEdgeRatio = 0.75;
@@ -67,7 +58,7 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
   {
     for (int i = 0; i < 3; ++i)
     {
-      boundaryEdges.insert(Key(f[i], f[(i + 1) % 3]));
+      boundaryEdges.insert(MakeEdgeKey(f[i], f[(i + 1) % 3]));
     }
   }
   std::unordered_map<EdgeKey, std::vector<Id>> edgeTets;
@@ -86,14 +77,14 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
   std::priority_queue<Entry> queue;
   auto consider = [&](Id a, Id b) {
     const double l2 = Length2(points[a], points[b]);
-    if (l2 > h2 && !boundaryEdges.count(Key(a, b)))
+    if (l2 > h2 && !boundaryEdges.count(MakeEdgeKey(a, b)))
     {
       queue.emplace(l2, std::min(a, b), std::max(a, b));
     }
   };
   for (Id t = 0; t < static_cast<Id>(tets.size()); ++t)
   {
-    forEachEdge(tets[t], [&](Id a, Id b) { edgeTets[Key(a, b)].push_back(t); });
+    forEachEdge(tets[t], [&](Id a, Id b) { edgeTets[MakeEdgeKey(a, b)].push_back(t); });
   }
   for (const auto& e : edgeTets)
   {
@@ -101,17 +92,17 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
   }
   auto detach = [&](Id t) {
     forEachEdge(tets[t], [&](Id a, Id b) {
-      std::vector<Id>& list = edgeTets[Key(a, b)];
+      std::vector<Id>& list = edgeTets[MakeEdgeKey(a, b)];
       list.erase(std::find(list.begin(), list.end(), t));
     });
   };
-  auto attach = [&](Id t) { forEachEdge(tets[t], [&](Id a, Id b) { edgeTets[Key(a, b)].push_back(t); }); };
+  auto attach = [&](Id t) { forEachEdge(tets[t], [&](Id a, Id b) { edgeTets[MakeEdgeKey(a, b)].push_back(t); }); };
 
   while (!queue.empty())
   {
     const auto [l2, a, b] = queue.top();
     queue.pop();
-    const auto it = edgeTets.find(Key(a, b));
+    const auto it = edgeTets.find(MakeEdgeKey(a, b));
     if (it == edgeTets.end() || it->second.empty())
     {
       continue; // already split (its halves are in the queue)
@@ -203,7 +194,7 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
       origins.push_back(TetOrigin::Refined);
       attach(static_cast<Id>(tets.size() - 1));
     }
-    edgeTets.erase(Key(a, b));
+    edgeTets.erase(MakeEdgeKey(a, b));
     ++stats.splitEdges;
     // The new edges at the midpoint, and the old edges of the children again: one passed over
     // for a longer edge of a tet it shares with this one may be the longest now.

@@ -46,15 +46,6 @@ double MidpointSurplus(double fa, double fb, double fMidpoint)
 
 namespace
 {
-using EdgeKey = std::uint64_t;
-
-EdgeKey Key(Id a, Id b)
-{
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (lo << 32) | hi;
-}
-
 void RemoveValue(std::vector<Id>& v, Id value)
 {
   const auto it = std::find(v.begin(), v.end(), value);
@@ -189,7 +180,7 @@ private:
   // need no invalidation.
   double EdgeSurplus(Id a, Id b)
   {
-    const auto inserted = this->Surplus.emplace(Key(a, b), 0.0);
+    const auto inserted = this->Surplus.emplace(MakeEdgeKey(a, b), 0.0);
     if (inserted.second)
     {
       const Vec3& p = this->Mesh.points[a];
@@ -235,7 +226,7 @@ private:
       const EdgeOrder e = this->LongestEdge(path.back());
       const Id a = std::get<1>(e), b = std::get<2>(e);
       Id blocker = -1;
-      for (Id u : this->EdgeTets[Key(a, b)])
+      for (Id u : this->EdgeTets[MakeEdgeKey(a, b)])
       {
         if (this->LongestEdge(u) != e)
         {
@@ -260,7 +251,7 @@ private:
   void SplitEdge(Id a, Id b)
   {
     RefinableMesh& mesh = this->Mesh;
-    const EdgeKey key = Key(a, b);
+    const EdgeKey key = MakeEdgeKey(a, b);
     const std::vector<Id> star = this->EdgeTets[key];
     const auto faceIt = this->EdgeFaces.find(key);
     const std::vector<Id> faces = faceIt == this->EdgeFaces.end() ? std::vector<Id>() : faceIt->second;
@@ -398,7 +389,7 @@ private:
     {
       for (int j = i + 1; j < 4; ++j)
       {
-        this->EdgeTets[Key(tet[i], tet[j])].push_back(t);
+        this->EdgeTets[MakeEdgeKey(tet[i], tet[j])].push_back(t);
       }
     }
   }
@@ -409,7 +400,7 @@ private:
     {
       for (int j = i + 1; j < 4; ++j)
       {
-        RemoveValue(this->EdgeTets[Key(tet[i], tet[j])], t);
+        RemoveValue(this->EdgeTets[MakeEdgeKey(tet[i], tet[j])], t);
       }
     }
   }
@@ -418,7 +409,7 @@ private:
     const Tri& tri = this->Mesh.boundaryFaces[f];
     for (int i = 0; i < 3; ++i)
     {
-      this->EdgeFaces[Key(tri[i], tri[(i + 1) % 3])].push_back(f);
+      this->EdgeFaces[MakeEdgeKey(tri[i], tri[(i + 1) % 3])].push_back(f);
     }
   }
   void RemoveFaceEdges(Id f)
@@ -426,7 +417,7 @@ private:
     const Tri& tri = this->Mesh.boundaryFaces[f];
     for (int i = 0; i < 3; ++i)
     {
-      RemoveValue(this->EdgeFaces[Key(tri[i], tri[(i + 1) % 3])], f);
+      RemoveValue(this->EdgeFaces[MakeEdgeKey(tri[i], tri[(i + 1) % 3])], f);
     }
   }
 

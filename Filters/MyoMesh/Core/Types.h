@@ -13,6 +13,15 @@ using Id = std::int64_t;
 using Tri = std::array<Id, 3>;
 using Tet = std::array<Id, 4>;
 
+// An undirected edge as one hashable number (point ids below 2^32).
+using EdgeKey = std::uint64_t;
+inline EdgeKey MakeEdgeKey(Id a, Id b)
+{
+  const auto lo = static_cast<std::uint64_t>(a < b ? a : b);
+  const auto hi = static_cast<std::uint64_t>(a < b ? b : a);
+  return (lo << 32) | hi;
+}
+
 // A triangle surface as it arrives from the user: possibly soup, any orientation.
 struct TriangleSurface
 {
