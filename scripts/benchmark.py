@@ -640,6 +640,20 @@ def table(name, case, rows):
     return "\n".join(lines) + "\n"
 
 
+def write_plot(rows, path):
+    """The scaling plot: to `path` when given, else to the README's plot when the rows hold every
+    case of the scaling series."""
+    cases = {r["case"] for r in rows if r["case"] in SCALING}
+    if path is None:
+        if cases != set(SCALING):
+            print("scaling plot not written (not the whole series %s; --plot PATH writes it anyway)"
+                  % " ".join(SCALING))
+            return
+        path = os.path.join(ROOT, "docs", "benchmark-scaling.png")
+    if path and len(cases) >= 2:
+        plot(rows, path)
+
+
 def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -679,8 +693,9 @@ def main():
     ap.add_argument("--keep", action="store_true", help="keep the meshes in --work")
     ap.add_argument("--json", help="write every row to this JSON file")
     ap.add_argument("--csv", help="write every row to this CSV file")
-    ap.add_argument("--plot", default=os.path.join(ROOT, "docs", "benchmark-scaling.png"),
-                    help="scaling plot PNG (default docs/benchmark-scaling.png; '' for none)")
+    ap.add_argument("--plot", default=None,
+                    help="scaling plot PNG (default: docs/benchmark-scaling.png, and only when the rows hold the "
+                         "whole scaling series, so that a partial run does not replace the README's plot; '' for none)")
     ap.add_argument("--report", nargs="+", metavar="JSON",
                     help="run nothing: print the tables and write the plot from rows saved by --json (several "
                          "files are merged, the later one winning for the same case and tool)")
@@ -698,8 +713,7 @@ def main():
                 print(table(name, case, [r for r in rows if r["case"] == name]))
         finally:
             shutil.rmtree(work, ignore_errors=True)
-        if args.plot:
-            plot(rows, args.plot)
+        write_plot(rows, args.plot)
         return
     args.timeouts = {t: args.timeout for t in TOOLS}
     for spec in args.tool_timeout:
@@ -747,8 +761,7 @@ def main():
             w = csv.DictWriter(f, keys, extrasaction="ignore")
             w.writeheader()
             w.writerows(all_rows)
-    if args.plot and len({r["case"] for r in all_rows if r["case"] in SCALING}) >= 2:
-        plot(all_rows, args.plot)
+    write_plot(all_rows, args.plot)
 
 
 if __name__ == "__main__":
