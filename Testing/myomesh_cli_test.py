@@ -18,6 +18,7 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 
 TIMEOUT = 50  # seconds per myomesh run; ctest's TIMEOUT (60) covers the whole test
 
@@ -296,6 +297,16 @@ def mode_phantom_default(myomesh, workdir):
     check(re.search(r"work limit .*MaximumTestsPerFace 1 per input face.*more runs", result.stderr)
           is not None, "--max-tests-per-face 1: unexpected error %r" % result.stderr[-300:])
     check(not os.path.exists(output), "--max-tests-per-face 1 wrote a mesh")
+    # A MaximumEdgeLength far below the triangles' size is refused at once, not after gigabytes.
+    output = os.path.join(workdir, "tiny.vtu")
+    started = time.monotonic()
+    result = run(myomesh, ["--phantom", "--no-perfusion", "--max-edge-length", "0.05", "-o", output], workdir)
+    check(result.returncode == 1, "--max-edge-length 0.05 should fail (status %d)" % result.returncode)
+    check(re.search(r"MaximumEdgeLength 0\.05.*would make about \d+ tetrahedra", result.stderr) is not None,
+          "--max-edge-length 0.05: unexpected error %r" % result.stderr[-300:])
+    check(time.monotonic() - started < 30, "--max-edge-length 0.05 took %.0f s to be refused"
+          % (time.monotonic() - started))
+    check(not os.path.exists(output), "--max-edge-length 0.05 wrote a mesh")
 
 
 def mode_scale(myomesh, workdir):

@@ -1185,6 +1185,26 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       result.stats.method = o.method;
       if (options.maximumEdgeLength > 0.0 && result.complete)
       {
+        // Refuse at once what would pass the bound: the shell's volume over that of the regular
+        // tet with edge H, times 2 (measured on the phantom: 1.7 times that estimate at H = 1 mm,
+        // 0.75 times at 0.3 mm). Finding out by splitting took 218 s and 4.7 GB at H = 0.05 mm.
+        double volume = 0.0;
+        for (const Tet& t : result.tets)
+        {
+          volume += SignedVolume(
+            result.points[t[0]], result.points[t[1]], result.points[t[2]], result.points[t[3]]);
+        }
+        const double h = options.maximumEdgeLength;
+        const double regular = h * h * h / (6.0 * std::sqrt(2.0));
+        const double estimate = 2.0 * volume / regular;
+        if (estimate > static_cast<double>(MaximumSplitTets))
+        {
+          error = "MaximumEdgeLength " + std::to_string(h) + " would make about " +
+            std::to_string(static_cast<long long>(estimate)) +
+            " tetrahedra (shell volume " + std::to_string(volume) + "), more than the " +
+            std::to_string(MaximumSplitTets) + " allowed";
+          return false;
+        }
         const EdgeSplittingStats split = SplitLongInteriorEdges(result.points, result.tets,
           result.tetOrigins, shell.faces, options.maximumEdgeLength, MaximumSplitTets);
         result.pointLabels.resize(result.points.size(), PointLabel::Interior);
