@@ -1162,8 +1162,20 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   }
   const int attempts = options.retryFailedRuns ? static_cast<int>(variants.size()) : 1;
   std::string first;
+  // A run that spends its whole work budget is thrashing, not unlucky: the other starting
+  // triangles and clearances of the same kind of run spent theirs too on every input measured
+  // (land-m: the five front runs, 12 million candidate tests each). So after one, the remaining
+  // variants of that kind (method and flat-tet acceptance) are skipped.
+  std::vector<std::pair<Method, bool>> exhausted;
+  int runs = 0;
   for (int k = 0; k < attempts; ++k)
   {
+    const std::pair<Method, bool> kind{ variants[k].method, variants[k].anyPositive };
+    if (std::find(exhausted.begin(), exhausted.end(), kind) != exhausted.end())
+    {
+      continue;
+    }
+    ++runs;
     MesherOptions o = options;
     o.frontClearance = variants[k].clearance;
     o.seed = options.seed + variants[k].seedOffset;
@@ -1181,7 +1193,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     FrontMesher mesher(shell, o, callbacks);
     if (mesher.Run(result, error))
     {
-      result.stats.attempts = k + 1;
+      result.stats.attempts = runs;
       result.stats.method = o.method;
       if (options.maximumEdgeLength > 0.0 && result.complete)
       {
@@ -1244,14 +1256,18 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       return false;
     }
+    if (mesher.WorkLimitReached())
+    {
+      exhausted.push_back(kind);
+    }
     if (k == 0)
     {
       first = error;
     }
   }
-  if (attempts > 1)
+  if (runs > 1)
   {
-    error = first + " (and in " + std::to_string(attempts - 1) +
+    error = first + " (and in " + std::to_string(runs - 1) +
       " more runs from other starting triangles, front clearances and the other method)";
   }
   return false;

@@ -38,6 +38,8 @@ public:
   FrontMesher(const Shell& shell, const MesherOptions& options, const MesherCallbacks& callbacks);
 
   bool Run(MeshResult& result, std::string& error);
+  // After Run: whether it stopped because its budget of candidate tests was spent.
+  bool WorkLimitReached() const { return this->Exhausted; }
 
 private:
   friend class CavityCloser;
