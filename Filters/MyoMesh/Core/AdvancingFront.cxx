@@ -1162,10 +1162,10 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   }
   const int attempts = options.retryFailedRuns ? static_cast<int>(variants.size()) : 1;
   std::string first;
-  // A run that spends its whole work budget is thrashing, not unlucky: the other starting
-  // triangles and clearances of the same kind of run spent theirs too on every input measured
-  // (land-m: the five front runs, 12 million candidate tests each). So after one, the remaining
-  // variants of that kind (method and flat-tet acceptance) are skipped.
+  // A run that spends its whole work budget is thrashing, not unlucky: on land-m, before this
+  // rule, all five front runs spent theirs (12 million candidate tests each). So after one, the
+  // remaining variants of that kind (method and flat-tet acceptance) are skipped (land-m: 127 s
+  // -> 47 s, the same mesh).
   std::vector<std::pair<Method, bool>> exhausted;
   int runs = 0;
   for (int k = 0; k < attempts; ++k)
