@@ -302,7 +302,7 @@ def mode_phantom_default(myomesh, workdir):
     started = time.monotonic()
     result = run(myomesh, ["--phantom", "--no-perfusion", "--max-edge-length", "0.05", "-o", output], workdir)
     check(result.returncode == 1, "--max-edge-length 0.05 should fail (status %d)" % result.returncode)
-    check(re.search(r"MaximumEdgeLength 0\.05.*would make about \d+ tetrahedra", result.stderr) is not None,
+    check(re.search(r"MaximumEdgeLength 0\.05.*more than the 20000000 tetrahedra allowed \(estimated from the volume: \d+\)", result.stderr) is not None,
           "--max-edge-length 0.05: unexpected error %r" % result.stderr[-300:])
     check(time.monotonic() - started < 30, "--max-edge-length 0.05 took %.0f s to be refused"
           % (time.monotonic() - started))

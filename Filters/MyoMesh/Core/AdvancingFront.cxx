@@ -1077,6 +1077,53 @@ namespace
 // Bound of the interior point insertion (about 2 GB of mesh): a MaximumEdgeLength far below the
 // triangles' size is refused with an error rather than exhausting memory.
 constexpr std::size_t MaximumSplitTets = 20000000;
+
+// After a successful run: the interior points for maximumEdgeLength, then the quality pass.
+bool FinishMesh(
+  const Shell& shell, const MesherOptions& options, MeshResult& result, std::string& error)
+{
+  if (!result.complete)
+  {
+    return true;
+  }
+  if (options.maximumEdgeLength > 0.0)
+  {
+    const EdgeSplittingStats split = SplitLongInteriorEdges(result.points, result.tets,
+      result.tetOrigins, shell.faces, options.maximumEdgeLength, MaximumSplitTets);
+    if (split.stoppedBySize)
+    {
+      error = "MaximumEdgeLength " + std::to_string(options.maximumEdgeLength) +
+        " asks for more than the " + std::to_string(MaximumSplitTets) +
+        " tetrahedra allowed (estimated from the volume: " + std::to_string(split.estimatedTets) +
+        ")";
+      return false;
+    }
+    result.pointLabels.resize(result.points.size(), PointLabel::Interior);
+    result.stats.interiorEdgeSplits = split.splitEdges;
+    result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
+    result.stats.points = static_cast<Id>(result.points.size());
+    result.stats.tets = static_cast<Id>(result.tets.size());
+  }
+  if (options.improveQuality)
+  {
+    ImprovementStats improved = ImproveByFlips(result.points, result.tets, result.tetOrigins);
+    // Flips first (they leave the points alone), then the interior points move, then the flips
+    // their new positions allow.
+    const SmoothingStats smoothed =
+      SmoothInteriorPoints(result.points, result.tets, static_cast<Id>(shell.points.size()));
+    result.stats.smoothingMoves = smoothed.moved;
+    if (smoothed.moved > 0)
+    {
+      const ImprovementStats again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
+      improved.flips23 += again.flips23;
+      improved.flips32 += again.flips32;
+    }
+    result.stats.flips23 = improved.flips23;
+    result.stats.flips32 = improved.flips32;
+    result.stats.tets = static_cast<Id>(result.tets.size());
+  }
+  return true;
+}
 }
 
 bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& result,
@@ -1195,62 +1242,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       result.stats.attempts = runs;
       result.stats.method = o.method;
-      if (options.maximumEdgeLength > 0.0 && result.complete)
-      {
-        // Refuse at once what would pass the bound: the shell's volume over that of the regular
-        // tet with edge H, times 2 (measured on the phantom: 1.7 times that estimate at H = 1 mm,
-        // 0.75 times at 0.3 mm). Finding out by splitting took 218 s and 4.7 GB at H = 0.05 mm.
-        double volume = 0.0;
-        for (const Tet& t : result.tets)
-        {
-          volume += SignedVolume(
-            result.points[t[0]], result.points[t[1]], result.points[t[2]], result.points[t[3]]);
-        }
-        const double h = options.maximumEdgeLength;
-        const double regular = h * h * h / (6.0 * std::sqrt(2.0));
-        const double estimate = 2.0 * volume / regular;
-        if (estimate > static_cast<double>(MaximumSplitTets))
-        {
-          error = "MaximumEdgeLength " + std::to_string(h) + " would make about " +
-            std::to_string(static_cast<long long>(estimate)) +
-            " tetrahedra (shell volume " + std::to_string(volume) + "), more than the " +
-            std::to_string(MaximumSplitTets) + " allowed";
-          return false;
-        }
-        const EdgeSplittingStats split = SplitLongInteriorEdges(result.points, result.tets,
-          result.tetOrigins, shell.faces, options.maximumEdgeLength, MaximumSplitTets);
-        result.pointLabels.resize(result.points.size(), PointLabel::Interior);
-        result.stats.interiorEdgeSplits = split.splitEdges;
-        result.stats.steinerPoints =
-          static_cast<Id>(result.points.size() - shell.points.size());
-        result.stats.points = static_cast<Id>(result.points.size());
-        result.stats.tets = static_cast<Id>(result.tets.size());
-        if (split.stoppedBySize)
-        {
-          error = "MaximumEdgeLength " + std::to_string(options.maximumEdgeLength) +
-            " asks for more than " + std::to_string(MaximumSplitTets) + " tetrahedra";
-          return false;
-        }
-      }
-      if (options.improveQuality && result.complete)
-      {
-        ImprovementStats improved = ImproveByFlips(result.points, result.tets, result.tetOrigins);
-        // Flips first (they leave the points alone), then the interior points move, then the
-        // flips their new positions allow.
-        const SmoothingStats smoothed = SmoothInteriorPoints(
-          result.points, result.tets, static_cast<Id>(shell.points.size()));
-        result.stats.smoothingMoves = smoothed.moved;
-        if (smoothed.moved > 0)
-        {
-          const ImprovementStats again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
-          improved.flips23 += again.flips23;
-          improved.flips32 += again.flips32;
-        }
-        result.stats.flips23 = improved.flips23;
-        result.stats.flips32 = improved.flips32;
-        result.stats.tets = static_cast<Id>(result.tets.size());
-      }
-      return true;
+      return FinishMesh(shell, options, result, error);
     }
     if (error == "aborted" || (callbacks.abort && callbacks.abort()))
     {

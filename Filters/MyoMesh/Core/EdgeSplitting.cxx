@@ -14,6 +14,7 @@
 #include "Quality.h"
 
 #include <algorithm>
+#include <cmath>
 #include <queue>
 #include <tuple>
 #include <unordered_map>
@@ -46,13 +47,27 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
   {
     return stats;
   }
-  const double h2 = maximumEdgeLength * maximumEdgeLength;
+  const double h = maximumEdgeLength;
+  const double h2 = h * h;
   double floor = 1.0; // see the quality guard below
+  double volume = 0.0;
   for (const Tet& t : tets)
   {
-    floor = std::min(floor, RadiusRatio(points[t[0]], points[t[1]], points[t[2]], points[t[3]]));
+    const Vec3 &p0 = points[t[0]], &p1 = points[t[1]], &p2 = points[t[2]], &p3 = points[t[3]];
+    floor = std::min(floor, RadiusRatio(p0, p1, p2, p3));
+    volume += SignedVolume(p0, p1, p2, p3);
   }
   floor = std::max(floor, GuardRadiusRatio);
+  // Refuse at once what would pass the bound: the volume over that of the regular tet with edge
+  // H, times 2 (measured on the phantom: 1.8 times that estimate at H = 1 mm, 0.8 times at
+  // 0.3 mm). Finding out by splitting took 218 s and 4.7 GB at H = 0.05 mm.
+  stats.estimatedTets = static_cast<std::size_t>(
+    std::min(1e18, std::max(2.0 * volume / (h * h * h / (6.0 * std::sqrt(2.0))), 0.0)));
+  if (stats.estimatedTets > maximumNumberOfTets)
+  {
+    stats.stoppedBySize = true;
+    return stats;
+  }
   std::unordered_set<EdgeKey> boundaryEdges;
   for (const Tri& f : boundaryFaces)
   {
@@ -121,7 +136,7 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
     }
     if (!longest)
     {
-      ++stats.skippedEdges;
+      ++stats.notLongest;
       continue;
     }
     if (tets.size() + star.size() > maximumNumberOfTets)
@@ -132,44 +147,35 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
     const Vec3& p = points[a];
     const Vec3& q = points[b];
     const Vec3 m{ 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]) };
-    // Children: the tet with a moved to the midpoint, and with b moved there.
-    std::vector<std::pair<Tet, Tet>> children;
-    bool positive = true;
-    for (Id t : star)
-    {
-      Tet first = tets[t], second = tets[t];
-      std::replace(first.begin(), first.end(), a, Id(-1));
-      std::replace(second.begin(), second.end(), b, Id(-1));
-      auto orient = [&](const Tet& c) {
-        const auto at = [&](Id v) -> const Vec3& { return v < 0 ? m : points[v]; };
-        return exact::Orient3D(at(c[0]), at(c[1]), at(c[2]), at(c[3]));
-      };
-      positive = positive && orient(first) > 0 && orient(second) > 0;
-      children.emplace_back(first, second);
-    }
+    // Children: the tet with a moved to the midpoint (-1 stands for it), and with b moved there.
     // Quality guard: a child may be worse than its parents only while it stays at or above
     // `floor` (the mesh's worst tet before, but at least GuardRadiusRatio), so the splitting never
     // takes the worst tet of the mesh below min(its worst before, GuardRadiusRatio). Without it,
     // paper-quadric2 with H = 1.5 x the mean surface edge went from 10.4 to 5.4 degrees minimum
     // dihedral; with it, 10.4 stays (ico-m, whose tets are mediocre everywhere, then gets no
     // split at all).
-    if (positive)
+    const auto at = [&](Id v) -> const Vec3& { return v < 0 ? m : points[v]; };
+    std::vector<std::pair<Tet, Tet>> children;
+    bool positive = true;
+    double parents = 1.0, kids = 1.0;
+    for (Id t : star)
     {
-      auto rr = [&](const Tet& c) {
-        const auto at = [&](Id v) -> const Vec3& { return v < 0 ? m : points[v]; };
-        return RadiusRatio(at(c[0]), at(c[1]), at(c[2]), at(c[3]));
-      };
-      double parents = 1.0, kids = 1.0;
-      for (std::size_t k = 0; k < star.size(); ++k)
+      Tet first = tets[t], second = tets[t];
+      std::replace(first.begin(), first.end(), a, Id(-1));
+      std::replace(second.begin(), second.end(), b, Id(-1));
+      for (const Tet& c : { first, second })
       {
-        parents = std::min(parents, rr(tets[star[k]]));
-        kids = std::min({ kids, rr(children[k].first), rr(children[k].second) });
+        positive = positive && exact::Orient3D(at(c[0]), at(c[1]), at(c[2]), at(c[3])) > 0;
+        kids = std::min(kids, RadiusRatio(at(c[0]), at(c[1]), at(c[2]), at(c[3])));
       }
-      positive = kids >= std::min(parents, floor);
+      const Tet& parent = tets[t];
+      parents = std::min(parents,
+        RadiusRatio(points[parent[0]], points[parent[1]], points[parent[2]], points[parent[3]]));
+      children.emplace_back(first, second);
     }
-    if (!positive)
+    if (!positive || kids < std::min(parents, floor))
     {
-      ++stats.skippedEdges;
+      ++stats.refused;
       continue;
     }
     std::vector<Id> around; // every vertex of the star: each makes a new edge with the midpoint
@@ -181,6 +187,7 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
     around.erase(std::unique(around.begin(), around.end()), around.end());
     const Id mid = static_cast<Id>(points.size());
     points.push_back(m);
+    std::vector<Id> made; // the children's slots
     for (std::size_t k = 0; k < star.size(); ++k)
     {
       const Id t = star[k];
@@ -193,6 +200,8 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
       tets.push_back(children[k].second);
       origins.push_back(TetOrigin::Refined);
       attach(static_cast<Id>(tets.size() - 1));
+      made.push_back(t);
+      made.push_back(static_cast<Id>(tets.size() - 1));
     }
     edgeTets.erase(MakeEdgeKey(a, b));
     ++stats.splitEdges;
@@ -202,7 +211,7 @@ EdgeSplittingStats SplitLongInteriorEdges(std::vector<Vec3>& points, std::vector
     {
       consider(v, mid);
     }
-    for (Id t : star)
+    for (Id t : made)
     {
       forEachEdge(tets[t], [&](Id u, Id v) {
         if (u != mid && v != mid)

@@ -155,9 +155,10 @@ private:
     }
     // Weighted by sqrt(volume / mean volume): a tetrahedron's share of the squared L2 error is
     // about surplus^2 * volume, so this equidistributes the L2 error rather than its maximum
-    // (measured on the phantom: about 1.3x fewer tetrahedra for the same L2 error on the blurred
-    // image, 1.5x on the ideal one). It also ends refinement at a discontinuity, where the
-    // surplus itself never falls.
+    // (measured on the phantom, scripts/perfusion_benchmark.py with and without the weight: 1.0
+    // to 1.25 times fewer tetrahedra for the same L2 error on the blurred image, 1.1 to 1.35 on
+    // the ideal one, more the finer the target). It also ends refinement at a discontinuity,
+    // where the surplus itself never falls.
     const auto& p = this->Mesh.points;
     const double weight =
       std::sqrt(std::max(0.0, SignedVolume(p[tet[0]], p[tet[1]], p[tet[2]], p[tet[3]])) /

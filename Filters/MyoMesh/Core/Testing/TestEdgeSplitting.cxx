@@ -2,13 +2,12 @@
 // not touched. On a mesh of the phantom LV: the result passes the mesh checker against the input
 // triangles themselves, interior edges longer than the target go from nearly all to under half,
 // the splitting makes no tet worse than min(the worst before, radius ratio 0.2), and the same
-// input gives the same mesh.
+// input gives the same mesh, and a target far too fine is refused before any work.
 #include "CoreTestUtilities.h"
 #include "EdgeSplitting.h"
-#include "LeftVentricleGeometry.h"
 #include "MeshValidation.h"
 #include "Mesher.h"
-#include "ShellPreparation.h"
+#include "TestShells.h"
 
 #include <cmath>
 #include <map>
@@ -43,18 +42,10 @@ std::pair<std::size_t, std::size_t> LongInteriorEdges(const MeshResult& mesh, co
 
 int main()
 {
-  TruncatedEllipsoidParameters endo, epi;
-  endo.circumferentialResolution = 16;
-  endo.longitudinalResolution = 7;
-  epi.shortRadius = 10;
-  epi.longRadius = 20;
-  epi.circumferentialResolution = 21;
-  epi.longitudinalResolution = 8;
   Shell shell;
   std::string error;
-  if (!PrepareShell(MakeTruncatedEllipsoid(endo), MakeTruncatedEllipsoid(epi), shell, error))
+  if (!myomesh_test::SmallLeftVentricleShell(shell))
   {
-    std::cerr << "PrepareShell: " << error << "\n";
     return EXIT_FAILURE;
   }
   MesherOptions plain;
@@ -91,7 +82,8 @@ int main()
   MYOMESH_CHECK(after.first * 2 < after.second);
   // The stopping rule, on the splitting alone (the flips and smoothing after it make new edges):
   // an interior edge left longer than h has, in a tet around it, an edge longer than it / 0.75,
-  // or was passed over because a child would have been too poor (at most skippedEdges of them).
+  // or was refused because a child would not have been positive or good enough (at most
+  // `refused` of them).
   {
     std::vector<Vec3> points = coarse.points;
     std::vector<Tet> tets = coarse.tets;
@@ -127,10 +119,11 @@ int main()
       const double l = length(e.first.first, e.first.second);
       unexplained += !boundary.count(e.first) && l > h && l * (1.0 + 1e-12) >= 0.75 * e.second;
     }
-    std::cout << "splitting alone: " << split.splitEdges << " splits, " << split.skippedEdges
-              << " passed over; interior edges longer than h that the rule should have split: "
+    std::cout << "splitting alone: " << split.splitEdges << " splits, " << split.notLongest
+              << " passed over for a longer edge, " << split.refused
+              << " refused by the guard; long interior edges the rule should have split: "
               << unexplained << "\n";
-    MYOMESH_CHECK(unexplained <= static_cast<std::size_t>(split.skippedEdges));
+    MYOMESH_CHECK(unexplained <= static_cast<std::size_t>(split.refused));
     MYOMESH_CHECK(myomesh_test::WorstRadiusRatio(points, tets) >=
       std::min(0.2, myomesh_test::WorstRadiusRatio(coarse.points, coarse.tets)));
   }
@@ -145,12 +138,14 @@ int main()
     MYOMESH_CHECK(SplitLongInteriorEdges(points, tets, origins, shell.faces, 0.0, 1000000).splitEdges == 0);
     MYOMESH_CHECK(SplitLongInteriorEdges(points, tets, origins, shell.faces, 1e6, 1000000).splitEdges == 0);
     MYOMESH_CHECK(tets == coarse.tets);
-    // The size bound stops it and says so.
-    const EdgeSplittingStats bounded =
+    // A target whose estimate passes the bound is refused before any work.
+    const EdgeSplittingStats refused =
       SplitLongInteriorEdges(points, tets, origins, shell.faces, 0.5, coarse.tets.size() + 100);
-    MYOMESH_CHECK(bounded.stoppedBySize);
-    MYOMESH_CHECK(tets.size() <= coarse.tets.size() + 100);
-    MYOMESH_CHECK(ValidateMesh(points, tets, shell.faces).valid);
+    std::cout << "H 0.5 with a bound of " << coarse.tets.size() + 100 << " tets: estimated "
+              << refused.estimatedTets << "\n";
+    MYOMESH_CHECK(refused.stoppedBySize && refused.splitEdges == 0);
+    MYOMESH_CHECK(refused.estimatedTets > coarse.tets.size() + 100);
+    MYOMESH_CHECK(tets == coarse.tets && points == coarse.points);
   }
   return MYOMESH_TEST_RESULT();
 }

@@ -3,13 +3,12 @@
 // boundary a refinement of the input triangles), refinement stays at the step, and tetrahedra
 // whose variance was low and that are away from the step are left as they were.
 #include "CoreTestUtilities.h"
-#include "LeftVentricleGeometry.h"
 #include "MeshValidation.h"
 #include "Mesher.h"
 #include "PerfusionQuantification.h"
 #include "Quality.h"
 #include "Refinement.h"
-#include "ShellPreparation.h"
+#include "TestShells.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,21 +21,11 @@ namespace
 {
 bool MakeMesh(Shell& shell, MeshResult& mesh)
 {
-  TruncatedEllipsoidParameters endo, epi;
-  endo.shortRadius = 7;
-  endo.longRadius = 17;
-  endo.circumferentialResolution = 16;
-  endo.longitudinalResolution = 7;
-  epi.shortRadius = 10;
-  epi.longRadius = 20;
-  epi.circumferentialResolution = 21;
-  epi.longitudinalResolution = 8;
-  std::string error;
-  if (!PrepareShell(MakeTruncatedEllipsoid(endo), MakeTruncatedEllipsoid(epi), shell, error))
+  if (!myomesh_test::SmallLeftVentricleShell(shell))
   {
-    std::cerr << "PrepareShell: " << error << "\n";
     return false;
   }
+  std::string error;
   if (!MeshShell(shell, MesherOptions(), mesh, error))
   {
     std::cerr << "MeshShell: " << error << "\n";
