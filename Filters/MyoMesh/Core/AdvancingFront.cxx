@@ -105,6 +105,36 @@ FrontMesher::FrontMesher(
   this->PointLimit = 8 * n + 1000;
 }
 
+namespace
+{
+// Squared distance from p to the box [lo, hi]: a lower bound of its distance to anything inside,
+// so exact distances are computed only for points that may be close.
+double SquaredDistanceToBox(const Vec3& p, const Vec3& lo, const Vec3& hi)
+{
+  double d2 = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double e = p[k] < lo[k] ? lo[k] - p[k] : (p[k] > hi[k] ? p[k] - hi[k] : 0.0);
+    d2 += e * e;
+  }
+  return d2;
+}
+
+void TriangleBox(const std::vector<Vec3>& points, const Tri& t, Vec3& lo, Vec3& hi)
+{
+  lo = points[t[0]];
+  hi = lo;
+  for (int v = 1; v < 3; ++v)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], points[t[v]][k]);
+      hi[k] = std::max(hi[k], points[t[v]][k]);
+    }
+  }
+}
+}
+
 Id FrontMesher::AddPoint(const Vec3& p)
 {
   this->Points.push_back(p);
@@ -153,21 +183,24 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
     const double reach = 0.9 * height;
     const Vec3 lo{ p[0] - reach, p[1] - reach, p[2] - reach }, hi{ p[0] + reach, p[1] + reach, p[2] + reach };
     near.clear();
-    double clearance2 = std::numeric_limits<double>::max();
+    const double wanted2 = 0.25 * height * height;
+    bool crowded = false;
+    const std::uint32_t mark = this->NextPointMark();
     this->Front->Query(lo, hi, [&](Id other) {
       const Tri& g = this->Front->Face(other).tri;
       for (Id v : g)
       {
-        near.push_back(v);
+        this->CollectOnce(v, mark, near);
       }
-      if (other != slot)
+      if (other != slot && !crowded)
       {
-        clearance2 = std::min(clearance2,
-          SquaredDistanceToTriangle(p, this->Points[g[0]], this->Points[g[1]], this->Points[g[2]]));
+        Vec3 glo, ghi;
+        TriangleBox(this->Points, g, glo, ghi);
+        crowded = SquaredDistanceToBox(p, glo, ghi) < wanted2 &&
+          SquaredDistanceToTriangle(p, this->Points[g[0]], this->Points[g[1]], this->Points[g[2]]) <
+            wanted2;
       }
     });
-    std::sort(near.begin(), near.end());
-    near.erase(std::unique(near.begin(), near.end()), near.end());
     const Id existing = this->BestCandidate(slot, near, rules, this->Options.objective);
     if (existing >= 0)
     {
@@ -175,7 +208,7 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
     }
     // A new point must keep clear of the rest of the frontier, or the faces it makes only move
     // the problem into a thinner gap.
-    if (clearance2 < 0.25 * height * height ||
+    if (crowded ||
       static_cast<Id>(this->Points.size()) >= this->PointLimit)
     {
       continue;
@@ -241,15 +274,28 @@ double FrontMesher::ObjectiveValue(const Tri& face, Id d, Objective objective) c
   }
 }
 
-void FrontMesher::SkirtCandidates(const Tri& face, std::vector<Id>& out) const
+std::uint32_t FrontMesher::NextPointMark()
+{
+  this->PointMarks.resize(this->Points.size(), 0);
+  if (++this->CurrentPointMark == 0)
+  {
+    std::fill(this->PointMarks.begin(), this->PointMarks.end(), 0);
+    this->CurrentPointMark = 1;
+  }
+  return this->CurrentPointMark;
+}
+
+void FrontMesher::SkirtCandidates(const Tri& face, std::vector<Id>& out)
 {
   out.clear();
+  const std::uint32_t mark = this->NextPointMark();
   for (Id v : face)
   {
-    out.insert(out.end(), this->Skirt[v].begin(), this->Skirt[v].end());
+    for (Id w : this->Skirt[v])
+    {
+      this->CollectOnce(w, mark, out);
+    }
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 void FrontMesher::NearbyCandidates(const Tri& face, double reach, std::vector<Id>& out)
@@ -269,14 +315,13 @@ void FrontMesher::NearbyCandidates(const Tri& face, double reach, std::vector<Id
     lo[k] -= reach;
     hi[k] += reach;
   }
+  const std::uint32_t mark = this->NextPointMark();
   this->Front->Query(lo, hi, [&](Id slot) {
     for (Id v : this->Front->Face(slot).tri)
     {
-      out.push_back(v);
+      this->CollectOnce(v, mark, out);
     }
   });
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 double FrontMesher::LongestEdge(const Tri& face) const
@@ -439,31 +484,75 @@ bool FrontMesher::TooClose(const Tet& tet, const std::array<bool, 4>& newFace, d
       hi[k] = std::max(hi[k], this->Points[v][k] + distance);
     }
   }
+  Tri faces[4];
+  Vec3 faceLo[4], faceHi[4];
+  int count = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (newFace[i])
+    {
+      faces[count] = OutwardFace(tet, i);
+      TriangleBox(this->Points, faces[count], faceLo[count], faceHi[count]);
+      ++count;
+    }
+  }
   const double d2 = distance * distance;
+  const std::uint32_t mark = this->NextPointMark();
   bool close = false;
   this->Front->Query(lo, hi, [&](Id slot) {
-    if (close)
-    {
-      return;
-    }
     for (Id v : this->Front->Face(slot).tri)
     {
-      if (v == tet[0] || v == tet[1] || v == tet[2] || v == tet[3])
+      if (close || this->PointMarks[v] == mark || v == tet[0] || v == tet[1] || v == tet[2] ||
+        v == tet[3])
       {
         continue;
       }
-      for (int i = 0; i < 4 && !close; ++i)
+      this->PointMarks[v] = mark;
+      const Vec3& p = this->Points[v];
+      for (int i = 0; i < count && !close; ++i)
       {
-        if (newFace[i])
-        {
-          const Tri f = OutwardFace(tet, i);
-          close = SquaredDistanceToTriangle(this->Points[v], this->Points[f[0]], this->Points[f[1]],
-                    this->Points[f[2]]) < d2;
-        }
+        const Tri& f = faces[i];
+        close = SquaredDistanceToBox(p, faceLo[i], faceHi[i]) < d2 &&
+          SquaredDistanceToTriangle(p, this->Points[f[0]], this->Points[f[1]], this->Points[f[2]]) < d2;
       }
     }
   });
   return close;
+}
+
+bool FrontMesher::Blocks(Id slot, const Tet& tet, const Tri* faces, int count, const Vec3& lo,
+  const Vec3& hi) const
+{
+  const Tri& g = this->Front->Face(slot).tri;
+  // The grid cells hold faces near the box, not in it: most are culled by their own box.
+  const Vec3 &g0 = this->Points[g[0]], &g1 = this->Points[g[1]], &g2 = this->Points[g[2]];
+  for (int k = 0; k < 3; ++k)
+  {
+    if (std::max({ g0[k], g1[k], g2[k] }) < lo[k] || std::min({ g0[k], g1[k], g2[k] }) > hi[k])
+    {
+      return false;
+    }
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    if (exact::TrianglesConflict(this->Points, faces[i], g))
+    {
+      return true;
+    }
+  }
+  // A frontier vertex strictly inside would mean a piece of frontier inside the new tet.
+  const Vec3 &a = this->Points[tet[0]], &b = this->Points[tet[1]], &c = this->Points[tet[2]],
+             &d = this->Points[tet[3]];
+  for (int k = 0; k < 3; ++k)
+  {
+    const Id v = g[k];
+    if (v != tet[0] && v != tet[1] && v != tet[2] && v != tet[3] &&
+      exact::StrictlyInsideTet(a, b, c, d, this->Points[v]))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool FrontMesher::Intersects(const Tet& tet, const std::array<bool, 4>& newFace)
@@ -487,39 +576,40 @@ bool FrontMesher::Intersects(const Tet& tet, const std::array<bool, 4>& newFace)
       faces[count++] = OutwardFace(tet, i);
     }
   }
-  const Vec3 &a = this->Points[tet[0]], &b = this->Points[tet[1]], &c = this->Points[tet[2]],
-             &d = this->Points[tet[3]];
-  bool hit = false;
+  // The candidates of one active face are mostly refused by the same few frontier faces, so
+  // the faces that refused recent candidates are asked first. Only the order of the tests
+  // changes, not their outcome: the mesh is the same, found sooner.
+  for (const Blocker& recent : this->RecentBlockers)
+  {
+    const FrontFace& face = this->Front->Face(recent.slot);
+    if (face.alive && face.serial == recent.serial &&
+      this->Blocks(recent.slot, tet, faces, count, lo, hi))
+    {
+      return true;
+    }
+  }
+  Id blocker = -1;
   this->Front->Query(lo, hi, [&](Id slot) {
-    if (hit)
+    if (blocker < 0 && this->Blocks(slot, tet, faces, count, lo, hi))
     {
-      return;
-    }
-    const Tri& g = this->Front->Face(slot).tri;
-    // The grid cells hold faces near the box, not in it: most are culled by their own box.
-    const Vec3 &g0 = this->Points[g[0]], &g1 = this->Points[g[1]], &g2 = this->Points[g[2]];
-    for (int k = 0; k < 3; ++k)
-    {
-      if (std::max({ g0[k], g1[k], g2[k] }) < lo[k] || std::min({ g0[k], g1[k], g2[k] }) > hi[k])
-      {
-        return;
-      }
-    }
-    for (int i = 0; i < count && !hit; ++i)
-    {
-      hit = exact::TrianglesConflict(this->Points, faces[i], g);
-    }
-    // A frontier vertex strictly inside would mean a piece of frontier inside the new tet.
-    for (int k = 0; k < 3 && !hit; ++k)
-    {
-      const Id v = g[k];
-      if (v != tet[0] && v != tet[1] && v != tet[2] && v != tet[3])
-      {
-        hit = exact::StrictlyInsideTet(a, b, c, d, this->Points[v]);
-      }
+      blocker = slot;
     }
   });
-  return hit;
+  if (blocker < 0)
+  {
+    return false;
+  }
+  const Blocker found{ blocker, this->Front->Face(blocker).serial };
+  if (this->RecentBlockers.size() < RecentBlockerCount)
+  {
+    this->RecentBlockers.push_back(found);
+  }
+  else
+  {
+    this->RecentBlockers[this->NextBlocker] = found;
+    this->NextBlocker = (this->NextBlocker + 1) % RecentBlockerCount;
+  }
+  return true;
 }
 
 Id FrontMesher::BestCandidate(Id slot, const std::vector<Id>& candidates, const CandidateRules& rules,
@@ -948,6 +1038,7 @@ void FrontMesher::Snapshot(MeshResult& result)
   {
     std::vector<Id> candidates;
     this->SkirtCandidates(this->Front->Face(activeSlot).tri, candidates);
+    std::sort(candidates.begin(), candidates.end());
     const CandidateRules rules;
     for (Id d : candidates)
     {

@@ -54,13 +54,18 @@ private:
   // Best valid candidate for the frontier face, or -1. `candidates` are point ids.
   Id BestCandidate(Id slot, const std::vector<Id>& candidates, const CandidateRules& rules,
     Objective objective, double* bestValue = nullptr);
-  void SkirtCandidates(const Tri& face, std::vector<Id>& out) const;
+  // Candidate lists come unsorted and without duplicates (BestCandidate does not depend on
+  // their order): a mark per point replaces sorting the vertices of every face found.
+  void SkirtCandidates(const Tri& face, std::vector<Id>& out);
   void NearbyCandidates(const Tri& face, double reach, std::vector<Id>& out);
   double LongestEdge(const Tri& face) const;
   // Restrictions (a)-(d) for the tetrahedron (face, d); face is a frontier face (oriented inwards).
   // Restrictions (a)-(c), the cheap ones; newFace[i] tells whether face i of the tet is new.
   bool PassesLocalRules(Id slot, Id d, const CandidateRules& rules, std::array<bool, 4>& newFace);
   bool Intersects(const Tet& tet, const std::array<bool, 4>& newFace);
+  // Whether frontier face `slot` conflicts with the new faces of `tet` or has a vertex inside it.
+  bool Blocks(Id slot, const Tet& tet, const Tri* faces, int count, const Vec3& lo,
+    const Vec3& hi) const;
   // Whether the new face lies folded onto a frontier face sharing one of its edges.
   bool FoldsOntoFrontier(const Tri& face, Id activeSlot, double cosine) const;
   // All three vertices on the base loops (an open shell's base ring).
@@ -126,6 +131,25 @@ private:
   // Pops dead entries; the live top or nullptr.
   const ActiveEntry* TopActive();
   std::vector<Id> NewSlots;             // frontier faces made by the last BuildTet
+  struct Blocker
+  {
+    Id slot;
+    Id serial;
+  };
+  static constexpr std::size_t RecentBlockerCount = 8;
+  std::vector<Blocker> RecentBlockers; // frontier faces that refused recent candidates
+  std::size_t NextBlocker = 0;
+  std::uint32_t NextPointMark();
+  void CollectOnce(Id v, std::uint32_t mark, std::vector<Id>& out)
+  {
+    if (this->PointMarks[v] != mark)
+    {
+      this->PointMarks[v] = mark;
+      out.push_back(v);
+    }
+  }
+  std::vector<std::uint32_t> PointMarks;
+  std::uint32_t CurrentPointMark = 0;
   std::unordered_map<FaceKey, Id, FaceKeyHash> BoundaryFaces; // key -> shell face
   MesherStats Stats;
   double ShellVolume = 0.0;

@@ -110,7 +110,6 @@ Id Frontier::Add(const FrontFace& face)
   }
   this->Faces[slot].alive = true;
   this->Faces[slot].serial = this->NextSerial++;
-  this->ByKey[FaceKey(face.tri)] = slot;
   for (Id v : face.tri)
   {
     if (static_cast<std::size_t>(v) >= this->ByVertex.size())
@@ -127,7 +126,6 @@ Id Frontier::Add(const FrontFace& face)
 void Frontier::Remove(Id slot)
 {
   FrontFace& face = this->Faces[slot];
-  this->ByKey.erase(FaceKey(face.tri));
   for (Id v : face.tri)
   {
     auto& list = this->ByVertex[v];
@@ -143,8 +141,18 @@ void Frontier::Remove(Id slot)
 
 Id Frontier::Find(const Tri& tri) const
 {
-  auto it = this->ByKey.find(FaceKey(tri));
-  return it == this->ByKey.end() ? -1 : it->second;
+  // A vertex has a handful of frontier faces: scanning them beats hashing the sorted triple.
+  for (Id slot : this->Incident(tri[0]))
+  {
+    const Tri& g = this->Faces[slot].tri;
+    const bool has1 = g[0] == tri[1] || g[1] == tri[1] || g[2] == tri[1];
+    const bool has2 = g[0] == tri[2] || g[1] == tri[2] || g[2] == tri[2];
+    if (has1 && has2)
+    {
+      return slot;
+    }
+  }
+  return -1;
 }
 
 const std::vector<Id>& Frontier::Incident(Id vertex) const

@@ -95,7 +95,6 @@ private:
 
   std::vector<FrontFace> Faces;
   std::vector<Id> FreeSlots;
-  std::unordered_map<FaceKey, Id, FaceKeyHash> ByKey;
   std::vector<std::vector<Id>> ByVertex;
   // A dense grid over the shell's box: a lookup is an index, not a hash.
   std::vector<std::vector<Id>> Grid;
