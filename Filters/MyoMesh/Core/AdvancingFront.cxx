@@ -194,9 +194,7 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
       }
       if (other != slot && !crowded)
       {
-        Vec3 glo, ghi;
-        TriangleBox(this->Points, g, glo, ghi);
-        crowded = SquaredDistanceToBox(p, glo, ghi) < wanted2 &&
+        crowded = SquaredDistanceToBox(p, this->Front->BoxLow(other), this->Front->BoxHigh(other)) < wanted2 &&
           SquaredDistanceToTriangle(p, this->Points[g[0]], this->Points[g[1]], this->Points[g[2]]) <
             wanted2;
       }
@@ -523,16 +521,17 @@ bool FrontMesher::TooClose(const Tet& tet, const std::array<bool, 4>& newFace, d
 bool FrontMesher::Blocks(Id slot, const Tet& tet, const Tri* faces, int count, const Vec3& lo,
   const Vec3& hi) const
 {
-  const Tri& g = this->Front->Face(slot).tri;
   // The grid cells hold faces near the box, not in it: most are culled by their own box.
-  const Vec3 &g0 = this->Points[g[0]], &g1 = this->Points[g[1]], &g2 = this->Points[g[2]];
+  const Vec3& glo = this->Front->BoxLow(slot);
+  const Vec3& ghi = this->Front->BoxHigh(slot);
   for (int k = 0; k < 3; ++k)
   {
-    if (std::max({ g0[k], g1[k], g2[k] }) < lo[k] || std::min({ g0[k], g1[k], g2[k] }) > hi[k])
+    if (ghi[k] < lo[k] || glo[k] > hi[k])
     {
       return false;
     }
   }
+  const Tri& g = this->Front->Face(slot).tri;
   for (int i = 0; i < count; ++i)
   {
     if (exact::TrianglesConflict(this->Points, faces[i], g))

@@ -68,17 +68,10 @@ void Frontier::CellRange(const Vec3& lo, const Vec3& hi, std::array<std::int64_t
 }
 
 template <typename F>
-void Frontier::ForCells(const Tri& t, F&& f)
+void Frontier::ForCells(Id slot, F&& f)
 {
-  Vec3 lo = this->Points[t[0]], hi = lo;
-  for (int v = 1; v < 3; ++v)
-  {
-    for (int d = 0; d < 3; ++d)
-    {
-      lo[d] = std::min(lo[d], this->Points[t[v]][d]);
-      hi[d] = std::max(hi[d], this->Points[t[v]][d]);
-    }
-  }
+  const Vec3& lo = this->Boxes[slot].lo;
+  const Vec3& hi = this->Boxes[slot].hi;
   std::array<std::int64_t, 3> a, b;
   this->CellRange(lo, hi, a, b);
   for (std::int64_t i = a[0]; i <= b[0]; ++i)
@@ -106,7 +99,19 @@ Id Frontier::Add(const FrontFace& face)
   {
     slot = static_cast<Id>(this->Faces.size());
     this->Faces.push_back(face);
+    this->Boxes.emplace_back();
     this->Stamp.push_back(0);
+  }
+  Box& box = this->Boxes[slot];
+  box.lo = this->Points[face.tri[0]];
+  box.hi = box.lo;
+  for (int v = 1; v < 3; ++v)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      box.lo[d] = std::min(box.lo[d], this->Points[face.tri[v]][d]);
+      box.hi[d] = std::max(box.hi[d], this->Points[face.tri[v]][d]);
+    }
   }
   this->Faces[slot].alive = true;
   this->Faces[slot].serial = this->NextSerial++;
@@ -118,7 +123,7 @@ Id Frontier::Add(const FrontFace& face)
     }
     this->ByVertex[v].push_back(slot);
   }
-  this->ForCells(face.tri, [slot](std::vector<Id>& cell) { cell.push_back(slot); });
+  this->ForCells(slot, [slot](std::vector<Id>& cell) { cell.push_back(slot); });
   ++this->Live;
   return slot;
 }
@@ -131,7 +136,7 @@ void Frontier::Remove(Id slot)
     auto& list = this->ByVertex[v];
     list.erase(std::find(list.begin(), list.end(), slot));
   }
-  this->ForCells(face.tri, [slot](std::vector<Id>& cell) {
+  this->ForCells(slot, [slot](std::vector<Id>& cell) {
     cell.erase(std::find(cell.begin(), cell.end(), slot));
   });
   face.alive = false;

@@ -69,6 +69,10 @@ public:
   Id Find(const Tri& tri) const;
 
   const FrontFace& Face(Id slot) const { return this->Faces[slot]; }
+  // Bounding box of a live face, kept with it: culling by box then reads one record, not three
+  // scattered points.
+  const Vec3& BoxLow(Id slot) const { return this->Boxes[slot].lo; }
+  const Vec3& BoxHigh(Id slot) const { return this->Boxes[slot].hi; }
   FrontFace& Face(Id slot) { return this->Faces[slot]; }
   Id Slots() const { return static_cast<Id>(this->Faces.size()); }
   Id Count() const { return this->Live; }
@@ -90,10 +94,15 @@ private:
   void CellRange(const Vec3& lo, const Vec3& hi, std::array<std::int64_t, 3>& a,
     std::array<std::int64_t, 3>& b) const;
   template <typename F>
-  void ForCells(const Tri& t, F&& f);
+  void ForCells(Id slot, F&& f);
   std::int64_t Clamp(double x, int d) const;
 
   std::vector<FrontFace> Faces;
+  struct Box
+  {
+    Vec3 lo, hi;
+  };
+  std::vector<Box> Boxes;
   std::vector<Id> FreeSlots;
   std::vector<std::vector<Id>> ByVertex;
   // A dense grid over the shell's box: a lookup is an index, not a hash.

@@ -3,6 +3,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
+#include <cmath>
+#include <limits>
+
 namespace myomesh
 {
 namespace exact
@@ -25,6 +28,33 @@ inline int Sign(CGAL::Orientation o)
 
 int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
+  // Shewchuk's static filter first: the determinant in doubles is exact in sign whenever it
+  // exceeds (7 + 56 eps) eps times its permanent, which is nearly always; only the rest go to
+  // CGAL's filtered (and, failing that, exact) evaluation. The mesher spends a tenth of its time
+  // here, mostly on points far from any plane.
+  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
+  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
+  const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  // Shewchuk's orient3d(a, b, c, d) is det(a-d, b-d, c-d), the negative of ours.
+  const double det =
+    adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
+    (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
+    (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
+  constexpr double epsilon = 0.5 * std::numeric_limits<double>::epsilon();
+  constexpr double bound = (7.0 + 56.0 * epsilon) * epsilon;
+  const double error = bound * permanent;
+  if (det > error)
+  {
+    return -1;
+  }
+  if (-det > error)
+  {
+    return 1;
+  }
   // CGAL's orientation(p,q,r,s) is the sign of det(q-p, r-p, s-p).
   return Sign(CGAL::orientation(ToCGAL(a), ToCGAL(b), ToCGAL(c), ToCGAL(d)));
 }
