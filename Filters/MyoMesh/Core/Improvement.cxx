@@ -28,25 +28,30 @@ public:
   {
     this->Alive.assign(this->T.size(), 1);
     this->Quality.resize(this->T.size());
+    this->Neighbours.assign(this->T.size(), { -1, -1, -1, -1 });
+    // Face matching by hash once; afterwards every flip updates the neighbours it touches.
+    std::unordered_map<FaceKey, std::pair<Id, int>, FaceKeyHash> open;
     for (Id t = 0; t < static_cast<Id>(this->T.size()); ++t)
     {
       this->Quality[t] = this->RR(this->T[t]);
-      this->Link(t);
+      for (int i = 0; i < 4; ++i)
+      {
+        const auto inserted = open.try_emplace(FaceKey(OutwardFace(this->T[t], i)), t, i);
+        if (!inserted.second)
+        {
+          const std::pair<Id, int> other = inserted.first->second;
+          this->Neighbours[t][i] = other.first;
+          this->Neighbours[other.first][other.second] = t;
+          open.erase(inserted.first);
+        }
+      }
     }
   }
 
   double RR(const Tet& t) const { return RadiusRatio(P[t[0]], P[t[1]], P[t[2]], P[t[3]]); }
 
   // The tet across face i of t, or -1 (boundary).
-  Id Across(Id t, int i) const
-  {
-    const auto it = this->Faces.find(FaceKey(OutwardFace(this->T[t], i)));
-    if (it == this->Faces.end())
-    {
-      return -1;
-    }
-    return it->second[0] == t ? it->second[1] : it->second[0];
-  }
+  Id Across(Id t, int i) const { return this->Neighbours[t][i]; }
 
   // Tries every flip that involves t; applies the best if it raises the worst radius ratio.
   bool Improve(Id t, ImprovementStats& stats)
@@ -65,14 +70,7 @@ public:
     {
       return false;
     }
-    for (Id r : best.removed)
-    {
-      this->Kill(r);
-    }
-    for (const Tet& n : best.added)
-    {
-      this->Add(n);
-    }
+    this->Replace(best.removed, best.added);
     ++(best.removed.size() == 2 ? stats.flips23 : stats.flips32);
     if (best.removed.size() > 3)
     {
@@ -245,53 +243,88 @@ private:
 
   static constexpr int MaximumRing = 7;
 
-  void Link(Id t)
+  // The removed tets' outer faces are exactly the added tets' faces that no two added tets
+  // share: each added face is matched either to another added tet or to the tet outside.
+  void Replace(const std::vector<Id>& removed, const std::vector<Tet>& added)
   {
-    for (int i = 0; i < 4; ++i)
+    struct Outer
     {
-      auto& slot =
-        this->Faces.try_emplace(FaceKey(OutwardFace(this->T[t], i)), std::array<Id, 2>{ -1, -1 })
-          .first->second;
-      (slot[0] < 0 ? slot[0] : slot[1]) = t;
+      FaceKey key;
+      Id tet; // outside neighbour, -1 on the boundary
+    };
+    std::vector<Outer> outer;
+    for (Id r : removed)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const Id n = this->Neighbours[r][i];
+        if (std::find(removed.begin(), removed.end(), n) == removed.end())
+        {
+          outer.push_back({ FaceKey(OutwardFace(this->T[r], i)), n });
+        }
+      }
+      this->Alive[r] = 0;
+    }
+    const Id first = static_cast<Id>(this->T.size());
+    for (const Tet& tet : added)
+    {
+      this->T.push_back(tet);
+      this->O.push_back(TetOrigin::Improved);
+      this->Alive.push_back(1);
+      this->Quality.push_back(this->RR(tet));
+      this->Neighbours.push_back({ -1, -1, -1, -1 });
+    }
+    for (Id t = first; t < static_cast<Id>(this->T.size()); ++t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const FaceKey key(OutwardFace(this->T[t], i));
+        Id match = -1;
+        for (Id u = first; u < static_cast<Id>(this->T.size()) && match < 0; ++u)
+        {
+          if (u != t && this->FaceIndex(u, key) >= 0)
+          {
+            match = u;
+          }
+        }
+        if (match < 0)
+        {
+          for (const Outer& o : outer)
+          {
+            if (o.key == key)
+            {
+              match = o.tet;
+              if (match >= 0)
+              {
+                this->Neighbours[match][this->FaceIndex(match, key)] = t;
+              }
+              break;
+            }
+          }
+        }
+        this->Neighbours[t][i] = match;
+      }
     }
   }
 
-  void Kill(Id t)
+  // Which face of t has the vertices of key, or -1.
+  int FaceIndex(Id t, const FaceKey& key) const
   {
-    this->Alive[t] = 0;
+    const Tet& tet = this->T[t];
     for (int i = 0; i < 4; ++i)
     {
-      auto it = this->Faces.find(FaceKey(OutwardFace(this->T[t], i)));
-      if (it == this->Faces.end())
+      if (FaceKey(OutwardFace(tet, i)) == key)
       {
-        continue;
-      }
-      if (it->second[0] == t)
-      {
-        it->second[0] = it->second[1];
-      }
-      it->second[1] = -1;
-      if (it->second[0] < 0)
-      {
-        this->Faces.erase(it);
+        return i;
       }
     }
-  }
-
-  void Add(const Tet& tet)
-  {
-    const Id id = static_cast<Id>(this->T.size());
-    this->T.push_back(tet);
-    this->O.push_back(TetOrigin::Improved);
-    this->Alive.push_back(1);
-    this->Quality.push_back(this->RR(tet));
-    this->Link(id);
+    return -1;
   }
 
   const std::vector<Vec3>& P;
   std::vector<Tet>& T;
   std::vector<TetOrigin>& O;
-  std::unordered_map<FaceKey, std::array<Id, 2>, FaceKeyHash> Faces;
+  std::vector<std::array<Id, 4>> Neighbours; // across face i of each tet, -1 on the boundary
 };
 
 double Worst(const FlipMesh& mesh)
