@@ -518,12 +518,12 @@ bool FrontMesher::TooClose(const Tet& tet, const std::array<bool, 4>& newFace, d
   return close;
 }
 
-bool FrontMesher::Blocks(Id slot, const Tet& tet, const Tri* faces, int count, const Vec3& lo,
-  const Vec3& hi) const
+bool FrontMesher::Blocks(const Frontier& front, Id slot, const Tet& tet, const Tri* faces,
+  int count, const Vec3& lo, const Vec3& hi) const
 {
   // The grid cells hold faces near the box, not in it: most are culled by their own box.
-  const Vec3& glo = this->Front->BoxLow(slot);
-  const Vec3& ghi = this->Front->BoxHigh(slot);
+  const Vec3& glo = front.BoxLow(slot);
+  const Vec3& ghi = front.BoxHigh(slot);
   for (int k = 0; k < 3; ++k)
   {
     if (ghi[k] < lo[k] || glo[k] > hi[k])
@@ -531,7 +531,7 @@ bool FrontMesher::Blocks(Id slot, const Tet& tet, const Tri* faces, int count, c
       return false;
     }
   }
-  const Tri& g = this->Front->Face(slot).tri;
+  const Tri& g = front.Face(slot).tri;
   for (int i = 0; i < count; ++i)
   {
     if (exact::TrianglesConflict(this->Points, faces[i], g))
@@ -556,6 +556,12 @@ bool FrontMesher::Blocks(Id slot, const Tet& tet, const Tri* faces, int count, c
 
 bool FrontMesher::Intersects(const Tet& tet, const std::array<bool, 4>& newFace)
 {
+  return this->IntersectsAny(*this->Front, tet, newFace, true);
+}
+
+bool FrontMesher::IntersectsAny(
+  Frontier& front, const Tet& tet, const std::array<bool, 4>& newFace, bool remember)
+{
   ++this->Stats.candidateTests;
   Vec3 lo = this->Points[tet[0]], hi = lo;
   for (Id v : tet)
@@ -578,25 +584,26 @@ bool FrontMesher::Intersects(const Tet& tet, const std::array<bool, 4>& newFace)
   // The candidates of one active face are mostly refused by the same few frontier faces, so
   // the faces that refused recent candidates are asked first. Only the order of the tests
   // changes, not their outcome: the mesh is the same, found sooner.
-  for (const Blocker& recent : this->RecentBlockers)
+  for (std::size_t k = 0; remember && k < this->RecentBlockers.size(); ++k)
   {
-    const FrontFace& face = this->Front->Face(recent.slot);
+    const Blocker& recent = this->RecentBlockers[k];
+    const FrontFace& face = front.Face(recent.slot);
     if (face.alive && face.serial == recent.serial &&
-      this->Blocks(recent.slot, tet, faces, count, lo, hi))
+      this->Blocks(front, recent.slot, tet, faces, count, lo, hi))
     {
       return true;
     }
   }
   Id blocker = -1;
-  this->Front->Query(lo, hi, [&](Id slot) {
-    if (blocker < 0 && this->Blocks(slot, tet, faces, count, lo, hi))
+  front.Query(lo, hi, [&](Id slot) {
+    if (blocker < 0 && this->Blocks(front, slot, tet, faces, count, lo, hi))
     {
       blocker = slot;
     }
   });
-  if (blocker < 0)
+  if (blocker < 0 || !remember)
   {
-    return false;
+    return blocker >= 0;
   }
   const Blocker found{ blocker, this->Front->Face(blocker).serial };
   if (this->RecentBlockers.size() < RecentBlockerCount)

@@ -21,6 +21,7 @@
 
 #include <deque>
 #include <map>
+#include <memory>
 #include <unordered_map>
 
 namespace myomesh
@@ -106,6 +107,27 @@ Id FrontMesher::FillByDelaunay(
   rules.clippingPlanes = false;
   rules.minimumGapCosine = foldCosine;
 
+  // On an empty mesh (the Delaunay start) the frontier is the input faces and, as cells are
+  // built, faces of Delaunay cells. Faces of one triangulation meet only in the vertices and
+  // edges they share, and no input point lies inside a cell, so the only frontier faces a cell
+  // can conflict with are the input faces that are not faces of the triangulation. They stay on
+  // the frontier throughout (no cell is built on them) and are few: testing against them alone
+  // gives the same answers as testing against the whole frontier, without visiting the many
+  // input faces a long cell's box holds.
+  std::unique_ptr<Frontier> obstacles;
+  if (this->Tets.Size() == 0 && static_cast<Id>(region.size()) == this->Front->Count())
+  {
+    obstacles = std::make_unique<Frontier>(this->Points, 1.5 * this->MeanEdge);
+    for (Id s : region)
+    {
+      const FrontFace& face = this->Front->Face(s);
+      if (face.alive && faceCells.find(FaceKey(face.tri)) == faceCells.end())
+      {
+        obstacles->Add(face);
+      }
+    }
+  }
+
   std::deque<Id> queue;
   auto offer = [&](const Tri& frontierFace) {
     auto it = faceCells.find(FaceKey(frontierFace));
@@ -178,8 +200,10 @@ Id FrontMesher::FillByDelaunay(
     }
     std::array<bool, 4> newFace;
     const Tri& base = this->Front->Face(slot).tri;
+    const Tet tet{ base[0], base[1], base[2], apex };
     if (!this->PassesLocalRules(slot, apex, rules, newFace) ||
-      this->Intersects(Tet{ base[0], base[1], base[2], apex }, newFace))
+      (obstacles ? this->IntersectsAny(*obstacles, tet, newFace, false)
+                 : this->Intersects(tet, newFace)))
     {
       continue;
     }

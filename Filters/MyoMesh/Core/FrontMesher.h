@@ -64,8 +64,12 @@ private:
   bool PassesLocalRules(Id slot, Id d, const CandidateRules& rules, std::array<bool, 4>& newFace);
   bool Intersects(const Tet& tet, const std::array<bool, 4>& newFace);
   // Whether frontier face `slot` conflicts with the new faces of `tet` or has a vertex inside it.
-  bool Blocks(Id slot, const Tet& tet, const Tri* faces, int count, const Vec3& lo,
-    const Vec3& hi) const;
+  bool Blocks(const Frontier& front, Id slot, const Tet& tet, const Tri* faces, int count,
+    const Vec3& lo, const Vec3& hi) const;
+  // The same test against the faces of any frontier-like set; `remember` keeps the blocker for
+  // the next test (the main frontier only).
+  bool IntersectsAny(
+    Frontier& front, const Tet& tet, const std::array<bool, 4>& newFace, bool remember);
   // Whether the new face lies folded onto a frontier face sharing one of its edges.
   bool FoldsOntoFrontier(const Tri& face, Id activeSlot, double cosine) const;
   // All three vertices on the base loops (an open shell's base ring).
