@@ -18,6 +18,19 @@ namespace myomesh
 {
 namespace
 {
+// When each vertex was last involved in a flip and when each tet last found none, counted in
+// flips.
+struct FlipHistory
+{
+  explicit FlipHistory(std::size_t points)
+    : touchedAt(points, 0)
+  {
+  }
+  long flips = 0;
+  std::vector<long> touchedAt;
+  std::vector<long> failedAt; // -1: not tried since it was made
+};
+
 class FlipMesh
 {
 public:
@@ -54,8 +67,22 @@ public:
   Id Across(Id t, int i) const { return this->Neighbours[t][i]; }
 
   // Tries every flip that involves t; applies the best if it raises the worst radius ratio.
-  bool Improve(Id t, ImprovementStats& stats)
+  bool Improve(Id t, ImprovementStats& stats, FlipHistory& history)
   {
+    history.failedAt.resize(this->T.size(), -1);
+    const long failed = history.failedAt[t];
+    if (failed >= 0)
+    {
+      bool moved = false;
+      for (Id v : this->T[t])
+      {
+        moved = moved || history.touchedAt[v] > failed;
+      }
+      if (!moved)
+      {
+        return false;
+      }
+    }
     Candidate best;
     for (int i = 0; i < 4; ++i)
     {
@@ -68,7 +95,16 @@ public:
     }
     if (best.removed.empty())
     {
+      history.failedAt[t] = history.flips;
       return false;
+    }
+    ++history.flips;
+    for (Id r : best.removed)
+    {
+      for (Id v : this->T[r])
+      {
+        history.touchedAt[v] = history.flips;
+      }
     }
     this->Replace(best.removed, best.added);
     ++(best.removed.size() == 2 ? stats.flips23 : stats.flips32);
@@ -347,6 +383,10 @@ ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet
   ImprovementStats stats;
   FlipMesh mesh(points, tets, origins);
   stats.minimumRadiusRatioBefore = Worst(mesh);
+  // A tet that found no flip finds none again until a flip touches one of its vertices (every
+  // tet a flip of it would involve shares an edge with it), so it is not re-tried before that:
+  // the same flips, without repeating the failed searches of earlier passes.
+  FlipHistory history(points.size());
   for (int pass = 0; pass < maximumPasses; ++pass)
   {
     std::vector<std::pair<double, Id>> order;
@@ -361,7 +401,7 @@ ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet
     bool changed = false;
     for (const auto& entry : order)
     {
-      if (mesh.Alive[entry.second] && mesh.Improve(entry.second, stats))
+      if (mesh.Alive[entry.second] && mesh.Improve(entry.second, stats, history))
       {
         changed = true;
       }
