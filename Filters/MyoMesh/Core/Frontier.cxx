@@ -136,8 +136,11 @@ void Frontier::Remove(Id slot)
     auto& list = this->ByVertex[v];
     list.erase(std::find(list.begin(), list.end(), slot));
   }
+  // Order within a cell is free (every query's user is order-independent): swap and pop
+  // instead of shifting the rest of a crowded cell.
   this->ForCells(slot, [slot](std::vector<Id>& cell) {
-    cell.erase(std::find(cell.begin(), cell.end(), slot));
+    *std::find(cell.begin(), cell.end(), slot) = cell.back();
+    cell.pop_back();
   });
   face.alive = false;
   this->FreeSlots.push_back(slot);

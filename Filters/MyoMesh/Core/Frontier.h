@@ -81,7 +81,8 @@ public:
   const std::vector<Id>& Incident(Id vertex) const;
   bool OnFrontier(Id vertex) const { return !this->Incident(vertex).empty(); }
 
-  // Calls f(slot) once for every live face whose bounding box may meet [lo, hi].
+  // Calls f(slot) once for every live face whose bounding box may meet [lo, hi], in no
+  // particular order: a user must not depend on it.
   template <typename F>
   void Query(const Vec3& lo, const Vec3& hi, F&& f);
 
