@@ -187,6 +187,10 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
     bool crowded = false;
     const std::uint32_t mark = this->NextPointMark();
     this->Front->Query(lo, hi, [&](Id other) {
+      if (!this->Front->SharesCells(other, lo, hi))
+      {
+        return;
+      }
       const Tri& g = this->Front->Face(other).tri;
       for (Id v : g)
       {
@@ -315,6 +319,10 @@ void FrontMesher::NearbyCandidates(const Tri& face, double reach, std::vector<Id
   }
   const std::uint32_t mark = this->NextPointMark();
   this->Front->Query(lo, hi, [&](Id slot) {
+    if (!this->Front->SharesCells(slot, lo, hi))
+    {
+      return;
+    }
     for (Id v : this->Front->Face(slot).tri)
     {
       this->CollectOnce(v, mark, out);

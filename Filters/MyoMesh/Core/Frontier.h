@@ -81,10 +81,15 @@ public:
   const std::vector<Id>& Incident(Id vertex) const;
   bool OnFrontier(Id vertex) const { return !this->Incident(vertex).empty(); }
 
-  // Calls f(slot) once for every live face whose bounding box may meet [lo, hi], in no
-  // particular order: a user must not depend on it.
+  // Calls f(slot) once for every live face that may meet [lo, hi] (a superset: the faces in the
+  // grid cells the box covers), in no particular order: a user must not depend on either.
   template <typename F>
   void Query(const Vec3& lo, const Vec3& hi, F&& f);
+
+  // Whether the cell ranges of face `slot`'s box and of [lo, hi] overlap. The candidate sets of
+  // the front are "vertices of the faces sharing a cell of the box with it", whatever cells the
+  // index keeps a face in, so that they do not change when the index does.
+  bool SharesCells(Id slot, const Vec3& lo, const Vec3& hi) const;
 
   // Points may be appended (Steiner points); the index reads them through this reference.
   const std::vector<Vec3>& Points;
@@ -113,6 +118,7 @@ private:
   std::uint32_t CurrentStamp = 0;
   Vec3 Origin;
   double InverseCell;
+  double Slack = 0.0; // absolute margin of the face-in-cell test
   Id Live = 0;
   Id NextSerial = 0;
 };
