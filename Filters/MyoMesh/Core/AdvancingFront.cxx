@@ -186,8 +186,9 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
     const double wanted2 = 0.25 * height * height;
     bool crowded = false;
     const std::uint32_t mark = this->NextPointMark();
+    const Frontier::CellBox cells = this->Front->Cells(lo, hi);
     this->Front->Query(lo, hi, [&](Id other) {
-      if (!this->Front->SharesCells(other, lo, hi))
+      if (!this->Front->SharesCells(other, cells))
       {
         return;
       }
@@ -318,8 +319,9 @@ void FrontMesher::NearbyCandidates(const Tri& face, double reach, std::vector<Id
     hi[k] += reach;
   }
   const std::uint32_t mark = this->NextPointMark();
+  const Frontier::CellBox cells = this->Front->Cells(lo, hi);
   this->Front->Query(lo, hi, [&](Id slot) {
-    if (!this->Front->SharesCells(slot, lo, hi))
+    if (!this->Front->SharesCells(slot, cells))
     {
       return;
     }

@@ -184,6 +184,13 @@ Id Frontier::Add(const FrontFace& face)
       box.hi[d] = std::max(box.hi[d], this->Points[face.tri[v]][d]);
     }
   }
+  std::array<std::int64_t, 3> a, b;
+  this->CellRange(box.lo, box.hi, a, b);
+  for (int d = 0; d < 3; ++d)
+  {
+    box.cells[d] = static_cast<std::int32_t>(a[d]);
+    box.cells[3 + d] = static_cast<std::int32_t>(b[d]);
+  }
   this->Faces[slot].alive = true;
   this->Faces[slot].serial = this->NextSerial++;
   for (Id v : face.tri)
@@ -218,14 +225,19 @@ void Frontier::Remove(Id slot)
   --this->Live;
 }
 
-bool Frontier::SharesCells(Id slot, const Vec3& lo, const Vec3& hi) const
+Frontier::CellBox Frontier::Cells(const Vec3& lo, const Vec3& hi) const
 {
-  std::array<std::int64_t, 3> fa, fb, qa, qb;
-  this->CellRange(this->Boxes[slot].lo, this->Boxes[slot].hi, fa, fb);
-  this->CellRange(lo, hi, qa, qb);
+  CellBox box;
+  this->CellRange(lo, hi, box.a, box.b);
+  return box;
+}
+
+bool Frontier::SharesCells(Id slot, const CellBox& cells) const
+{
+  const auto& own = this->Boxes[slot].cells;
   for (int d = 0; d < 3; ++d)
   {
-    if (fb[d] < qa[d] || fa[d] > qb[d])
+    if (own[3 + d] < cells.a[d] || own[d] > cells.b[d])
     {
       return false;
     }

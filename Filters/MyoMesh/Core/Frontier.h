@@ -86,10 +86,15 @@ public:
   template <typename F>
   void Query(const Vec3& lo, const Vec3& hi, F&& f);
 
-  // Whether the cell ranges of face `slot`'s box and of [lo, hi] overlap. The candidate sets of
-  // the front are "vertices of the faces sharing a cell of the box with it", whatever cells the
-  // index keeps a face in, so that they do not change when the index does.
-  bool SharesCells(Id slot, const Vec3& lo, const Vec3& hi) const;
+  // The grid cells a box covers, and whether face `slot`'s box covers any of them. The
+  // candidate sets of the front are "vertices of the faces sharing a cell of the box with it",
+  // whatever cells the index keeps a face in, so that they do not change when the index does.
+  struct CellBox
+  {
+    std::array<std::int64_t, 3> a, b;
+  };
+  CellBox Cells(const Vec3& lo, const Vec3& hi) const;
+  bool SharesCells(Id slot, const CellBox& cells) const;
 
   // Points may be appended (Steiner points); the index reads them through this reference.
   const std::vector<Vec3>& Points;
@@ -107,6 +112,7 @@ private:
   struct Box
   {
     Vec3 lo, hi;
+    std::array<std::int32_t, 6> cells; // the cell range of the box: first, last per axis
   };
   std::vector<Box> Boxes;
   std::vector<Id> FreeSlots;
