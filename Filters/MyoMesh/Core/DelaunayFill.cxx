@@ -17,12 +17,12 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <deque>
 #include <map>
 #include <memory>
-#include <unordered_map>
 
 namespace myomesh
 {
@@ -30,8 +30,10 @@ namespace
 {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<Id, Kernel>;
-using DataStructure =
-  CGAL::Triangulation_data_structure_3<VertexBase, CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+// A cell's info is its index among the kept cells, -1 for flat and infinite ones.
+using CellBase = CGAL::Triangulation_cell_base_with_info_3<Id, Kernel,
+  CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
 using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 }
 
@@ -70,14 +72,19 @@ Id FrontMesher::FillByDelaunay(
     return 0;
   }
 
-  // Cells as positively oriented vertex quadruples, and which cells share each face.
+  // Cells as positively oriented vertex quadruples. Which cells share a face is asked of the
+  // triangulation itself (a hash of every cell's faces was the largest allocation of the start on
+  // big shells).
   struct Cell
   {
     Tet tet;
     bool decided = false;
   };
   std::vector<Cell> cells;
-  std::unordered_map<FaceKey, std::array<Id, 2>, FaceKeyHash> faceCells;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
+  {
+    c->info() = -1;
+  }
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
   {
     Tet t{ c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info() };
@@ -91,14 +98,33 @@ Id FrontMesher::FillByDelaunay(
     {
       std::swap(t[0], t[1]);
     }
-    const Id id = static_cast<Id>(cells.size());
+    c->info() = static_cast<Id>(cells.size());
     cells.push_back({ t, false });
-    for (int i = 0; i < 4; ++i)
-    {
-      auto& slot = faceCells.try_emplace(FaceKey(OutwardFace(t, i)), std::array<Id, 2>{ -1, -1 }).first->second;
-      slot[slot[0] < 0 ? 0 : 1] = id;
-    }
   }
+  std::vector<Delaunay::Vertex_handle> handle(this->Points.size());
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+  {
+    handle[v->info()] = v;
+  }
+  // The kept cells with face f, in index order (-1 where there is none).
+  auto cellsOf = [&](const Tri& f) {
+    std::array<Id, 2> found{ -1, -1 };
+    Delaunay::Cell_handle c;
+    int i, j, k;
+    if (handle[f[0]] == Delaunay::Vertex_handle() || handle[f[1]] == Delaunay::Vertex_handle() ||
+      handle[f[2]] == Delaunay::Vertex_handle() ||
+      !dt.is_facet(handle[f[0]], handle[f[1]], handle[f[2]], c, i, j, k))
+    {
+      return found;
+    }
+    Id a = c->info(), b = c->neighbor(6 - i - j - k)->info();
+    if (a < 0 || (b >= 0 && b < a))
+    {
+      std::swap(a, b);
+    }
+    found = { a, b };
+    return found;
+  };
 
   // The front's rule (b) and a fold test hold here: Delaunay cells readily take the other
   // diagonal of a (rounded) planar quad of an input surface. No clipping planes: the cells do not
@@ -121,7 +147,7 @@ Id FrontMesher::FillByDelaunay(
     for (Id s : region)
     {
       const FrontFace& face = this->Front->Face(s);
-      if (face.alive && faceCells.find(FaceKey(face.tri)) == faceCells.end())
+      if (face.alive && cellsOf(face.tri)[0] < 0)
       {
         obstacles->Add(face);
       }
@@ -130,12 +156,7 @@ Id FrontMesher::FillByDelaunay(
 
   std::deque<Id> queue;
   auto offer = [&](const Tri& frontierFace) {
-    auto it = faceCells.find(FaceKey(frontierFace));
-    if (it == faceCells.end())
-    {
-      return;
-    }
-    for (Id c : it->second)
+    for (Id c : cellsOf(frontierFace))
     {
       if (c < 0 || cells[c].decided)
       {

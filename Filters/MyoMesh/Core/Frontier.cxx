@@ -1,7 +1,6 @@
 #include "Frontier.h"
 
 #include <cmath>
-#include <limits>
 
 namespace myomesh
 {
@@ -41,18 +40,18 @@ Frontier::Frontier(const std::vector<Vec3>& points, double cellSize)
     size *= 1.25;
   }
   this->InverseCell = 1.0 / size;
-  // Cell centres and translated vertices are rounded at the magnitude of the coordinates, which
-  // far from the origin can exceed a small cell's relative margin.
-  for (int d = 0; d < 3; ++d)
-  {
-    this->Slack = std::max(this->Slack,
-      64.0 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(this->Origin[d]), std::fabs(hi[d])));
-  }
+
   for (int d = 0; d < 3; ++d)
   {
     this->Dims[d] = static_cast<std::int64_t>(std::floor((hi[d] - this->Origin[d]) * this->InverseCell)) + 1;
   }
   this->Grid.resize(static_cast<std::size_t>(this->Dims[0] * this->Dims[1] * this->Dims[2]));
+  for (int d = 0; d < 3; ++d)
+  {
+    this->CoarseDims[d] = (this->Dims[d] + CoarseFactor - 1) / CoarseFactor;
+  }
+  this->Coarse.resize(
+    static_cast<std::size_t>(this->CoarseDims[0] * this->CoarseDims[1] * this->CoarseDims[2]));
 }
 
 std::int64_t Frontier::Clamp(double x, int d) const
@@ -75,83 +74,28 @@ void Frontier::CellRange(const Vec3& lo, const Vec3& hi, std::array<std::int64_t
   }
 }
 
-namespace
+bool Frontier::Large(Id slot) const
 {
-// Whether triangle (p, q, r) may meet the box of centre c and half-size h: the separating axis
-// test (the box's face normals are settled by the caller's box range, leaving the triangle's
-// plane and the nine edge-cross-axis directions). Conservative: h carries a margin far above the
-// rounding of these products, so a face is never left out of a cell it touches.
-bool TriangleMayMeetBox(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& c, double h)
-{
-  const Vec3 v[3] = { { p[0] - c[0], p[1] - c[1], p[2] - c[2] },
-    { q[0] - c[0], q[1] - c[1], q[2] - c[2] }, { r[0] - c[0], r[1] - c[1], r[2] - c[2] } };
-  const Vec3 e[3] = { { v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2] },
-    { v[2][0] - v[1][0], v[2][1] - v[1][1], v[2][2] - v[1][2] },
-    { v[0][0] - v[2][0], v[0][1] - v[2][1], v[0][2] - v[2][2] } };
-  auto separates = [&](const Vec3& axis) {
-    const double d0 = axis[0] * v[0][0] + axis[1] * v[0][1] + axis[2] * v[0][2];
-    const double d1 = axis[0] * v[1][0] + axis[1] * v[1][1] + axis[2] * v[1][2];
-    const double d2 = axis[0] * v[2][0] + axis[1] * v[2][1] + axis[2] * v[2][2];
-    const double reach = h * (std::fabs(axis[0]) + std::fabs(axis[1]) + std::fabs(axis[2]));
-    return std::min({ d0, d1, d2 }) > reach || std::max({ d0, d1, d2 }) < -reach;
-  };
-  const Vec3 normal{ e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
-    e[0][0] * e[1][1] - e[0][1] * e[1][0] };
-  if (separates(normal))
-  {
-    return false;
-  }
-  for (const Vec3& edge : e)
-  {
-    // unit x, y, z crossed with the edge
-    if (separates(Vec3{ 0.0, -edge[2], edge[1] }) || separates(Vec3{ edge[2], 0.0, -edge[0] }) ||
-      separates(Vec3{ -edge[1], edge[0], 0.0 }))
-    {
-      return false;
-    }
-  }
-  return true;
-}
+  const auto& c = this->Boxes[slot].cells;
+  return static_cast<std::int64_t>(c[3] - c[0] + 1) * (c[4] - c[1] + 1) * (c[5] - c[2] + 1) >
+    LargeFace;
 }
 
 template <typename F>
 void Frontier::ForCells(Id slot, F&& f)
 {
-  const Vec3& lo = this->Boxes[slot].lo;
-  const Vec3& hi = this->Boxes[slot].hi;
-  std::array<std::int64_t, 3> a, b;
-  this->CellRange(lo, hi, a, b);
-  // A face across many cells (a long face through the wall: hundreds of cells of its box) is
-  // kept only in the cells it may touch, which bounds memory by its area rather than its box.
-  // Not for a face reaching outside the grid: the clamped border cells stand for all outside.
-  bool inside = true;
-  for (int d = 0; d < 3; ++d)
+  const auto& c = this->Boxes[slot].cells;
+  const bool large = this->Large(slot);
+  const std::int64_t scale = large ? CoarseFactor : 1;
+  const auto& dims = large ? this->CoarseDims : this->Dims;
+  auto& grid = large ? this->Coarse : this->Grid;
+  for (std::int64_t i = c[0] / scale; i <= c[3] / scale; ++i)
   {
-    inside = inside && lo[d] >= this->Origin[d] &&
-      hi[d] < this->Origin[d] + static_cast<double>(this->Dims[d]) / this->InverseCell;
-  }
-  const bool test = inside && (b[0] - a[0] + 1) * (b[1] - a[1] + 1) * (b[2] - a[2] + 1) > 8;
-  const double cell = 1.0 / this->InverseCell;
-  const double half = 0.5 * cell * (1.0 + 1e-6) + this->Slack;
-  const Tri& t = this->Faces[slot].tri;
-  for (std::int64_t i = a[0]; i <= b[0]; ++i)
-  {
-    for (std::int64_t j = a[1]; j <= b[1]; ++j)
+    for (std::int64_t j = c[1] / scale; j <= c[4] / scale; ++j)
     {
-      for (std::int64_t k = a[2]; k <= b[2]; ++k)
+      for (std::int64_t k = c[2] / scale; k <= c[5] / scale; ++k)
       {
-        if (test)
-        {
-          const Vec3 centre{ this->Origin[0] + (static_cast<double>(i) + 0.5) * cell,
-            this->Origin[1] + (static_cast<double>(j) + 0.5) * cell,
-            this->Origin[2] + (static_cast<double>(k) + 0.5) * cell };
-          if (!TriangleMayMeetBox(
-                this->Points[t[0]], this->Points[t[1]], this->Points[t[2]], centre, half))
-          {
-            continue;
-          }
-        }
-        f(this->Grid[static_cast<std::size_t>((i * this->Dims[1] + j) * this->Dims[2] + k)]);
+        f(grid[static_cast<std::size_t>((i * dims[1] + j) * dims[2] + k)]);
       }
     }
   }

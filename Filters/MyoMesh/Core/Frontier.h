@@ -81,8 +81,9 @@ public:
   const std::vector<Id>& Incident(Id vertex) const;
   bool OnFrontier(Id vertex) const { return !this->Incident(vertex).empty(); }
 
-  // Calls f(slot) once for every live face that may meet [lo, hi] (a superset: the faces in the
-  // grid cells the box covers), in no particular order: a user must not depend on either.
+  // Calls f(slot) once for every live face whose box shares a grid cell with [lo, hi], and
+  // maybe for more (SharesCells tells them apart), in no particular order: a user must not
+  // depend on the order or on the extra faces.
   template <typename F>
   void Query(const Vec3& lo, const Vec3& hi, F&& f);
 
@@ -117,14 +118,20 @@ private:
   std::vector<Box> Boxes;
   std::vector<Id> FreeSlots;
   std::vector<std::vector<Id>> ByVertex;
-  // A dense grid over the shell's box: a lookup is an index, not a hash.
+  // A dense grid over the shell's box: a lookup is an index, not a hash. A face whose box covers
+  // more than LargeFace cells (a long face through the wall: hundreds of cells) is kept in a
+  // coarse grid instead, of CoarseFactor^3 cells per coarse cell, which bounds its entries.
   std::vector<std::vector<Id>> Grid;
   std::array<std::int64_t, 3> Dims{ 1, 1, 1 };
+  static constexpr std::int64_t LargeFace = 64;
+  static constexpr std::int64_t CoarseFactor = 4;
+  std::vector<std::vector<Id>> Coarse;
+  std::array<std::int64_t, 3> CoarseDims{ 1, 1, 1 };
+  bool Large(Id slot) const;
   std::vector<std::uint32_t> Stamp;
   std::uint32_t CurrentStamp = 0;
   Vec3 Origin;
   double InverseCell;
-  double Slack = 0.0; // absolute margin of the face-in-cell test
   Id Live = 0;
   Id NextSerial = 0;
 };
@@ -147,6 +154,24 @@ void Frontier::Query(const Vec3& lo, const Vec3& hi, F&& f)
       for (std::int64_t k = a[2]; k <= b[2]; ++k)
       {
         for (Id slot : this->Grid[row + k])
+        {
+          if (this->Stamp[slot] != this->CurrentStamp)
+          {
+            this->Stamp[slot] = this->CurrentStamp;
+            f(slot);
+          }
+        }
+      }
+    }
+  }
+  for (std::int64_t i = a[0] / CoarseFactor; i <= b[0] / CoarseFactor; ++i)
+  {
+    for (std::int64_t j = a[1] / CoarseFactor; j <= b[1] / CoarseFactor; ++j)
+    {
+      const std::int64_t row = (i * this->CoarseDims[1] + j) * this->CoarseDims[2];
+      for (std::int64_t k = a[2] / CoarseFactor; k <= b[2] / CoarseFactor; ++k)
+      {
+        for (Id slot : this->Coarse[row + k])
         {
           if (this->Stamp[slot] != this->CurrentStamp)
           {
