@@ -119,20 +119,6 @@ double SquaredDistanceToBox(const Vec3& p, const Vec3& lo, const Vec3& hi)
   }
   return d2;
 }
-
-void TriangleBox(const std::vector<Vec3>& points, const Tri& t, Vec3& lo, Vec3& hi)
-{
-  lo = points[t[0]];
-  hi = lo;
-  for (int v = 1; v < 3; ++v)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], points[t[v]][k]);
-      hi[k] = std::max(hi[k], points[t[v]][k]);
-    }
-  }
-}
 }
 
 Id FrontMesher::AddPoint(const Vec3& p)
@@ -500,7 +486,7 @@ bool FrontMesher::TooClose(const Tet& tet, const std::array<bool, 4>& newFace, d
     if (newFace[i])
     {
       faces[count] = OutwardFace(tet, i);
-      TriangleBox(this->Points, faces[count], faceLo[count], faceHi[count]);
+      BoundingBox(this->Points, faces[count], faceLo[count], faceHi[count]);
       ++count;
     }
   }
@@ -566,22 +552,17 @@ bool FrontMesher::Blocks(const Frontier& front, Id slot, const Tet& tet, const T
 
 bool FrontMesher::Intersects(const Tet& tet, const std::array<bool, 4>& newFace)
 {
-  return this->IntersectsAny(*this->Front, tet, newFace, true);
+  return this->IntersectsAny(*this->Front, tet, newFace);
 }
 
 bool FrontMesher::IntersectsAny(
-  Frontier& front, const Tet& tet, const std::array<bool, 4>& newFace, bool remember)
+  Frontier& front, const Tet& tet, const std::array<bool, 4>& newFace)
 {
   ++this->Stats.candidateTests;
-  Vec3 lo = this->Points[tet[0]], hi = lo;
-  for (Id v : tet)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], this->Points[v][k]);
-      hi[k] = std::max(hi[k], this->Points[v][k]);
-    }
-  }
+  // Recent blockers are slots of the main frontier.
+  const bool remember = &front == this->Front.get();
+  Vec3 lo, hi;
+  BoundingBox(this->Points, tet, lo, hi);
   Tri faces[4];
   int count = 0;
   for (int i = 0; i < 4; ++i)
@@ -615,7 +596,7 @@ bool FrontMesher::IntersectsAny(
   {
     return blocker >= 0;
   }
-  const Blocker found{ blocker, this->Front->Face(blocker).serial };
+  const Blocker found{ blocker, front.Face(blocker).serial };
   if (this->RecentBlockers.size() < RecentBlockerCount)
   {
     this->RecentBlockers.push_back(found);

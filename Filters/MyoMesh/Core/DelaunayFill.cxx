@@ -223,7 +223,7 @@ Id FrontMesher::FillByDelaunay(
     const Tri& base = this->Front->Face(slot).tri;
     const Tet tet{ base[0], base[1], base[2], apex };
     if (!this->PassesLocalRules(slot, apex, rules, newFace) ||
-      (obstacles ? this->IntersectsAny(*obstacles, tet, newFace, false)
+      (obstacles ? this->IntersectsAny(*obstacles, tet, newFace)
                  : this->Intersects(tet, newFace)))
     {
       continue;

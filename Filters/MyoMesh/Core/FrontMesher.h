@@ -66,10 +66,9 @@ private:
   // Whether frontier face `slot` conflicts with the new faces of `tet` or has a vertex inside it.
   bool Blocks(const Frontier& front, Id slot, const Tet& tet, const Tri* faces, int count,
     const Vec3& lo, const Vec3& hi) const;
-  // The same test against the faces of any frontier-like set; `remember` keeps the blocker for
-  // the next test (the main frontier only).
-  bool IntersectsAny(
-    Frontier& front, const Tet& tet, const std::array<bool, 4>& newFace, bool remember);
+  // The same test against the faces of any frontier-like set; on the main frontier the blocker
+  // found is kept for the next test.
+  bool IntersectsAny(Frontier& front, const Tet& tet, const std::array<bool, 4>& newFace);
   // Whether the new face lies folded onto a frontier face sharing one of its edges.
   bool FoldsOntoFrontier(const Tri& face, Id activeSlot, double cosine) const;
   // All three vertices on the base loops (an open shell's base ring).

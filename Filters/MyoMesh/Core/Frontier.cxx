@@ -64,40 +64,35 @@ std::int64_t Frontier::Clamp(double x, int d) const
   return c >= static_cast<double>(this->Dims[d]) ? this->Dims[d] - 1 : static_cast<std::int64_t>(c);
 }
 
-void Frontier::CellRange(const Vec3& lo, const Vec3& hi, std::array<std::int64_t, 3>& a,
-  std::array<std::int64_t, 3>& b) const
+Frontier::CellBox Frontier::Cells(const Vec3& lo, const Vec3& hi) const
 {
+  CellBox box;
   for (int d = 0; d < 3; ++d)
   {
-    a[d] = this->Clamp(lo[d], d);
-    b[d] = this->Clamp(hi[d], d);
+    box.a[d] = static_cast<std::int32_t>(this->Clamp(lo[d], d));
+    box.b[d] = static_cast<std::int32_t>(this->Clamp(hi[d], d));
   }
+  return box;
 }
 
 bool Frontier::Large(Id slot) const
 {
-  const auto& c = this->Boxes[slot].cells;
-  return static_cast<std::int64_t>(c[3] - c[0] + 1) * (c[4] - c[1] + 1) * (c[5] - c[2] + 1) >
+  const CellBox& c = this->Boxes[slot].cells;
+  return static_cast<std::int64_t>(c.b[0] - c.a[0] + 1) * (c.b[1] - c.a[1] + 1) * (c.b[2] - c.a[2] + 1) >
     LargeFace;
 }
 
 template <typename F>
 void Frontier::ForCells(Id slot, F&& f)
 {
-  const auto& c = this->Boxes[slot].cells;
-  const bool large = this->Large(slot);
-  const std::int64_t scale = large ? CoarseFactor : 1;
-  const auto& dims = large ? this->CoarseDims : this->Dims;
-  auto& grid = large ? this->Coarse : this->Grid;
-  for (std::int64_t i = c[0] / scale; i <= c[3] / scale; ++i)
+  const CellBox& cells = this->Boxes[slot].cells;
+  if (this->Large(slot))
   {
-    for (std::int64_t j = c[1] / scale; j <= c[4] / scale; ++j)
-    {
-      for (std::int64_t k = c[2] / scale; k <= c[5] / scale; ++k)
-      {
-        f(grid[static_cast<std::size_t>((i * dims[1] + j) * dims[2] + k)]);
-      }
-    }
+    ForEachCell(this->Coarse, this->CoarseDims, cells, CoarseFactor, f);
+  }
+  else
+  {
+    ForEachCell(this->Grid, this->Dims, cells, 1, f);
   }
 }
 
@@ -118,23 +113,8 @@ Id Frontier::Add(const FrontFace& face)
     this->Stamp.push_back(0);
   }
   Box& box = this->Boxes[slot];
-  box.lo = this->Points[face.tri[0]];
-  box.hi = box.lo;
-  for (int v = 1; v < 3; ++v)
-  {
-    for (int d = 0; d < 3; ++d)
-    {
-      box.lo[d] = std::min(box.lo[d], this->Points[face.tri[v]][d]);
-      box.hi[d] = std::max(box.hi[d], this->Points[face.tri[v]][d]);
-    }
-  }
-  std::array<std::int64_t, 3> a, b;
-  this->CellRange(box.lo, box.hi, a, b);
-  for (int d = 0; d < 3; ++d)
-  {
-    box.cells[d] = static_cast<std::int32_t>(a[d]);
-    box.cells[3 + d] = static_cast<std::int32_t>(b[d]);
-  }
+  BoundingBox(this->Points, face.tri, box.lo, box.hi);
+  box.cells = this->Cells(box.lo, box.hi);
   this->Faces[slot].alive = true;
   this->Faces[slot].serial = this->NextSerial++;
   for (Id v : face.tri)
@@ -169,19 +149,12 @@ void Frontier::Remove(Id slot)
   --this->Live;
 }
 
-Frontier::CellBox Frontier::Cells(const Vec3& lo, const Vec3& hi) const
-{
-  CellBox box;
-  this->CellRange(lo, hi, box.a, box.b);
-  return box;
-}
-
 bool Frontier::SharesCells(Id slot, const CellBox& cells) const
 {
-  const auto& own = this->Boxes[slot].cells;
+  const CellBox& own = this->Boxes[slot].cells;
   for (int d = 0; d < 3; ++d)
   {
-    if (own[3 + d] < cells.a[d] || own[d] > cells.b[d])
+    if (own.b[d] < cells.a[d] || own.a[d] > cells.b[d])
     {
       return false;
     }

@@ -87,12 +87,14 @@ public:
   template <typename F>
   void Query(const Vec3& lo, const Vec3& hi, F&& f);
 
-  // The grid cells a box covers, and whether face `slot`'s box covers any of them. The
-  // candidate sets of the front are "vertices of the faces sharing a cell of the box with it",
-  // whatever cells the index keeps a face in, so that they do not change when the index does.
+  // The grid cells a box covers (clamped to the grid: points outside it, none are expected,
+  // only share the border cells, which keeps every query a superset of the faces it must see),
+  // and whether face `slot`'s box covers any of them. The candidate sets of the front are
+  // "vertices of the faces sharing a cell of the box with it", whatever cells the index keeps a
+  // face in, so that they do not change when the index does.
   struct CellBox
   {
-    std::array<std::int64_t, 3> a, b;
+    std::array<std::int32_t, 3> a, b; // first and last cell per axis (kept small: one per face)
   };
   CellBox Cells(const Vec3& lo, const Vec3& hi) const;
   bool SharesCells(Id slot, const CellBox& cells) const;
@@ -101,10 +103,12 @@ public:
   const std::vector<Vec3>& Points;
 
 private:
-  // Cell index range of a box, clamped to the grid: points outside it (none are expected) only
-  // share the border cells, which keeps every query a superset of the faces it must see.
-  void CellRange(const Vec3& lo, const Vec3& hi, std::array<std::int64_t, 3>& a,
-    std::array<std::int64_t, 3>& b) const;
+  // f(cell) for the cells of `grid` (dimensions `dims`) that hold the fine cells of `range`, a
+  // coarse cell being `scale` fine cells per axis.
+  template <typename F>
+  static void ForEachCell(std::vector<std::vector<Id>>& grid, const std::array<std::int64_t, 3>& dims,
+    const CellBox& range, std::int64_t scale, F&& f);
+  // f(cell) for the cells face `slot` is kept in.
   template <typename F>
   void ForCells(Id slot, F&& f);
   std::int64_t Clamp(double x, int d) const;
@@ -113,7 +117,7 @@ private:
   struct Box
   {
     Vec3 lo, hi;
-    std::array<std::int32_t, 6> cells; // the cell range of the box: first, last per axis
+    CellBox cells;
   };
   std::vector<Box> Boxes;
   std::vector<Id> FreeSlots;
@@ -137,6 +141,23 @@ private:
 };
 
 template <typename F>
+void Frontier::ForEachCell(std::vector<std::vector<Id>>& grid,
+  const std::array<std::int64_t, 3>& dims, const CellBox& range, std::int64_t scale, F&& f)
+{
+  for (std::int64_t i = range.a[0] / scale; i <= range.b[0] / scale; ++i)
+  {
+    for (std::int64_t j = range.a[1] / scale; j <= range.b[1] / scale; ++j)
+    {
+      const std::int64_t row = (i * dims[1] + j) * dims[2];
+      for (std::int64_t k = range.a[2] / scale; k <= range.b[2] / scale; ++k)
+      {
+        f(grid[static_cast<std::size_t>(row + k)]);
+      }
+    }
+  }
+}
+
+template <typename F>
 void Frontier::Query(const Vec3& lo, const Vec3& hi, F&& f)
 {
   if (++this->CurrentStamp == 0)
@@ -144,43 +165,18 @@ void Frontier::Query(const Vec3& lo, const Vec3& hi, F&& f)
     std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
     this->CurrentStamp = 1;
   }
-  std::array<std::int64_t, 3> a, b;
-  this->CellRange(lo, hi, a, b);
-  for (std::int64_t i = a[0]; i <= b[0]; ++i)
-  {
-    for (std::int64_t j = a[1]; j <= b[1]; ++j)
+  const CellBox range = this->Cells(lo, hi);
+  auto visit = [&](const std::vector<Id>& cell) {
+    for (Id slot : cell)
     {
-      const std::int64_t row = (i * this->Dims[1] + j) * this->Dims[2];
-      for (std::int64_t k = a[2]; k <= b[2]; ++k)
+      if (this->Stamp[slot] != this->CurrentStamp)
       {
-        for (Id slot : this->Grid[row + k])
-        {
-          if (this->Stamp[slot] != this->CurrentStamp)
-          {
-            this->Stamp[slot] = this->CurrentStamp;
-            f(slot);
-          }
-        }
+        this->Stamp[slot] = this->CurrentStamp;
+        f(slot);
       }
     }
-  }
-  for (std::int64_t i = a[0] / CoarseFactor; i <= b[0] / CoarseFactor; ++i)
-  {
-    for (std::int64_t j = a[1] / CoarseFactor; j <= b[1] / CoarseFactor; ++j)
-    {
-      const std::int64_t row = (i * this->CoarseDims[1] + j) * this->CoarseDims[2];
-      for (std::int64_t k = a[2] / CoarseFactor; k <= b[2] / CoarseFactor; ++k)
-      {
-        for (Id slot : this->Coarse[row + k])
-        {
-          if (this->Stamp[slot] != this->CurrentStamp)
-          {
-            this->Stamp[slot] = this->CurrentStamp;
-            f(slot);
-          }
-        }
-      }
-    }
-  }
+  };
+  ForEachCell(this->Grid, this->Dims, range, 1, visit);
+  ForEachCell(this->Coarse, this->CoarseDims, range, CoarseFactor, visit);
 }
 }

@@ -22,6 +22,21 @@ inline EdgeKey MakeEdgeKey(Id a, Id b)
   return (lo << 32) | hi;
 }
 
+// The axis-aligned box of the points with the given ids (a Tri, a Tet, ...).
+template <typename Ids>
+void BoundingBox(const std::vector<Vec3>& points, const Ids& ids, Vec3& lo, Vec3& hi)
+{
+  lo = hi = points[ids[0]];
+  for (Id v : ids)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = points[v][k] < lo[k] ? points[v][k] : lo[k];
+      hi[k] = points[v][k] > hi[k] ? points[v][k] : hi[k];
+    }
+  }
+}
+
 // A triangle surface as it arrives from the user: possibly soup, any orientation.
 struct TriangleSurface
 {
