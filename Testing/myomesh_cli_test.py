@@ -289,9 +289,26 @@ def mode_phantom_default(myomesh, workdir):
     if summary:
         check(summary.get("MeshingMethod") == 1, "--method delaunay: MeshingMethod is not 1")
         check(summary.get("DelaunayCavityTetrahedra", 0) > 0, "--method delaunay took no Delaunay cell")
-    # A work budget too small for any run: every variant fails, the tool says why, and no mesh.
+    # The phantom's surfaces miss no edge in the Delaunay cells of their points, so after the
+    # front has spent even the smallest budget the recovered Delaunay start meshes the shell
+    # without a single candidate test.
+    output = os.path.join(workdir, "budget-phantom.vtu")
+    result = run(myomesh, ["--phantom", "--no-perfusion", "--max-tests-per-face", "1", "--json", "-o",
+                           output], workdir)
+    summary = parse_json(result)
+    check_mesh_summary(summary, result, output)
+    if summary:
+        check(summary.get("MeshingMethod") == 1, "--max-tests-per-face 1: the phantom was not meshed by "
+              "the Delaunay start")
+        check(summary.get("UnrecoveredShellEdges") == 0, "the phantom left shell edges unrecovered")
+    # A work budget too small for any run that needs the front (two UV spheres: their Delaunay
+    # cells miss shell edges the recovery does not put back): every variant fails, the tool says
+    # why, and no mesh.
+    endo, epi = os.path.join(workdir, "budget-endo.vtp"), os.path.join(workdir, "budget-epi.vtp")
+    write_polydata(sphere(10.0, theta=20, phi=9), endo)
+    write_polydata(sphere(20.0, theta=24, phi=12), epi)
     output = os.path.join(workdir, "budget.vtu")
-    result = run(myomesh, ["--phantom", "--no-perfusion", "--max-tests-per-face", "1", "-o", output],
+    result = run(myomesh, ["--endo", endo, "--epi", epi, "--max-tests-per-face", "1", "-o", output],
                  workdir)
     check(result.returncode != 0, "--max-tests-per-face 1 should fail")
     check(re.search(r"work limit .*MaximumTestsPerFace 1 per input face.*more runs", result.stderr)

@@ -662,6 +662,8 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "SmoothingMoves", s.smoothingMoves);
   AddFieldValue<vtkIdTypeArray>(fd, "InteriorEdgeSplits", s.interiorEdgeSplits);
   AddFieldValue<vtkIdTypeArray>(fd, "DelaunayCavityTetrahedra", s.delaunayTets);
+  AddFieldValue<vtkIdTypeArray>(fd, "RecoveredShellEdges", s.recoveredEdges);
+  AddFieldValue<vtkIdTypeArray>(fd, "UnrecoveredShellEdges", s.unrecoveredEdges);
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfBoundaryFaces", static_cast<vtkIdType>(shell.faces.size()));
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfBaseRingFaces", prepStats.baseRingTriangles);
   AddFieldValue<vtkIdTypeArray>(fd, "MergedInputPoints", prepStats.mergedPoints);

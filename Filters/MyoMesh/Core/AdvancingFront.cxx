@@ -12,6 +12,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <tuple>
 
 namespace myomesh
 {
@@ -1225,7 +1226,10 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // there when the Delaunay cells fill the shell first, and the reverse. A Delaunay start does
   // not use the seed; its variants differ in clearance and in whether the front that finishes it
   // may place points (what it leaves are gaps next to the surfaces, where a placed point can make
-  // a thin region thinner: ico-l meshes in 35 s without them and not in 300 s with them).
+  // a thin region thinner: ico-l meshes in 35 s without them and not in 300 s with them), and
+  // the four with the shell edges recovered come before the four without: the recovered start
+  // leaves fewer and smaller gaps (the shared ico-l meshes in 6 s that way, not at all without),
+  // but not always ones the front can close (the shared land-s and land-m mesh only without).
   // Last, runs that accept any positive tet (exactly positive orientation, radius ratio not
   // rounded to 0) where a cavity or the Delaunay start would refuse one flatter than
   // flatRadiusRatio. Where two parts of the front meet along points that
@@ -1242,10 +1246,11 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     Method method;
     bool frontPoints;
     bool anyPositive = false;
+    bool recover = false; // a Delaunay start with the shell edges recovered
     bool operator==(const Variant& v) const
     {
       return clearance == v.clearance && seedOffset == v.seedOffset && method == v.method &&
-        frontPoints == v.frontPoints && anyPositive == v.anyPositive;
+        frontPoints == v.frontPoints && anyPositive == v.anyPositive && recover == v.recover;
     }
   };
   const double c = options.frontClearance;
@@ -1257,14 +1262,30 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       sequence = { { c, 0, method, true }, { 0.0, 0, method, true }, { c, 1, method, true },
         { 0.0, 1, method, true }, { c, 2, method, true } };
     }
-    else if (options.frontPointRadiusRatio > 0.0)
-    {
-      sequence = { { c, 0, method, true }, { c, 0, method, false }, { 0.0, 0, method, true },
-        { 0.0, 0, method, false } };
-    }
     else
     {
-      sequence = { { c, 0, method, true }, { 0.0, 0, method, true } }; // points already off
+      // The recovered start first: where it leaves gaps the front still has to fill, and
+      // where those defeat it the plain Delaunay start, whose gaps lie elsewhere, comes next
+      // (the shared land-s meshes only that way).
+      for (const bool recover : { true, false })
+      {
+        if (recover && !options.recoverBoundary)
+        {
+          continue;
+        }
+        if (options.frontPointRadiusRatio > 0.0)
+        {
+          sequence.insert(sequence.end(),
+            { { c, 0, method, true, false, recover }, { c, 0, method, false, false, recover },
+              { 0.0, 0, method, true, false, recover }, { 0.0, 0, method, false, false, recover } });
+        }
+        else
+        {
+          // Points already off.
+          sequence.insert(sequence.end(),
+            { { c, 0, method, true, false, recover }, { 0.0, 0, method, true, false, recover } });
+        }
+      }
     }
     for (const Variant& v : sequence)
     {
@@ -1301,11 +1322,12 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // rule, all five front runs spent theirs (12 million candidate tests each). So after one, the
   // remaining variants of that kind (method and flat-tet acceptance) are skipped (land-m: 127 s
   // -> 47 s, the same mesh).
-  std::vector<std::pair<Method, bool>> exhausted;
+  std::vector<std::tuple<Method, bool, bool>> exhausted;
   int runs = 0;
   for (int k = 0; k < attempts; ++k)
   {
-    const std::pair<Method, bool> kind{ variants[k].method, variants[k].anyPositive };
+    const std::tuple<Method, bool, bool> kind{ variants[k].method, variants[k].anyPositive,
+      variants[k].recover };
     if (std::find(exhausted.begin(), exhausted.end(), kind) != exhausted.end())
     {
       continue;
@@ -1319,6 +1341,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       o.frontPointRadiusRatio = 0.0;
     }
+    o.recoverBoundary = variants[k].recover;
     if (variants[k].anyPositive)
     {
       // Not 0: a tet so flat that its radius ratio rounds to 0 is refused even then (measured on

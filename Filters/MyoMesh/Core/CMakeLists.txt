@@ -2,6 +2,7 @@
 add_library(MyoMeshCore STATIC
   AdvancingFront.cxx
   BaseRing.cxx
+  BoundaryRecovery.cxx
   Cavity.cxx
   DelaunayFill.cxx
   EdgeSplitting.cxx

@@ -10,17 +10,23 @@
 // frontier vertex lies wholly on one side of the frontier, and the kept cells are exactly those
 // reached from the region's faces through cells of that kind, each built through a frontier face
 // that opens into it.
+//
+// The Delaunay start (the whole shell, nothing built yet) first puts back the shell edges the
+// cells miss (BoundaryRecovery.h): surface triangulations are seldom Delaunay, and every missing
+// edge leaves two missing faces with a gap beside them for the front (the shared land-l: 16170
+// of its 19000 faces). When every face comes back the cells inside are the mesh, with no front
+// at all; otherwise the same rules as above pick the cells, and the front fills the gaps left.
 #include "FrontMesher.h"
+
+#include "BoundaryRecovery.h"
+#include "DelaunayTypes.h"
 
 #include "Predicates.h"
 #include "Quality.h"
 
-#include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_cell_base_with_info_3.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -28,15 +34,10 @@ namespace myomesh
 {
 namespace
 {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<Id, Kernel>;
+using Kernel = delaunay::Kernel;
 // A cell's info is its index among the kept cells, -1 for flat and infinite ones.
-using CellBase = CGAL::Triangulation_cell_base_with_info_3<Id, Kernel,
-  CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
-using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
-using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
+using Delaunay = delaunay::Triangulation;
 }
-
 
 Id FrontMesher::FillByDelaunay(
   const std::vector<Id>& region, double minimumRadiusRatio, double foldCosine)
@@ -58,73 +59,111 @@ Id FrontMesher::FillByDelaunay(
   {
     return 0;
   }
-  std::vector<std::pair<Kernel::Point_3, Id>> input;
-  input.reserve(verts.size());
-  for (Id v : verts)
-  {
-    const Vec3& p = this->Points[v];
-    input.emplace_back(Kernel::Point_3(p[0], p[1], p[2]), v);
-  }
-  // Spatial sorting inside insert() makes the result depend only on the point set.
-  Delaunay dt(input.begin(), input.end());
-  if (dt.dimension() < 3)
-  {
-    return 0;
-  }
-
-  // Cells as positively oriented vertex quadruples. Which cells share a face is asked of the
-  // triangulation itself (a hash of every cell's faces was the largest allocation of the start on
-  // big shells).
+  // Cells as positively oriented vertex quadruples, and which cells have a given face.
   struct Cell
   {
     Tet tet;
     bool decided = false;
   };
   std::vector<Cell> cells;
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
+  std::function<std::array<Id, 2>(const Tri&)> cellsOf;
+  // On the empty mesh (the Delaunay start) the cells are those of all the shell's points, with the
+  // shell edges they miss recovered.
+  const bool start = this->Tets.Size() == 0 && static_cast<Id>(region.size()) == this->Front->Count();
+  const bool recover = start && this->Options.recoverBoundary;
+  std::unique_ptr<RecoveredTriangulation> recovered;
+  std::unique_ptr<Delaunay> dt;
+  std::vector<Delaunay::Vertex_handle> handle;
+  if (recover)
   {
-    c->info() = -1;
-  }
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
-  {
-    Tet t{ c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info() };
-    const int o = exact::Orient3D(
-      this->Points[t[0]], this->Points[t[1]], this->Points[t[2]], this->Points[t[3]]);
-    if (o == 0)
+    recovered = std::make_unique<RecoveredTriangulation>(
+      this->Points, this->Input.faces, [this]() { return this->Aborted(); });
+    if (!recovered->Valid())
     {
-      continue;
+      return 0;
     }
-    if (o < 0)
+    this->Stats.recoveredEdges = recovered->Stats().recoveredEdges;
+    this->Stats.unrecoveredEdges = recovered->Stats().missingEdges - recovered->Stats().recoveredEdges;
+    std::vector<Tet> inside;
+    if (recovered->Inside(inside))
     {
-      std::swap(t[0], t[1]);
+      for (const Tet& t : inside)
+      {
+        this->InsertTet(t, TetOrigin::Delaunay);
+      }
+      this->Stats.delaunayTets += static_cast<Id>(inside.size());
+      return static_cast<Id>(inside.size());
     }
-    c->info() = static_cast<Id>(cells.size());
-    cells.push_back({ t, false });
-  }
-  std::vector<Delaunay::Vertex_handle> handle(this->Points.size());
-  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
-  {
-    handle[v->info()] = v;
-  }
-  // The kept cells with face f, in index order (-1 where there is none).
-  auto cellsOf = [&](const Tri& f) {
-    std::array<Id, 2> found{ -1, -1 };
-    Delaunay::Cell_handle c;
-    int i, j, k;
-    if (handle[f[0]] == Delaunay::Vertex_handle() || handle[f[1]] == Delaunay::Vertex_handle() ||
-      handle[f[2]] == Delaunay::Vertex_handle() ||
-      !dt.is_facet(handle[f[0]], handle[f[1]], handle[f[2]], c, i, j, k))
+    cells.resize(static_cast<std::size_t>(recovered->CellSlots()));
+    for (Id c = 0; c < recovered->CellSlots(); ++c)
     {
+      cells[c].tet = recovered->Cell(c);
+    }
+    cellsOf = [&recovered](const Tri& f) { return recovered->CellsOf(f); };
+  }
+  else
+  {
+    std::vector<std::pair<Kernel::Point_3, Id>> input;
+    input.reserve(verts.size());
+    for (Id v : verts)
+    {
+      const Vec3& p = this->Points[v];
+      input.emplace_back(Kernel::Point_3(p[0], p[1], p[2]), v);
+    }
+    // Spatial sorting inside insert() makes the result depend only on the point set.
+    dt = std::make_unique<Delaunay>(input.begin(), input.end());
+    if (dt->dimension() < 3)
+    {
+      return 0;
+    }
+    // Which cells share a face is asked of the triangulation itself (a hash of every cell's faces
+    // was the largest allocation of the start on big shells).
+    for (auto c = dt->all_cells_begin(); c != dt->all_cells_end(); ++c)
+    {
+      c->info() = -1;
+    }
+    for (auto c = dt->finite_cells_begin(); c != dt->finite_cells_end(); ++c)
+    {
+      Tet t{ c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
+        c->vertex(3)->info() };
+      const int o = exact::Orient3D(
+        this->Points[t[0]], this->Points[t[1]], this->Points[t[2]], this->Points[t[3]]);
+      if (o == 0)
+      {
+        continue;
+      }
+      if (o < 0)
+      {
+        std::swap(t[0], t[1]);
+      }
+      c->info() = static_cast<Id>(cells.size());
+      cells.push_back({ t, false });
+    }
+    handle.resize(this->Points.size());
+    for (auto v = dt->finite_vertices_begin(); v != dt->finite_vertices_end(); ++v)
+    {
+      handle[v->info()] = v;
+    }
+    // The kept cells with face f, in index order (-1 where there is none).
+    cellsOf = [&dt, &handle](const Tri& f) {
+      std::array<Id, 2> found{ -1, -1 };
+      Delaunay::Cell_handle c;
+      int i, j, k;
+      if (handle[f[0]] == Delaunay::Vertex_handle() || handle[f[1]] == Delaunay::Vertex_handle() ||
+        handle[f[2]] == Delaunay::Vertex_handle() ||
+        !dt->is_facet(handle[f[0]], handle[f[1]], handle[f[2]], c, i, j, k))
+      {
+        return found;
+      }
+      Id a = c->info(), b = c->neighbor(6 - i - j - k)->info();
+      if (a < 0 || (b >= 0 && b < a))
+      {
+        std::swap(a, b);
+      }
+      found = { a, b };
       return found;
-    }
-    Id a = c->info(), b = c->neighbor(6 - i - j - k)->info();
-    if (a < 0 || (b >= 0 && b < a))
-    {
-      std::swap(a, b);
-    }
-    found = { a, b };
-    return found;
-  };
+    };
+  }
 
   // The front's rule (b) and a fold test hold here: Delaunay cells readily take the other
   // diagonal of a (rounded) planar quad of an input surface. No clipping planes: the cells do not
@@ -141,7 +180,7 @@ Id FrontMesher::FillByDelaunay(
   // gives the same answers as testing against the whole frontier, without visiting the many
   // input faces a long cell's box holds.
   std::unique_ptr<Frontier> obstacles;
-  if (this->Tets.Size() == 0 && static_cast<Id>(region.size()) == this->Front->Count())
+  if (start)
   {
     obstacles = std::make_unique<Frontier>(this->Points, 1.5 * this->MeanEdge);
     for (Id s : region)
@@ -222,7 +261,17 @@ Id FrontMesher::FillByDelaunay(
     std::array<bool, 4> newFace;
     const Tri& base = this->Front->Face(slot).tri;
     const Tet tet{ base[0], base[1], base[2], apex };
-    if (!this->PassesLocalRules(slot, apex, rules, newFace) ||
+    bool passes = this->PassesLocalRules(slot, apex, rules, newFace);
+    if (!passes && recovered && this->SurfaceSliver(t))
+    {
+      // A recovery leaves the sliver of a surface quad (both of its input triangles, and the
+      // other diagonal, which cells beyond it hold): rule (b) does not apply to its two faces
+      // on that diagonal, they are faces of the triangulation, not gaps against the surface.
+      CandidateRules relaxed = rules;
+      relaxed.surfaceRule = false;
+      passes = this->PassesLocalRules(slot, apex, relaxed, newFace);
+    }
+    if (!passes ||
       (obstacles ? this->IntersectsAny(*obstacles, tet, newFace)
                  : this->Intersects(tet, newFace)))
     {
@@ -237,5 +286,28 @@ Id FrontMesher::FillByDelaunay(
     }
   }
   return built;
+}
+
+bool FrontMesher::SurfaceSliver(const Tet& t) const
+{
+  const int surface = this->PointSurface[t[0]];
+  if (surface == 0)
+  {
+    return false;
+  }
+  int inputFaces = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (this->PointSurface[t[i]] != surface)
+    {
+      return false;
+    }
+    const Id match = this->Front->Find(OutwardFace(t, i));
+    if (match >= 0 && this->Front->Face(match).boundaryFace >= 0)
+    {
+      ++inputFaces;
+    }
+  }
+  return inputFaces >= 2;
 }
 }

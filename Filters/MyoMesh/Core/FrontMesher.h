@@ -102,6 +102,8 @@ private:
   // than the angle of `foldCosine` is left out.
   Id FillByDelaunay(const std::vector<Id>& region, double minimumRadiusRatio, double foldCosine);
   bool CloseCavities(std::string& error);
+  // Four points of one surface, two of the tet's faces input faces still on the frontier.
+  bool SurfaceSliver(const Tet& t) const;
 
   // Removes a tet: its frontier faces go, its other faces join the frontier facing into it.
   void RemoveTet(Id tet);

@@ -10,6 +10,7 @@
 #include "Predicates.h"
 #include "Quality.h"
 #include "TetComplex.h"
+#include "TetReplacement.h"
 
 #include <algorithm>
 #include <unordered_map>
@@ -283,22 +284,9 @@ private:
   // share: each added face is matched either to another added tet or to the tet outside.
   void Replace(const std::vector<Id>& removed, const std::vector<Tet>& added)
   {
-    struct Outer
-    {
-      FaceKey key;
-      Id tet; // outside neighbour, -1 on the boundary
-    };
-    std::vector<Outer> outer;
+    const std::vector<OuterFace> outer = OuterFaces(this->T, this->Neighbours, removed);
     for (Id r : removed)
     {
-      for (int i = 0; i < 4; ++i)
-      {
-        const Id n = this->Neighbours[r][i];
-        if (std::find(removed.begin(), removed.end(), n) == removed.end())
-        {
-          outer.push_back({ FaceKey(OutwardFace(this->T[r], i)), n });
-        }
-      }
       this->Alive[r] = 0;
     }
     const Id first = static_cast<Id>(this->T.size());
@@ -310,57 +298,13 @@ private:
       this->Quality.push_back(this->RR(tet));
       this->Neighbours.push_back({ -1, -1, -1, -1 });
     }
-    for (Id t = first; t < static_cast<Id>(this->T.size()); ++t)
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        const FaceKey key(OutwardFace(this->T[t], i));
-        Id match = -1;
-        for (Id u = first; u < static_cast<Id>(this->T.size()) && match < 0; ++u)
-        {
-          if (u != t && this->FaceIndex(u, key) >= 0)
-          {
-            match = u;
-          }
-        }
-        if (match < 0)
-        {
-          for (const Outer& o : outer)
-          {
-            if (o.key == key)
-            {
-              match = o.tet;
-              if (match >= 0)
-              {
-                this->Neighbours[match][this->FaceIndex(match, key)] = t;
-              }
-              break;
-            }
-          }
-        }
-        this->Neighbours[t][i] = match;
-      }
-    }
-  }
-
-  // Which face of t has the vertices of key, or -1.
-  int FaceIndex(Id t, const FaceKey& key) const
-  {
-    const Tet& tet = this->T[t];
-    for (int i = 0; i < 4; ++i)
-    {
-      if (FaceKey(OutwardFace(tet, i)) == key)
-      {
-        return i;
-      }
-    }
-    return -1;
+    LinkNewTets(this->T, this->Neighbours, outer, first);
   }
 
   const std::vector<Vec3>& P;
   std::vector<Tet>& T;
   std::vector<TetOrigin>& O;
-  std::vector<std::array<Id, 4>> Neighbours; // across face i of each tet, -1 on the boundary
+  std::vector<TetNeighbours> Neighbours; // across face i of each tet, -1 on the boundary
 };
 
 double Worst(const FlipMesh& mesh)

@@ -21,8 +21,9 @@ enum class Method : std::uint8_t
   // The paper's: one tetrahedron, then the front grows through the adjacency of what is built.
   AdvancingFront = 0,
   // The cells of the Delaunay tetrahedralization of the surface points that lie in the shell
-  // first (those a front would accept: restriction (b), no folds, no overlap with the frontier);
-  // the front then starts from every face they leave open. Much faster on walls several
+  // first, after the shell edges it misses are put back by edge removals (those a front would
+  // accept: restriction (b), no folds, no overlap with the frontier; all of them when every
+  // shell face came back); the front then starts from every face they leave open. Much faster on walls several
   // elements thick, and it does not leave the seams where two arms of a front meet.
   DelaunayThenFront = 1
 };
@@ -67,6 +68,9 @@ struct MesherOptions
   // 0 (default): the paper's minimal mesh, interior points only where the front or a cavity
   // needs one.
   double maximumEdgeLength = 0.0;
+  // The Delaunay start puts back the shell edges its cells miss (BoundaryRecovery.h) before it
+  // keeps the cells inside; false keeps only the Delaunay cells themselves (a retry variant).
+  bool recoverBoundary = true;
 };
 
 struct MesherStats
@@ -82,6 +86,8 @@ struct MesherStats
   Id cavityGrowths = 0;
   Id flatGapsRemoved = 0;      // four faces on four coplanar points, flipped away
   Id delaunayTets = 0;         // tets of cavities filled from their Delaunay tetrahedralization
+  Id recoveredEdges = 0;       // Delaunay start: shell edges missing from the Delaunay cells, put back
+  Id unrecoveredEdges = 0;     // Delaunay start: those left missing (the front meshes around them)
   Id frontPoints = 0;          // interior points placed by the front itself
   Id attempts = 1;             // runs it took (failed runs are repeated with other variants)
   Method method = Method::AdvancingFront; // the method of the run that made the mesh

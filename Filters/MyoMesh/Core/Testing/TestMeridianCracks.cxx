@@ -79,6 +79,9 @@ int main()
   one.retryFailedRuns = false;
   one.method = Method::DelaunayThenFront;
   one.frontPointRadiusRatio = 0.0;
+  // The plain Delaunay start, as in the retry variants that accept any positive tet (with the
+  // shell edges recovered this shell fails both ways: its gaps lie elsewhere).
+  one.recoverBoundary = false;
 
   const auto start = std::chrono::steady_clock::now();
   MeshResult refused;

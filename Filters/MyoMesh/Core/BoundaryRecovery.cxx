@@ -1,0 +1,596 @@
+// Recovering the shell in the Delaunay tetrahedralization of its points by edge removals.
+//
+// A surface triangulation is rarely Delaunay. Where two input triangles (a,c,b) and (c,a,d) form
+// a quad whose other diagonal b-d has the emptier circumsphere, the Delaunay tetrahedralization
+// holds b-d instead of a-c, and both triangles are missing. On the shared cases every missing
+// face is of that kind (land-l: 16170 of 19000 faces, all beside a missing edge whose quad's
+// other diagonal is present), so one local step recovers them: the tets around b-d form a ring
+// through a and c, and replacing them by a triangulation of the ring's polygon that has the
+// diagonal a-c, joined to b and to d, brings back both triangles. This is the edge-removal flip
+// of the quality pass with one diagonal imposed. Removing b-d destroys no other edge and no face
+// but those on b-d, so recovered edges stay recovered. Anything it cannot recover (no ring, a and
+// c not on it, no valid triangulation) makes the whole attempt fail, and the caller meshes the
+// other way: this is the cheap exact path for the common case, not a general recovery.
+//
+// Eight corners of a box around the points are added to the Delaunay input, so every edge
+// between shell points is interior (closed ring) and no cell of interest is infinite.
+#include "BoundaryRecovery.h"
+
+#include "DelaunayTypes.h"
+
+#include "Frontier.h"
+#include "Predicates.h"
+#include "Quality.h"
+#include "TetComplex.h"
+#include "TetReplacement.h"
+
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <unordered_set>
+
+namespace myomesh
+{
+namespace
+{
+using Kernel = delaunay::Kernel;
+using Delaunay = delaunay::Triangulation;
+
+// Tets with face adjacency, the tets of each vertex, and the edits recovery needs.
+class RecoveryMesh
+{
+public:
+  // Holds a reference: `points` may still grow (the box corners) until Build.
+  explicit RecoveryMesh(const std::vector<Vec3>& points)
+    : P(points)
+  {
+  }
+
+  bool Build()
+  {
+    std::vector<std::pair<Kernel::Point_3, Id>> input;
+    input.reserve(this->P.size());
+    for (Id i = 0; i < static_cast<Id>(this->P.size()); ++i)
+    {
+      input.emplace_back(Kernel::Point_3(this->P[i][0], this->P[i][1], this->P[i][2]), i);
+    }
+    // Spatial sorting inside insert() makes the result depend only on the point set.
+    Delaunay dt(input.begin(), input.end());
+    if (dt.dimension() < 3 || dt.number_of_vertices() != this->P.size())
+    {
+      return false; // duplicate or coplanar points: not this method's case
+    }
+    for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
+    {
+      c->info() = -1;
+    }
+    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    {
+      c->info() = static_cast<Id>(this->T.size());
+      this->T.push_back(
+        { c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info() });
+    }
+    this->N.assign(this->T.size(), { -1, -1, -1, -1 });
+    this->Alive.assign(this->T.size(), 1);
+    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    {
+      const Id t = c->info();
+      for (int i = 0; i < 4; ++i)
+      {
+        this->N[t][i] = c->neighbor(i)->info(); // CGAL: neighbour i is opposite vertex i, too
+      }
+    }
+    for (Id t = 0; t < static_cast<Id>(this->T.size()); ++t)
+    {
+      if (exact::Orient3D(P[T[t][0]], P[T[t][1]], P[T[t][2]], P[T[t][3]]) < 0)
+      {
+        std::swap(this->T[t][0], this->T[t][1]);
+        std::swap(this->N[t][0], this->N[t][1]);
+      }
+      for (Id v : this->T[t])
+      {
+        this->Incident[v].push_back(t);
+      }
+    }
+    return true;
+  }
+
+  static bool Has(const Tet& t, Id v) { return t[0] == v || t[1] == v || t[2] == v || t[3] == v; }
+
+  // A live tet with vertices u and v (and w, when w >= 0), or -1. The tets of each vertex are
+  // listed, not walked: where a recovery leaves a hole outside the shell, a vertex's star can
+  // fall apart into pieces no walk connects. Dead entries are dropped as they are met.
+  Id Find(Id u, Id v, Id w = -1)
+  {
+    std::vector<Id>& list = this->Incident[u];
+    Id found = -1;
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < list.size(); ++k)
+    {
+      const Id t = list[k];
+      if (!this->Alive[t])
+      {
+        continue;
+      }
+      list[kept++] = t;
+      if (found < 0 && Has(this->T[t], v) && (w < 0 || Has(this->T[t], w)))
+      {
+        found = t;
+      }
+    }
+    list.resize(kept);
+    return found;
+  }
+
+  // The tets around edge b-d (from t, which has it) and the ring of their other vertices, ordered
+  // so that every (b, d, ring[i], ring[i+1]) is positive. False when the ring is open.
+  bool Ring(Id t, Id b, Id d, std::vector<Id>& tets, std::vector<Id>& ring) const
+  {
+    tets.clear();
+    ring.clear();
+    Id x = -1, y = -1;
+    for (Id v : this->T[t])
+    {
+      if (v != b && v != d)
+      {
+        (x < 0 ? x : y) = v;
+      }
+    }
+    if (exact::Orient3D(P[b], P[d], P[x], P[y]) < 0)
+    {
+      std::swap(x, y);
+    }
+    ring.push_back(x);
+    Id current = t;
+    for (;;)
+    {
+      tets.push_back(current);
+      ring.push_back(y);
+      // Next across the face (b, d, y): opposite x in the current tet.
+      const Tet& ct = this->T[current];
+      const int ix = static_cast<int>(std::find(ct.begin(), ct.end(), x) - ct.begin());
+      const Id next = this->N[current][ix];
+      if (next < 0 || tets.size() > 64)
+      {
+        return false;
+      }
+      if (next == t)
+      {
+        ring.pop_back(); // y is ring[0] again
+        return ring.size() == tets.size();
+      }
+      Id z = -1;
+      for (Id v : this->T[next])
+      {
+        if (v != b && v != d && v != y)
+        {
+          z = v;
+        }
+      }
+      x = y;
+      y = z;
+      current = next;
+    }
+  }
+
+  // The removed tets' outer faces are exactly the added tets' faces that no two added tets
+  // share, except where a recovery leaves a hole (only ever outside the shell, see Recover).
+  void Replace(const std::vector<Id>& removed, const std::vector<Tet>& added)
+  {
+    const std::vector<OuterFace> outer = OuterFaces(this->T, this->N, removed);
+    for (Id r : removed)
+    {
+      this->Alive[r] = 0;
+    }
+    const Id first = static_cast<Id>(this->T.size());
+    for (const Tet& tet : added)
+    {
+      this->T.push_back(tet);
+      this->N.push_back({ -1, -1, -1, -1 });
+      this->Alive.push_back(1);
+      for (Id v : tet)
+      {
+        this->Incident[v].push_back(static_cast<Id>(this->T.size()) - 1);
+      }
+    }
+    LinkNewTets(this->T, this->N, outer, first);
+  }
+
+  const std::vector<Vec3>& P;
+  std::vector<Tet> T;
+  std::vector<TetNeighbours> N; // across the face opposite vertex i; -1 beyond the hull or a hole
+  std::vector<char> Alive;
+  std::vector<std::vector<Id>> Incident; // the tets of each vertex (dead ones dropped lazily)
+};
+
+// The best triangulation (largest smallest radius ratio) of the ring polygon between positions
+// `from` and `to` (cyclic, in ring order) closed by the chord to-from, each triangle (x,y,z) in
+// ring order making the tets (x,y,z,d) and (y,x,z,b), which must be positive. Appends its tets
+// and returns its worst radius ratio, or -1 when none is valid.
+class RingTriangulation
+{
+public:
+  RingTriangulation(const std::vector<Vec3>& points, const std::vector<Id>& ring, Id b, Id d)
+    : P(points)
+    , R(ring)
+    , B(b)
+    , D(d)
+  {
+  }
+
+  double Best(std::size_t from, std::size_t to, std::vector<Tet>& out)
+  {
+    const std::size_t n = this->R.size();
+    std::vector<Id> chain;
+    for (std::size_t k = from;; k = (k + 1) % n)
+    {
+      chain.push_back(this->R[k]);
+      if (k == to)
+      {
+        break;
+      }
+    }
+    const std::size_t m = chain.size();
+    if (m < 3)
+    {
+      return -1.0;
+    }
+    // Q[i][j]: best worst ratio of the sub-polygon chain[i..j]; K: its apex.
+    std::vector<std::vector<double>> Q(m, std::vector<double>(m, 2.0));
+    std::vector<std::vector<std::size_t>> K(m, std::vector<std::size_t>(m, 0));
+    for (std::size_t len = 2; len < m; ++len)
+    {
+      for (std::size_t i = 0; i + len < m; ++i)
+      {
+        const std::size_t j = i + len;
+        Q[i][j] = -1.0;
+        for (std::size_t k = i + 1; k < j; ++k)
+        {
+          const double q =
+            std::min({ this->Triangle(chain[i], chain[k], chain[j]), Q[i][k], Q[k][j] });
+          if (q > Q[i][j])
+          {
+            Q[i][j] = q;
+            K[i][j] = k;
+          }
+        }
+      }
+    }
+    if (Q[0][m - 1] <= 0.0)
+    {
+      return -1.0;
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> stack{ { 0, m - 1 } };
+    while (!stack.empty())
+    {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j - i < 2)
+      {
+        continue;
+      }
+      const std::size_t k = K[i][j];
+      const Id x = chain[i], y = chain[k], z = chain[j];
+      out.push_back({ x, y, z, this->D });
+      out.push_back({ y, x, z, this->B });
+      stack.push_back({ i, k });
+      stack.push_back({ k, j });
+    }
+    return Q[0][m - 1];
+  }
+
+private:
+  double Triangle(Id x, Id y, Id z) const
+  {
+    if (exact::Orient3D(P[x], P[y], P[z], P[D]) <= 0 || exact::Orient3D(P[y], P[x], P[z], P[B]) <= 0)
+    {
+      return -1.0;
+    }
+    return std::min(RadiusRatio(P[x], P[y], P[z], P[D]), RadiusRatio(P[y], P[x], P[z], P[B]));
+  }
+
+  const std::vector<Vec3>& P;
+  const std::vector<Id>& R;
+  Id B, D;
+};
+}
+
+class RecoveredTriangulation::Impl
+{
+public:
+  Impl(const std::vector<Vec3>& points, const std::vector<Tri>& faces,
+    const std::function<bool()>& abort)
+    : All(points)
+    , Faces(faces)
+    , ShellPoints(static_cast<Id>(points.size()))
+    , Mesh(this->All)
+  {
+    if (points.size() < 4 || faces.empty())
+    {
+      return;
+    }
+    Vec3 lo = points[0], hi = points[0];
+    for (const Vec3& p : points)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+    }
+    double size = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      size = std::max(size, hi[k] - lo[k]);
+    }
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      Vec3 p;
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = (corner >> k & 1) ? hi[k] + size : lo[k] - size;
+      }
+      this->All.push_back(p);
+    }
+    this->Mesh.Incident.assign(this->All.size(), {});
+    this->Ok = this->Mesh.Build() && this->Recover(abort);
+  }
+
+  bool Usable(Id t) const
+  {
+    if (t < 0 || !this->Mesh.Alive[t])
+    {
+      return false;
+    }
+    for (Id v : this->Mesh.T[t])
+    {
+      if (v >= this->ShellPoints)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  std::array<Id, 2> CellsOf(const Tri& f)
+  {
+    std::array<Id, 2> found{ -1, -1 };
+    const Id t = this->Mesh.Find(f[0], f[1], f[2]);
+    if (t < 0)
+    {
+      return found;
+    }
+    Id a = t, b = this->Mesh.N[t][FaceIndexOf(this->Mesh.T[t], FaceKey(f))];
+    a = this->Usable(a) ? a : -1;
+    b = this->Usable(b) ? b : -1;
+    if (a < 0 || (b >= 0 && b < a))
+    {
+      std::swap(a, b);
+    }
+    found = { a, b };
+    return found;
+  }
+
+  bool Inside(std::vector<Tet>& tets);
+
+  std::vector<Vec3> All; // the shell's points, then the box corners
+  const std::vector<Tri>& Faces;
+  const Id ShellPoints;
+  RecoveryMesh Mesh;
+  RecoveryStats Stats;
+  bool Ok = false;
+
+private:
+  bool Recover(const std::function<bool()>& abort);
+};
+
+bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
+{
+  // Each shell edge with the apexes of its two faces, in key order (the order of recovery, so
+  // the result does not depend on the faces' order).
+  struct Side
+  {
+    Id apex;
+    Id face;
+  };
+  std::map<EdgeKey, std::vector<Side>> apexes;
+  std::unordered_set<EdgeKey> shellEdges;
+  for (Id i = 0; i < static_cast<Id>(this->Faces.size()); ++i)
+  {
+    const Tri& f = this->Faces[i];
+    for (int k = 0; k < 3; ++k)
+    {
+      apexes[MakeEdgeKey(f[k], f[(k + 1) % 3])].push_back({ f[(k + 2) % 3], i });
+    }
+  }
+  for (const auto& entry : apexes)
+  {
+    shellEdges.insert(entry.first);
+  }
+  std::vector<Id> ringTets, ring, removed;
+  std::vector<Tet> added;
+  for (const auto& entry : apexes)
+  {
+    if (abort && abort())
+    {
+      return false;
+    }
+    const Id a = static_cast<Id>(entry.first >> 32), c = static_cast<Id>(entry.first & 0xffffffffu);
+    if (entry.second.size() != 2 || this->Mesh.Find(a, c) >= 0)
+    {
+      continue;
+    }
+    ++this->Stats.missingEdges;
+    const Id b = entry.second[0].apex, d = entry.second[1].apex;
+    const Id t = shellEdges.count(MakeEdgeKey(b, d)) ? -1 : this->Mesh.Find(b, d);
+    if (t < 0 || !this->Mesh.Ring(t, b, d, ringTets, ring))
+    {
+      continue;
+    }
+    const auto ia = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), a) - ring.begin());
+    const auto ic = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), c) - ring.begin());
+    if (ia == ring.size() || ic == ring.size())
+    {
+      continue;
+    }
+    RingTriangulation triangulation(this->All, ring, b, d);
+    added.clear();
+    removed = ringTets;
+    if (triangulation.Best(ia, ic, added) <= 0.0 || triangulation.Best(ic, ia, added) <= 0.0)
+    {
+      // Not the whole ring: only its part on one side of a-c (from a to c in ring order, or from
+      // c to a), closed by the tet (b, d, a, c) that keeps b-d. That tet is the sliver of the
+      // quad's four points, on the side of the two shell faces the removed part is not on (for
+      // the shared ico-l this recovers 1348 of 1568 edges where the whole ring gives none: the
+      // ring reaches across the blood pool there).
+      const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
+      const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
+      added.clear();
+      // The removed part reaches from b-d through the sliver and across the two shell faces.
+      // When the sliver lies inside the shell, what lies beyond them is outside and may stay
+      // empty if it cannot be triangulated: the cells there are discarded anyway.
+      const Tri& face = this->Faces[entry.second[0].face];
+      const bool sliverInside =
+        exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
+      bool valid = o != 0;
+      if (valid && triangulation.Best(from, to, added) <= 0.0)
+      {
+        added.clear();
+        valid = sliverInside;
+      }
+      if (!valid)
+      {
+        continue;
+      }
+      removed.clear();
+      for (std::size_t k = from; k != to; k = (k + 1) % ring.size())
+      {
+        removed.push_back(ringTets[k]);
+      }
+      added.push_back(o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a });
+    }
+    this->Mesh.Replace(removed, added);
+    ++this->Stats.recoveredEdges;
+  }
+  for (const Tri& f : this->Faces)
+  {
+    if (this->Mesh.Find(f[0], f[1], f[2]) < 0)
+    {
+      ++this->Stats.missingFaces;
+    }
+  }
+  return true;
+}
+
+bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets)
+{
+  // The cells on the inner side of the shell faces and what they reach without crossing one.
+  // Reaching the outer side of a shell face or a box corner means the faces do not bound the
+  // cells cleanly.
+  tets.clear();
+  if (!this->Ok || this->Stats.missingFaces > 0)
+  {
+    return false;
+  }
+  std::unordered_set<FaceKey, FaceKeyHash> shellFaces;
+  std::vector<char> label(this->Mesh.T.size(), 0); // 1 inside, 2 outside next to a shell face
+  std::deque<Id> queue;
+  for (const Tri& f : this->Faces)
+  {
+    shellFaces.insert(FaceKey(f));
+    const Id t = this->Mesh.Find(f[0], f[1], f[2]);
+    const int i = FaceIndexOf(this->Mesh.T[t], FaceKey(f));
+    const Id other = this->Mesh.N[t][i];
+    const bool inner =
+      exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], this->All[this->Mesh.T[t][i]]) < 0;
+    const Id in = inner ? t : other, out = inner ? other : t;
+    if (in < 0 || label[in] == 2 || (out >= 0 && label[out] == 1))
+    {
+      return false;
+    }
+    if (out >= 0)
+    {
+      label[out] = 2;
+    }
+    if (label[in] == 0)
+    {
+      label[in] = 1;
+      queue.push_back(in);
+    }
+  }
+  std::vector<Id> inside;
+  while (!queue.empty())
+  {
+    const Id t = queue.front();
+    queue.pop_front();
+    if (!this->Usable(t))
+    {
+      return false;
+    }
+    inside.push_back(t);
+    for (int i = 0; i < 4; ++i)
+    {
+      if (shellFaces.count(FaceKey(OutwardFace(this->Mesh.T[t], i))))
+      {
+        continue;
+      }
+      const Id n = this->Mesh.N[t][i];
+      if (n < 0 || label[n] == 2)
+      {
+        return false;
+      }
+      if (label[n] == 0)
+      {
+        label[n] = 1;
+        queue.push_back(n);
+      }
+    }
+  }
+  std::sort(inside.begin(), inside.end());
+  for (Id t : inside)
+  {
+    tets.push_back(this->Mesh.T[t]);
+  }
+  return true;
+}
+
+RecoveredTriangulation::RecoveredTriangulation(const std::vector<Vec3>& points,
+  const std::vector<Tri>& faces, const std::function<bool()>& abort)
+  : P(std::make_unique<Impl>(points, faces, abort))
+{
+}
+
+RecoveredTriangulation::~RecoveredTriangulation() = default;
+
+bool RecoveredTriangulation::Valid() const
+{
+  return this->P->Ok;
+}
+
+const RecoveryStats& RecoveredTriangulation::Stats() const
+{
+  return this->P->Stats;
+}
+
+Id RecoveredTriangulation::CellSlots() const
+{
+  return static_cast<Id>(this->P->Mesh.T.size());
+}
+
+const Tet& RecoveredTriangulation::Cell(Id cell) const
+{
+  return this->P->Mesh.T[cell];
+}
+
+std::array<Id, 2> RecoveredTriangulation::CellsOf(const Tri& f)
+{
+  return this->P->CellsOf(f);
+}
+
+bool RecoveredTriangulation::Inside(std::vector<Tet>& tets)
+{
+  return this->P->Inside(tets);
+}
+}

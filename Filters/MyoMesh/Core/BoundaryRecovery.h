@@ -1,0 +1,49 @@
+// The Delaunay tetrahedralization of the shell's points with the shell edges it misses put back
+// by edge removals (no new point): the Delaunay start's cells.
+#pragma once
+
+#include "Types.h"
+
+#include <array>
+#include <functional>
+#include <memory>
+
+namespace myomesh
+{
+struct RecoveryStats
+{
+  Id missingEdges = 0;   // shell edges not in the Delaunay tetrahedralization
+  Id recoveredEdges = 0; // of those, put back by an edge removal
+  Id missingFaces = 0;   // shell faces not in the result
+};
+
+class RecoveredTriangulation
+{
+public:
+  // `faces` are the shell's faces over `points`, oriented out of the domain. `abort` is polled
+  // between recoveries.
+  RecoveredTriangulation(const std::vector<Vec3>& points, const std::vector<Tri>& faces,
+    const std::function<bool()>& abort = {});
+  ~RecoveredTriangulation();
+
+  // False when there is no 3D triangulation (fewer than four points not in one plane, or
+  // duplicates) or the run was aborted; nothing below is meaningful then.
+  bool Valid() const;
+  const RecoveryStats& Stats() const;
+
+  // Cells by id, positively oriented; some ids are not cells of the result (removed by a
+  // recovery, or with a vertex of the enclosing box) and are never returned by CellsOf.
+  Id CellSlots() const;
+  const Tet& Cell(Id cell) const;
+  // The cells with face f, in id order, -1 where there is none.
+  std::array<Id, 2> CellsOf(const Tri& f);
+
+  // When every shell face is a face of the triangulation and the faces split the cells cleanly
+  // into inside and outside: the inside cells (in id order) and true. Otherwise false.
+  bool Inside(std::vector<Tet>& tets);
+
+private:
+  class Impl;
+  std::unique_ptr<Impl> P;
+};
+}

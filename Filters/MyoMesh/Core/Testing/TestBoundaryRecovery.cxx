@@ -1,0 +1,237 @@
+// The Delaunay start's recovery of the shell edges the Delaunay cells miss (BoundaryRecovery).
+// Ellipsoid pairs whose rings are twisted and whose quads are split along the long diagonal are
+// far from Delaunay: edges are missing, and on two such shells every one is put back and the
+// inside cells are a valid mesh without a new point, which the mesher then takes as it is. On a
+// third some edges stay missing: the triangulation stays consistent (positive cells, a face
+// lookup that agrees with them) and the front meshes around what is left. Our own phantom's
+// surfaces miss nothing.
+#include "BoundaryRecovery.h"
+#include "CoreTestUtilities.h"
+#include "LeftVentricleGeometry.h"
+#include "MeshValidation.h"
+#include "Mesher.h"
+#include "Predicates.h"
+#include "ShellPreparation.h"
+#include "TetComplex.h"
+
+#include <cmath>
+#include <iostream>
+
+using namespace myomesh;
+
+namespace
+{
+// Poles on the z axis and `rings` rings of `around` points, ring k turned by k * twist steps;
+// each quad between rings split along its longer diagonal. Normals outwards.
+TriangleSurface TwistedEllipsoid(const Vec3& radii, int around, int rings, double twist)
+{
+  const double pi = std::acos(-1.0);
+  TriangleSurface s;
+  s.points.push_back({ 0.0, 0.0, radii[2] });
+  for (int k = 1; k <= rings; ++k)
+  {
+    const double theta = pi * k / (rings + 1);
+    for (int j = 0; j < around; ++j)
+    {
+      const double phi = 2.0 * pi * (j + twist * k) / around;
+      s.points.push_back({ radii[0] * std::sin(theta) * std::cos(phi),
+        radii[1] * std::sin(theta) * std::sin(phi), radii[2] * std::cos(theta) });
+    }
+  }
+  s.points.push_back({ 0.0, 0.0, -radii[2] });
+  const Id south = static_cast<Id>(s.points.size()) - 1;
+  auto at = [&](int k, int j) { return static_cast<Id>(1 + (k - 1) * around + (j % around)); };
+  auto distance = [&](Id a, Id b) {
+    double d = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      d += (s.points[a][i] - s.points[b][i]) * (s.points[a][i] - s.points[b][i]);
+    }
+    return d;
+  };
+  for (int j = 0; j < around; ++j)
+  {
+    s.triangles.push_back({ 0, at(1, j), at(1, j + 1) });
+    s.triangles.push_back({ south, at(rings, j + 1), at(rings, j) });
+    for (int k = 1; k < rings; ++k)
+    {
+      const Id a = at(k, j), b = at(k, j + 1), c = at(k + 1, j + 1), d = at(k + 1, j);
+      if (distance(a, c) >= distance(b, d))
+      {
+        s.triangles.push_back({ a, d, c });
+        s.triangles.push_back({ a, c, b });
+      }
+      else
+      {
+        s.triangles.push_back({ a, d, b });
+        s.triangles.push_back({ b, d, c });
+      }
+    }
+  }
+  return s;
+}
+
+// Every live cell positive, and every face of it found again by CellsOf with this cell.
+void CheckTriangulation(const Shell& shell, RecoveredTriangulation& recovered)
+{
+  Id checked = 0, bad = 0;
+  for (Id c = 0; c < recovered.CellSlots(); ++c)
+  {
+    const Tet& t = recovered.Cell(c);
+    bool shellOnly = true;
+    for (Id v : t)
+    {
+      shellOnly = shellOnly && v < static_cast<Id>(shell.points.size());
+    }
+    if (!shellOnly)
+    {
+      continue;
+    }
+    const std::array<Id, 2> mine = recovered.CellsOf(OutwardFace(t, 0));
+    if (mine[0] != c && mine[1] != c)
+    {
+      continue; // removed by a recovery
+    }
+    ++checked;
+    const Vec3 &a = shell.points[t[0]], &b = shell.points[t[1]], &p = shell.points[t[2]],
+               &q = shell.points[t[3]];
+    if (exact::Orient3D(a, b, p, q) <= 0)
+    {
+      ++bad;
+      std::cerr << "cell " << c << " is not positive\n";
+    }
+    for (int i = 1; i < 4; ++i)
+    {
+      const std::array<Id, 2> cells = recovered.CellsOf(OutwardFace(t, i));
+      if (cells[0] != c && cells[1] != c)
+      {
+        ++bad;
+        std::cerr << "cell " << c << " face " << i << " found in " << cells[0] << ", " << cells[1] << "\n";
+      }
+    }
+  }
+  MYOMESH_CHECK(checked > 0);
+  MYOMESH_CHECK(bad == 0);
+}
+
+Shell TwistedShell(double twist, int endoAround, int endoRings, int epiAround, int epiRings)
+{
+  Shell shell;
+  std::string error;
+  MYOMESH_CHECK(PrepareShell(TwistedEllipsoid({ 15.0, 15.0, 30.0 }, endoAround, endoRings, twist),
+    TwistedEllipsoid({ 25.0, 25.0, 40.0 }, epiAround, epiRings, twist), shell, error));
+  return shell;
+}
+
+// Shells whose every missing edge is recovered.
+void CheckComplete(double twist, int endoAround, int endoRings, int epiAround, int epiRings)
+{
+  const Shell shell = TwistedShell(twist, endoAround, endoRings, epiAround, epiRings);
+  std::string error;
+  RecoveredTriangulation recovered(shell.points, shell.faces);
+  MYOMESH_CHECK(recovered.Valid());
+  const RecoveryStats& stats = recovered.Stats();
+  std::vector<Tet> tets;
+  const bool complete = recovered.Inside(tets);
+  std::cout << "twisted ellipsoids (" << twist << ") " << endoAround << "x" << endoRings << " / "
+            << epiAround << "x" << epiRings << ": " << stats.missingEdges
+            << " shell edges missing from the Delaunay cells, " << stats.recoveredEdges
+            << " recovered, " << stats.missingFaces << " faces missing, " << tets.size()
+            << " tets inside\n";
+  // The premise: the Delaunay tetrahedralization alone does not hold these shells.
+  MYOMESH_CHECK(stats.missingEdges > 0);
+  MYOMESH_CHECK(stats.recoveredEdges == stats.missingEdges);
+  MYOMESH_CHECK(stats.missingFaces == 0);
+  MYOMESH_CHECK(complete);
+  const ValidationReport report = ValidateMesh(shell.points, tets, shell.faces);
+  MYOMESH_CHECK(report.valid);
+  if (!report.valid)
+  {
+    std::cerr << report.message << "\n";
+  }
+  for (const Tet& t : tets)
+  {
+    for (Id v : t)
+    {
+      MYOMESH_CHECK(v < static_cast<Id>(shell.points.size())); // no new point
+    }
+  }
+  CheckTriangulation(shell, recovered);
+
+  // The mesher's Delaunay start takes these cells as they are: no front, no cavity, no point.
+  MesherOptions options;
+  options.method = Method::DelaunayThenFront;
+  options.improveQuality = false;
+  MeshResult mesh;
+  MYOMESH_CHECK(MeshShell(shell, options, mesh, error));
+  MYOMESH_CHECK(mesh.complete);
+  MYOMESH_CHECK(mesh.tets.size() == tets.size());
+  MYOMESH_CHECK(mesh.stats.steinerPoints == 0);
+  MYOMESH_CHECK(mesh.stats.recoveredEdges == stats.recoveredEdges);
+  MYOMESH_CHECK(mesh.stats.unrecoveredEdges == 0);
+}
+
+// A shell where some edges are not recovered: the triangulation stays consistent and the
+// mesher's front fills around them.
+void CheckPartial()
+{
+  const Shell shell = TwistedShell(1.0 / 3.0, 10, 7, 20, 14);
+  RecoveredTriangulation recovered(shell.points, shell.faces);
+  MYOMESH_CHECK(recovered.Valid());
+  const RecoveryStats& stats = recovered.Stats();
+  std::cout << "twisted ellipsoids (1/3) 10x7 / 20x14: " << stats.missingEdges << " missing, "
+            << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
+  MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
+  std::vector<Tet> tets;
+  MYOMESH_CHECK(!recovered.Inside(tets) && tets.empty());
+  CheckTriangulation(shell, recovered);
+  MesherOptions options;
+  options.method = Method::DelaunayThenFront;
+  MeshResult mesh;
+  std::string error;
+  MYOMESH_CHECK(MeshShell(shell, options, mesh, error));
+  MYOMESH_CHECK(mesh.complete);
+  MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
+  MYOMESH_CHECK(mesh.stats.recoveredEdges == stats.recoveredEdges);
+  MYOMESH_CHECK(mesh.stats.unrecoveredEdges == stats.missingEdges - stats.recoveredEdges);
+}
+
+void CheckPhantom()
+{
+  TruncatedEllipsoidParameters endo, epi;
+  endo.circumferentialResolution = 24;
+  endo.longitudinalResolution = 10;
+  epi.shortRadius = 10;
+  epi.longRadius = 20;
+  epi.circumferentialResolution = 32;
+  epi.longitudinalResolution = 12;
+  Shell shell;
+  std::string error;
+  MYOMESH_CHECK(PrepareShell(MakeTruncatedEllipsoid(endo), MakeTruncatedEllipsoid(epi), shell, error));
+  RecoveredTriangulation recovered(shell.points, shell.faces);
+  MYOMESH_CHECK(recovered.Valid());
+  const RecoveryStats& stats = recovered.Stats();
+  std::cout << "phantom: " << stats.missingEdges << " shell edges missing, "
+            << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
+  MYOMESH_CHECK(stats.recoveredEdges <= stats.missingEdges);
+  CheckTriangulation(shell, recovered);
+  std::vector<Tet> tets;
+  if (recovered.Inside(tets))
+  {
+    MYOMESH_CHECK(ValidateMesh(shell.points, tets, shell.faces).valid);
+  }
+  else
+  {
+    MYOMESH_CHECK(tets.empty());
+  }
+}
+}
+
+int main()
+{
+  CheckComplete(0.1, 8, 3, 16, 10);
+  CheckComplete(0.2, 6, 4, 12, 6);
+  CheckPartial();
+  CheckPhantom();
+  return myomesh_test::Failures() == 0 ? 0 : 1;
+}
