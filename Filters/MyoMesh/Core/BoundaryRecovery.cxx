@@ -4,13 +4,21 @@
 // a quad whose other diagonal b-d has the emptier circumsphere, the Delaunay tetrahedralization
 // holds b-d instead of a-c, and both triangles are missing. On the shared cases every missing
 // face is of that kind (land-l: 16170 of 19000 faces, all beside a missing edge whose quad's
-// other diagonal is present), so one local step recovers them: the tets around b-d form a ring
-// through a and c, and replacing them by a triangulation of the ring's polygon that has the
-// diagonal a-c, joined to b and to d, brings back both triangles. This is the edge-removal flip
-// of the quality pass with one diagonal imposed. Removing b-d destroys no other edge and no face
-// but those on b-d, so recovered edges stay recovered. Anything it cannot recover (no ring, a and
-// c not on it, no valid triangulation) makes the whole attempt fail, and the caller meshes the
-// other way: this is the cheap exact path for the common case, not a general recovery.
+// other diagonal is present), so a local step recovers them. The tets around b-d form a ring
+// through a and c:
+//   1. the whole ring is replaced by a triangulation of its polygon that has the diagonal a-c,
+//      joined to b and to d (the quality pass's edge removal with one diagonal imposed);
+//   2. else only the ring's part on one side of a-c, closed by the quad's sliver (b, d, a, c),
+//      which keeps b-d: the part is re-triangulated from b and d; where that does not fit and the
+//      part lies inside the shell (the sliver outside), it is filled from its own vertices by a
+//      small exact search, alone and then with one or two layers of the tets next to it (never
+//      across a shell face): a twisted part often needs its neighbours to be tetrahedralizable;
+//      where the part lies outside the shell (the sliver inside), it may stay empty, since the
+//      cells there are discarded anyway.
+// Nothing else on the way is destroyed but edges inside a filled part, which a later pass sees
+// missing again; passes repeat while they recover something, a bounded number of times. What is
+// not recovered is left to the caller: the Delaunay start then keeps the cells its rules allow
+// and the front meshes the rest.
 //
 // Eight corners of a box around the points are added to the Delaunay input, so every edge
 // between shell points is interior (closed ring) and no cell of interest is infinite.
@@ -295,6 +303,162 @@ private:
   const std::vector<Id>& R;
   Id B, D;
 };
+
+// Any tetrahedralization of a small polyhedron (a few dozen faces) from its own vertices, by
+// depth-first search: the face with the fewest valid apexes first, each valid apex in turn, a
+// bounded number of steps. A tet is valid when it is positive on its face, crosses no face left
+// and holds no vertex; the faces face into the unfilled part.
+class PolyhedronFiller
+{
+public:
+  PolyhedronFiller(const std::vector<Vec3>& points, std::vector<Tri> faces)
+    : P(points)
+    , Faces(std::move(faces))
+  {
+    for (const Tri& f : this->Faces)
+    {
+      for (Id v : f)
+      {
+        if (std::find(this->Vertices.begin(), this->Vertices.end(), v) == this->Vertices.end())
+        {
+          this->Vertices.push_back(v);
+        }
+      }
+    }
+    std::sort(this->Vertices.begin(), this->Vertices.end());
+  }
+
+  bool Fill(std::vector<Tet>& out)
+  {
+    out.clear();
+    return this->Faces.size() <= MaximumFaces && this->Search(this->Faces, out);
+  }
+
+private:
+  bool Valid(const std::vector<Tri>& faces, std::size_t f, Id v) const
+  {
+    const Tri& base = faces[f];
+    if (v == base[0] || v == base[1] || v == base[2] ||
+      exact::Orient3D(P[base[0]], P[base[1]], P[base[2]], P[v]) <= 0)
+    {
+      return false;
+    }
+    const Tet tet{ base[0], base[1], base[2], v };
+    for (Id w : this->Vertices)
+    {
+      if (w != tet[0] && w != tet[1] && w != tet[2] && w != tet[3] &&
+        exact::StrictlyInsideTet(P[tet[0]], P[tet[1]], P[tet[2]], P[tet[3]], P[w]))
+      {
+        return false;
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      const Tri side = OutwardFace(tet, i);
+      for (std::size_t g = 0; g < faces.size(); ++g)
+      {
+        if (g == f)
+        {
+          continue;
+        }
+        if (FaceKey(faces[g]) == FaceKey(side))
+        {
+          if (SameOrientation(faces[g], side))
+          {
+            return false; // would cover that face from the wrong side
+          }
+          continue; // closes it
+        }
+        if (exact::TrianglesConflict(P, side, faces[g]))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  bool Search(const std::vector<Tri>& faces, std::vector<Tet>& out)
+  {
+    if (faces.empty())
+    {
+      return true;
+    }
+    if (++this->Steps > MaximumSteps)
+    {
+      return false;
+    }
+    std::size_t best = 0;
+    std::vector<Id> bestApexes;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      std::vector<Id> apexes;
+      for (Id v : this->Vertices)
+      {
+        if (this->Valid(faces, f, v))
+        {
+          apexes.push_back(v);
+        }
+      }
+      if (apexes.empty())
+      {
+        return false;
+      }
+      if (f == 0 || apexes.size() < bestApexes.size())
+      {
+        best = f;
+        bestApexes = apexes;
+      }
+    }
+    for (Id v : bestApexes)
+    {
+      const Tet tet{ faces[best][0], faces[best][1], faces[best][2], v };
+      std::vector<Tri> next;
+      std::vector<char> closed(3, 0);
+      for (std::size_t g = 0; g < faces.size(); ++g)
+      {
+        bool keep = g != best;
+        for (int i = 0; i < 3 && keep; ++i)
+        {
+          if (FaceKey(faces[g]) == FaceKey(OutwardFace(tet, i)))
+          {
+            keep = false;
+            closed[i] = 1;
+          }
+        }
+        if (keep)
+        {
+          next.push_back(faces[g]);
+        }
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        if (!closed[i])
+        {
+          next.push_back(OutwardFace(tet, i)); // away from the tet: into the part still unfilled
+        }
+      }
+      out.push_back(tet);
+      if (this->Search(next, out))
+      {
+        return true;
+      }
+      out.pop_back();
+      if (this->Steps > MaximumSteps)
+      {
+        return false;
+      }
+    }
+    return false;
+  }
+
+  static constexpr int MaximumSteps = 100;
+  static constexpr std::size_t MaximumFaces = 40;
+  const std::vector<Vec3>& P;
+  std::vector<Tri> Faces;
+  std::vector<Id> Vertices;
+  int Steps = 0;
+};
 }
 
 class RecoveredTriangulation::Impl
@@ -380,10 +544,54 @@ public:
   const Id ShellPoints;
   RecoveryMesh Mesh;
   RecoveryStats Stats;
+  std::unordered_set<FaceKey, FaceKeyHash> ShellFaces;
   bool Ok = false;
+  static constexpr int GrowthLevels = 2;
+  // Measured on the shared cases: a second pass recovers 2 more edges (land-l), a third none.
+  static constexpr int MaximumPasses = 4;
 
 private:
   bool Recover(const std::function<bool()>& abort);
+
+  // The part of the removed tets beyond the sliver (inside the shell), filled from its own
+  // vertices when the fans from b and d do not fit it.
+  bool FillBeyondSliver(const std::vector<Id>& removed, const Tet& sliver, std::vector<Tet>& out)
+  {
+    std::vector<FaceKey> sliverFaces;
+    for (int i = 0; i < 4; ++i)
+    {
+      sliverFaces.push_back(FaceKey(OutwardFace(sliver, i)));
+    }
+    std::vector<Tri> faces; // facing into the part to fill
+    std::vector<FaceKey> unionFaces;
+    for (Id r : removed)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const Id n = this->Mesh.N[r][i];
+        if (std::find(removed.begin(), removed.end(), n) != removed.end())
+        {
+          continue;
+        }
+        const Tri f = OutwardFace(this->Mesh.T[r], i);
+        unionFaces.push_back(FaceKey(f));
+        // The two faces the sliver shares with the tets kept are not the part's.
+        if (std::find(sliverFaces.begin(), sliverFaces.end(), FaceKey(f)) == sliverFaces.end())
+        {
+          faces.push_back({ f[0], f[2], f[1] });
+        }
+      }
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const Tri f = OutwardFace(sliver, i);
+      if (std::find(unionFaces.begin(), unionFaces.end(), FaceKey(f)) == unionFaces.end())
+      {
+        faces.push_back(f); // the two shell faces, seen from beyond the sliver
+      }
+    }
+    return PolyhedronFiller(this->All, faces).Fill(out);
+  }
 };
 
 bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
@@ -409,8 +617,17 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
   {
     shellEdges.insert(entry.first);
   }
+  for (const Tri& f : this->Faces)
+  {
+    this->ShellFaces.insert(FaceKey(f));
+  }
   std::vector<Id> ringTets, ring, removed;
   std::vector<Tet> added;
+  // Passes while one recovers something: a recovery changes the rings of the edges near it.
+  std::vector<EdgeKey> counted;
+  for (int pass = 0, progress = 1; progress && pass < MaximumPasses; ++pass)
+  {
+  progress = 0;
   for (const auto& entry : apexes)
   {
     if (abort && abort())
@@ -422,7 +639,12 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
     {
       continue;
     }
-    ++this->Stats.missingEdges;
+    if (counted.empty() || counted.back() < entry.first)
+    {
+      // First pass: edges come in key order.
+      counted.push_back(entry.first);
+      ++this->Stats.missingEdges;
+    }
     const Id b = entry.second[0].apex, d = entry.second[1].apex;
     const Id t = shellEdges.count(MakeEdgeKey(b, d)) ? -1 : this->Mesh.Find(b, d);
     if (t < 0 || !this->Mesh.Ring(t, b, d, ringTets, ring))
@@ -454,25 +676,59 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
       const Tri& face = this->Faces[entry.second[0].face];
       const bool sliverInside =
         exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
-      bool valid = o != 0;
-      if (valid && triangulation.Best(from, to, added) <= 0.0)
-      {
-        added.clear();
-        valid = sliverInside;
-      }
-      if (!valid)
+      if (o == 0)
       {
         continue;
       }
+      const Tet sliver = o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a };
       removed.clear();
       for (std::size_t k = from; k != to; k = (k + 1) % ring.size())
       {
         removed.push_back(ringTets[k]);
       }
-      added.push_back(o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a });
+      if (triangulation.Best(from, to, added) <= 0.0)
+      {
+        added.clear();
+        if (!sliverInside && !this->FillBeyondSliver(removed, sliver, added))
+        {
+          // The part may be untetrahedralizable as it is (a twisted prism): with the tets
+          // next to it (not across a shell face) it often is not.
+          std::vector<Id> grown = removed;
+          bool filled = false;
+          for (int level = 0; level < GrowthLevels && !filled; ++level)
+          {
+            const std::size_t before = grown.size();
+            for (std::size_t k = 0; k < before; ++k)
+            {
+              const Id r = grown[k];
+              for (int i = 0; i < 4; ++i)
+              {
+                const Id n = this->Mesh.N[r][i];
+                if (n >= 0 && this->Usable(n) &&
+                  std::find(grown.begin(), grown.end(), n) == grown.end() &&
+                  std::find(ringTets.begin(), ringTets.end(), n) == ringTets.end() &&
+                  !this->ShellFaces.count(FaceKey(OutwardFace(this->Mesh.T[r], i))))
+                {
+                  grown.push_back(n);
+                }
+              }
+            }
+            added.clear();
+            filled = grown.size() > before && this->FillBeyondSliver(grown, sliver, added);
+          }
+          if (!filled)
+          {
+            continue;
+          }
+          removed = grown;
+        }
+      }
+      added.push_back(sliver);
     }
     this->Mesh.Replace(removed, added);
     ++this->Stats.recoveredEdges;
+    progress = 1;
+  }
   }
   for (const Tri& f : this->Faces)
   {

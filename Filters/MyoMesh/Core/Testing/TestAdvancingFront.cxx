@@ -161,11 +161,16 @@ int main(int argc, char* argv[])
   {
     // The work budget: a run that cannot finish within it fails with an error saying so (after
     // every retry variant), instead of running on; the same shell meshes with the default budget.
+    // The recovered Delaunay start makes no candidate test at all where it holds every face (it
+    // does here: it meshes this shell within a budget of 1), so it is off for this check.
     const Shell shell = HandShell(Scaled(Icosphere(2), { 16, 16, 31 }), Scaled(Icosphere(2), { 25, 25, 40 }));
     MesherOptions options;
     options.maximumTestsPerFace = 1;
     MeshResult result;
     std::string error;
+    MYOMESH_CHECK(MeshShell(shell, options, result, error));
+    MYOMESH_CHECK(result.stats.method == Method::DelaunayThenFront && result.stats.steinerPoints == 0);
+    options.recoverBoundary = false;
     const bool ok = MeshShell(shell, options, result, error);
     std::cout << "budget of 1 test per face: " << (ok ? "meshed" : error) << "\n";
     MYOMESH_CHECK(!ok);

@@ -182,6 +182,10 @@ void CheckPartial()
   std::cout << "twisted ellipsoids (1/3) 10x7 / 20x14: " << stats.missingEdges << " missing, "
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
   MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
+  // Re-triangulating rings from their edge's ends alone recovers 278 of these edges (measured);
+  // filling the part beyond a quad's sliver from its own vertices, and with the tets next to it
+  // when that fails, recovers more.
+  MYOMESH_CHECK(stats.recoveredEdges > 278);
   std::vector<Tet> tets;
   MYOMESH_CHECK(!recovered.Inside(tets) && tets.empty());
   CheckTriangulation(shell, recovered);
