@@ -27,6 +27,7 @@
 #include "DelaunayTypes.h"
 
 #include "Frontier.h"
+#include "MeshValidation.h"
 #include "Predicates.h"
 #include "Quality.h"
 #include "TetComplex.h"
@@ -133,8 +134,16 @@ public:
   }
 
   // The tets around edge b-d (from t, which has it) and the ring of their other vertices, ordered
-  // so that every (b, d, ring[i], ring[i+1]) is positive. False when the ring is open.
-  bool Ring(Id t, Id b, Id d, std::vector<Id>& tets, std::vector<Id>& ring) const
+  // so that every (b, d, ring[i], ring[i+1]) is tets[i] and positive. Closed, the ring has as many
+  // vertices as tets (tets.back() joins its last vertex to the first); open (ending on both sides
+  // at a hole a recovery left), one more. Nothing when it is longer than a ring can usefully be.
+  enum class RingShape
+  {
+    None,
+    Closed,
+    Open
+  };
+  RingShape Ring(Id t, Id b, Id d, std::vector<Id>& tets, std::vector<Id>& ring) const
   {
     tets.clear();
     ring.clear();
@@ -150,38 +159,75 @@ public:
     {
       std::swap(x, y);
     }
-    ring.push_back(x);
-    Id current = t;
-    for (;;)
-    {
-      tets.push_back(current);
-      ring.push_back(y);
-      // Next across the face (b, d, y): opposite x in the current tet.
-      const Tet& ct = this->T[current];
-      const int ix = static_cast<int>(std::find(ct.begin(), ct.end(), x) - ct.begin());
-      const Id next = this->N[current][ix];
-      if (next < 0 || tets.size() > 64)
-      {
-        return false;
-      }
-      if (next == t)
-      {
-        ring.pop_back(); // y is ring[0] again
-        return ring.size() == tets.size();
-      }
+    // The vertex of tet u (with b and d) that is neither b, d nor w.
+    auto other = [&](Id u, Id w) {
       Id z = -1;
-      for (Id v : this->T[next])
+      for (Id v : this->T[u])
       {
-        if (v != b && v != d && v != y)
+        if (v != b && v != d && v != w)
         {
           z = v;
         }
       }
+      return z;
+    };
+    auto across = [&](Id u, Id opposite) {
+      const Tet& ut = this->T[u];
+      return this->N[u][std::find(ut.begin(), ut.end(), opposite) - ut.begin()];
+    };
+    const Id x0 = x, y0 = y;
+    ring.push_back(x);
+    for (Id current = t;;)
+    {
+      tets.push_back(current);
+      ring.push_back(y);
+      const Id next = across(current, x); // across the face (b, d, y)
+      if (tets.size() > MaximumRing)
+      {
+        return RingShape::None;
+      }
+      if (next == t)
+      {
+        ring.pop_back(); // y is ring[0] again
+        return ring.size() == tets.size() ? RingShape::Closed : RingShape::None;
+      }
+      if (next < 0)
+      {
+        break;
+      }
+      const Id z = other(next, y);
       x = y;
       y = z;
       current = next;
     }
+    // Open: the rest lies behind t, up to the hole on that side.
+    std::vector<Id> backTets, backRing;
+    x = x0;
+    y = y0;
+    for (Id current = t;;)
+    {
+      const Id previous = across(current, y); // across the face (b, d, x)
+      if (previous < 0)
+      {
+        break;
+      }
+      if (tets.size() + backTets.size() > MaximumRing)
+      {
+        return RingShape::None;
+      }
+      const Id w = other(previous, x);
+      backTets.push_back(previous);
+      backRing.push_back(w);
+      y = x;
+      x = w;
+      current = previous;
+    }
+    tets.insert(tets.begin(), backTets.rbegin(), backTets.rend());
+    ring.insert(ring.begin(), backRing.rbegin(), backRing.rend());
+    return RingShape::Open;
   }
+
+  static constexpr std::size_t MaximumRing = 64;
 
   // The removed tets' outer faces are exactly the added tets' faces that no two added tets
   // share, except where a recovery leaves a hole (only ever outside the shell, see Recover).
@@ -204,6 +250,32 @@ public:
       }
     }
     LinkNewTets(this->T, this->N, outer, first);
+    // A new tet can border a hole an earlier recovery left, across which a kept tet has the same
+    // face: they are neighbours too.
+    for (Id t = first; t < static_cast<Id>(this->T.size()); ++t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if (this->N[t][i] >= 0)
+        {
+          continue;
+        }
+        const Tri f = OutwardFace(this->T[t], i);
+        for (Id u : this->Incident[f[0]])
+        {
+          if (u != t && this->Alive[u] && Has(this->T[u], f[1]) && Has(this->T[u], f[2]))
+          {
+            const int j = FaceIndexOf(this->T[u], FaceKey(f));
+            if (this->N[u][j] < 0)
+            {
+              this->N[u][j] = t;
+              this->N[t][i] = u;
+            }
+            break;
+          }
+        }
+      }
+    }
   }
 
   const std::vector<Vec3>& P;
@@ -647,7 +719,9 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
     }
     const Id b = entry.second[0].apex, d = entry.second[1].apex;
     const Id t = shellEdges.count(MakeEdgeKey(b, d)) ? -1 : this->Mesh.Find(b, d);
-    if (t < 0 || !this->Mesh.Ring(t, b, d, ringTets, ring))
+    const RecoveryMesh::RingShape shape =
+      t < 0 ? RecoveryMesh::RingShape::None : this->Mesh.Ring(t, b, d, ringTets, ring);
+    if (shape == RecoveryMesh::RingShape::None)
     {
       continue;
     }
@@ -655,6 +729,34 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
     const auto ic = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), c) - ring.begin());
     if (ia == ring.size() || ic == ring.size())
     {
+      continue;
+    }
+    if (shape == RecoveryMesh::RingShape::Open)
+    {
+      // Next to a hole left by an earlier recovery (outside the shell): what lies between a and
+      // c through the hole goes too, leaving the quad's sliver, when that is inside the shell and
+      // the part kept (from c to a the other way) does not pass the hole.
+      const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
+      const Tri& face = this->Faces[entry.second[0].face];
+      const bool sliverInside =
+        exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
+      const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
+      if (o == 0 || !sliverInside || from < to)
+      {
+        continue; // (from < to: the part to go does not reach the hole; not this case)
+      }
+      removed.clear();
+      for (std::size_t k = 0; k < ringTets.size(); ++k)
+      {
+        if (k >= from || k < to)
+        {
+          removed.push_back(ringTets[k]);
+        }
+      }
+      added.assign(1, o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a });
+      this->Mesh.Replace(removed, added);
+      ++this->Stats.recoveredEdges;
+      progress = 1;
       continue;
     }
     RingTriangulation triangulation(this->All, ring, b, d);
@@ -808,6 +910,14 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets)
   for (Id t : inside)
   {
     tets.push_back(this->Mesh.T[t]);
+  }
+  // The cells were edited in place; before they are the mesh, the independent checker decides
+  // (orientation, faces shared by at most two tets on opposite sides, the boundary exactly the
+  // shell's faces, the volume).
+  if (!ValidateMesh(this->All, tets, this->Faces).valid)
+  {
+    tets.clear();
+    return false;
   }
   return true;
 }

@@ -1,8 +1,8 @@
 // The Delaunay start's recovery of the shell edges the Delaunay cells miss (BoundaryRecovery).
 // Ellipsoid pairs whose rings are twisted and whose quads are split along the long diagonal are
-// far from Delaunay: edges are missing, and on two such shells every one is put back and the
+// far from Delaunay: edges are missing, and on three such shells every one is put back and the
 // inside cells are a valid mesh without a new point, which the mesher then takes as it is. On a
-// third some edges stay missing: the triangulation stays consistent (positive cells, a face
+// fourth some edges stay missing: the triangulation stays consistent (positive cells, a face
 // lookup that agrees with them) and the front meshes around what is left. Our own phantom's
 // surfaces miss nothing.
 #include "BoundaryRecovery.h"
@@ -175,17 +175,13 @@ void CheckComplete(double twist, int endoAround, int endoRings, int epiAround, i
 // mesher's front fills around them.
 void CheckPartial()
 {
-  const Shell shell = TwistedShell(1.0 / 3.0, 10, 7, 20, 14);
+  const Shell shell = TwistedShell(0.2, 10, 4, 12, 6);
   RecoveredTriangulation recovered(shell.points, shell.faces);
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
-  std::cout << "twisted ellipsoids (1/3) 10x7 / 20x14: " << stats.missingEdges << " missing, "
+  std::cout << "twisted ellipsoids (0.2) 10x4 / 12x6: " << stats.missingEdges << " missing, "
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
   MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
-  // Re-triangulating rings from their edge's ends alone recovers 278 of these edges (measured);
-  // filling the part beyond a quad's sliver from its own vertices, and with the tets next to it
-  // when that fails, recovers more.
-  MYOMESH_CHECK(stats.recoveredEdges > 278);
   std::vector<Tet> tets;
   MYOMESH_CHECK(!recovered.Inside(tets) && tets.empty());
   CheckTriangulation(shell, recovered);
@@ -235,6 +231,10 @@ int main()
 {
   CheckComplete(0.1, 8, 3, 16, 10);
   CheckComplete(0.2, 6, 4, 12, 6);
+  // Here re-triangulating rings from their edge's ends recovers only 278 of the 300 missing edges
+  // (measured); the rest need the part beyond a quad's sliver filled from its own vertices (with
+  // the tets next to it) or, next to a hole left outside, removed.
+  CheckComplete(1.0 / 3.0, 10, 7, 20, 14);
   CheckPartial();
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
