@@ -1228,8 +1228,8 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // may place points (what it leaves are gaps next to the surfaces, where a placed point can make
   // a thin region thinner: ico-l meshes in 35 s without them and not in 300 s with them), and
   // the four with the shell edges recovered come before the four without: the recovered start
-  // leaves fewer and smaller gaps (the shared ico-l meshes in 6 s that way, not at all without),
-  // but not always ones the front can close (the shared land-s and land-m mesh only without).
+  // leaves fewer and smaller gaps (the shared ico-l meshes in 2.4 s that way, not at all
+  // without), but not always ones the front can close (the shared land-m meshes only without).
   // Last, runs that accept any positive tet (exactly positive orientation, radius ratio not
   // rounded to 0) where a cavity or the Delaunay start would refuse one flatter than
   // flatRadiusRatio. Where two parts of the front meet along points that
@@ -1264,9 +1264,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     }
     else
     {
-      // The recovered start first: where it leaves gaps the front still has to fill, and
-      // where those defeat it the plain Delaunay start, whose gaps lie elsewhere, comes next
-      // (the shared land-s meshes only that way).
+      // The recovered start first, then the plain one (see above).
       for (const bool recover : { true, false })
       {
         if (recover && !options.recoverBoundary)

@@ -617,17 +617,56 @@ public:
   RecoveryMesh Mesh;
   RecoveryStats Stats;
   std::unordered_set<FaceKey, FaceKeyHash> ShellFaces;
+  std::unordered_set<EdgeKey> ShellEdges;
   bool Ok = false;
   static constexpr int GrowthLevels = 2;
-  // Measured on the shared cases: a second pass recovers 2 more edges (land-l), a third none.
   static constexpr int MaximumPasses = 4;
 
 private:
   bool Recover(const std::function<bool()>& abort);
+  // Puts back the shell edge (both of its faces given); false when it is there or cannot be.
+  bool RecoverEdge(EdgeKey edge, Id face0, Id face1);
 
   // The part of the removed tets beyond the sliver (inside the shell), filled from its own
-  // vertices when the fans from b and d do not fit it.
-  bool FillBeyondSliver(const std::vector<Id>& removed, const Tet& sliver, std::vector<Tet>& out)
+  // vertices when the fans from b and d do not fit it; `removed` grows with what that took.
+  bool FillBeyondSliver(
+    std::vector<Id>& removed, const std::vector<Id>& ring, const Tet& sliver, std::vector<Tet>& out)
+  {
+    if (this->FillPart(removed, sliver, out))
+    {
+      return true;
+    }
+    // The part may be untetrahedralizable as it is (a twisted prism): with the tets next to it
+    // (not across a shell face, not the ring's) it often is not.
+    std::vector<Id> grown = removed;
+    for (int level = 0; level < GrowthLevels; ++level)
+    {
+      const std::size_t before = grown.size();
+      for (std::size_t k = 0; k < before; ++k)
+      {
+        const Id r = grown[k];
+        for (int i = 0; i < 4; ++i)
+        {
+          const Id n = this->Mesh.N[r][i];
+          if (this->Usable(n) && std::find(grown.begin(), grown.end(), n) == grown.end() &&
+            std::find(ring.begin(), ring.end(), n) == ring.end() &&
+            !this->ShellFaces.count(FaceKey(OutwardFace(this->Mesh.T[r], i))))
+          {
+            grown.push_back(n);
+          }
+        }
+      }
+      if (grown.size() > before && this->FillPart(grown, sliver, out))
+      {
+        removed = grown;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // The union of `removed` minus the sliver, filled from its own vertices.
+  bool FillPart(const std::vector<Id>& removed, const Tet& sliver, std::vector<Tet>& out)
   {
     std::vector<FaceKey> sliverFaces;
     for (int i = 0; i < 4; ++i)
@@ -668,177 +707,136 @@ private:
 
 bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
 {
-  // Each shell edge with the apexes of its two faces, in key order (the order of recovery, so
-  // the result does not depend on the faces' order).
-  struct Side
-  {
-    Id apex;
-    Id face;
-  };
-  std::map<EdgeKey, std::vector<Side>> apexes;
-  std::unordered_set<EdgeKey> shellEdges;
+  // Each shell edge with its two faces, in key order (the order of recovery, so the result does
+  // not depend on the faces' order).
+  std::map<EdgeKey, std::vector<Id>> edgeFaces;
   for (Id i = 0; i < static_cast<Id>(this->Faces.size()); ++i)
   {
     const Tri& f = this->Faces[i];
     for (int k = 0; k < 3; ++k)
     {
-      apexes[MakeEdgeKey(f[k], f[(k + 1) % 3])].push_back({ f[(k + 2) % 3], i });
+      edgeFaces[MakeEdgeKey(f[k], f[(k + 1) % 3])].push_back(i);
+      this->ShellEdges.insert(MakeEdgeKey(f[k], f[(k + 1) % 3]));
     }
-  }
-  for (const auto& entry : apexes)
-  {
-    shellEdges.insert(entry.first);
-  }
-  for (const Tri& f : this->Faces)
-  {
     this->ShellFaces.insert(FaceKey(f));
   }
-  std::vector<Id> ringTets, ring, removed;
-  std::vector<Tet> added;
+  auto missing = [&]() {
+    Id count = 0;
+    for (const auto& entry : edgeFaces)
+    {
+      count += this->Mesh.Find(static_cast<Id>(entry.first >> 32),
+                 static_cast<Id>(entry.first & 0xffffffffu)) < 0;
+    }
+    return count;
+  };
+  this->Stats.missingEdges = missing();
   // Passes while one recovers something: a recovery changes the rings of the edges near it.
-  std::vector<EdgeKey> counted;
-  for (int pass = 0, progress = 1; progress && pass < MaximumPasses; ++pass)
+  bool progress = true;
+  for (int pass = 0; progress && pass < MaximumPasses; ++pass)
   {
-  progress = 0;
-  for (const auto& entry : apexes)
+    progress = false;
+    for (const auto& entry : edgeFaces)
+    {
+      if (abort && abort())
+      {
+        return false;
+      }
+      if (entry.second.size() == 2 && this->RecoverEdge(entry.first, entry.second[0], entry.second[1]))
+      {
+        progress = true;
+      }
+    }
+  }
+  this->Stats.recoveredEdges = this->Stats.missingEdges - missing();
+  for (const Tri& f : this->Faces)
   {
-    if (abort && abort())
+    this->Stats.missingFaces += this->Mesh.Find(f[0], f[1], f[2]) < 0;
+  }
+  return true;
+}
+
+bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
+{
+  const Id a = static_cast<Id>(edge >> 32), c = static_cast<Id>(edge & 0xffffffffu);
+  if (this->Mesh.Find(a, c) >= 0)
+  {
+    return false;
+  }
+  const Tri& face = this->Faces[face0];
+  auto apex = [&](const Tri& f) {
+    return f[0] != a && f[0] != c ? f[0] : (f[1] != a && f[1] != c ? f[1] : f[2]);
+  };
+  const Id b = apex(face), d = apex(this->Faces[face1]);
+  const Id t = this->ShellEdges.count(MakeEdgeKey(b, d)) ? -1 : this->Mesh.Find(b, d); // a shell edge stays
+  std::vector<Id> tets, ring;
+  const RecoveryMesh::RingShape shape =
+    t < 0 ? RecoveryMesh::RingShape::None : this->Mesh.Ring(t, b, d, tets, ring);
+  const auto ia = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), a) - ring.begin());
+  const auto ic = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), c) - ring.begin());
+  if (shape == RecoveryMesh::RingShape::None || ia == ring.size() || ic == ring.size())
+  {
+    return false;
+  }
+  RingTriangulation triangulation(this->All, ring, b, d);
+  std::vector<Tet> added;
+  if (shape == RecoveryMesh::RingShape::Closed && triangulation.Best(ia, ic, added) > 0.0 &&
+    triangulation.Best(ic, ia, added) > 0.0)
+  {
+    this->Mesh.Replace(tets, added);
+    return true;
+  }
+  // Not the whole ring: only its part on one side of a-c (from a to c in ring order, or from c
+  // to a), closed by the tet (b, d, a, c) that keeps b-d. That tet is the sliver of the quad's
+  // four points, on the side of the two shell faces the removed part is not on (on the shared
+  // ico-l the whole ring recovers none of the 1568 missing edges, this step 1348: the ring
+  // reaches across the blood pool there).
+  const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
+  if (o == 0)
+  {
+    return false;
+  }
+  const Tet sliver = o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a };
+  const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
+  // The removed part reaches from b-d through the sliver and across the two shell faces. When
+  // the sliver lies inside the shell, what lies beyond them is outside and may stay empty: the
+  // cells there are discarded anyway.
+  const bool sliverInside =
+    exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
+  std::vector<Id> removed;
+  if (shape == RecoveryMesh::RingShape::Open)
+  {
+    // Next to a hole an earlier recovery left (outside the shell): what lies between a and c
+    // through the hole goes, when the sliver is inside and the part kept, from c to a the other
+    // way, does not pass the hole (from < to: the part to go does not reach it).
+    if (!sliverInside || from < to)
     {
       return false;
     }
-    const Id a = static_cast<Id>(entry.first >> 32), c = static_cast<Id>(entry.first & 0xffffffffu);
-    if (entry.second.size() != 2 || this->Mesh.Find(a, c) >= 0)
+    for (std::size_t k = 0; k < tets.size(); ++k)
     {
-      continue;
-    }
-    if (counted.empty() || counted.back() < entry.first)
-    {
-      // First pass: edges come in key order.
-      counted.push_back(entry.first);
-      ++this->Stats.missingEdges;
-    }
-    const Id b = entry.second[0].apex, d = entry.second[1].apex;
-    const Id t = shellEdges.count(MakeEdgeKey(b, d)) ? -1 : this->Mesh.Find(b, d);
-    const RecoveryMesh::RingShape shape =
-      t < 0 ? RecoveryMesh::RingShape::None : this->Mesh.Ring(t, b, d, ringTets, ring);
-    if (shape == RecoveryMesh::RingShape::None)
-    {
-      continue;
-    }
-    const auto ia = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), a) - ring.begin());
-    const auto ic = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), c) - ring.begin());
-    if (ia == ring.size() || ic == ring.size())
-    {
-      continue;
-    }
-    if (shape == RecoveryMesh::RingShape::Open)
-    {
-      // Next to a hole left by an earlier recovery (outside the shell): what lies between a and
-      // c through the hole goes too, leaving the quad's sliver, when that is inside the shell and
-      // the part kept (from c to a the other way) does not pass the hole.
-      const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
-      const Tri& face = this->Faces[entry.second[0].face];
-      const bool sliverInside =
-        exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
-      const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
-      if (o == 0 || !sliverInside || from < to)
+      if (k >= from || k < to)
       {
-        continue; // (from < to: the part to go does not reach the hole; not this case)
+        removed.push_back(tets[k]);
       }
-      removed.clear();
-      for (std::size_t k = 0; k < ringTets.size(); ++k)
-      {
-        if (k >= from || k < to)
-        {
-          removed.push_back(ringTets[k]);
-        }
-      }
-      added.assign(1, o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a });
-      this->Mesh.Replace(removed, added);
-      ++this->Stats.recoveredEdges;
-      progress = 1;
-      continue;
     }
-    RingTriangulation triangulation(this->All, ring, b, d);
-    added.clear();
-    removed = ringTets;
-    if (triangulation.Best(ia, ic, added) <= 0.0 || triangulation.Best(ic, ia, added) <= 0.0)
-    {
-      // Not the whole ring: only its part on one side of a-c (from a to c in ring order, or from
-      // c to a), closed by the tet (b, d, a, c) that keeps b-d. That tet is the sliver of the
-      // quad's four points, on the side of the two shell faces the removed part is not on (for
-      // the shared ico-l this recovers 1348 of 1568 edges where the whole ring gives none: the
-      // ring reaches across the blood pool there).
-      const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
-      const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
-      added.clear();
-      // The removed part reaches from b-d through the sliver and across the two shell faces.
-      // When the sliver lies inside the shell, what lies beyond them is outside and may stay
-      // empty if it cannot be triangulated: the cells there are discarded anyway.
-      const Tri& face = this->Faces[entry.second[0].face];
-      const bool sliverInside =
-        exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
-      if (o == 0)
-      {
-        continue;
-      }
-      const Tet sliver = o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a };
-      removed.clear();
-      for (std::size_t k = from; k != to; k = (k + 1) % ring.size())
-      {
-        removed.push_back(ringTets[k]);
-      }
-      if (triangulation.Best(from, to, added) <= 0.0)
-      {
-        added.clear();
-        if (!sliverInside && !this->FillBeyondSliver(removed, sliver, added))
-        {
-          // The part may be untetrahedralizable as it is (a twisted prism): with the tets
-          // next to it (not across a shell face) it often is not.
-          std::vector<Id> grown = removed;
-          bool filled = false;
-          for (int level = 0; level < GrowthLevels && !filled; ++level)
-          {
-            const std::size_t before = grown.size();
-            for (std::size_t k = 0; k < before; ++k)
-            {
-              const Id r = grown[k];
-              for (int i = 0; i < 4; ++i)
-              {
-                const Id n = this->Mesh.N[r][i];
-                if (n >= 0 && this->Usable(n) &&
-                  std::find(grown.begin(), grown.end(), n) == grown.end() &&
-                  std::find(ringTets.begin(), ringTets.end(), n) == ringTets.end() &&
-                  !this->ShellFaces.count(FaceKey(OutwardFace(this->Mesh.T[r], i))))
-                {
-                  grown.push_back(n);
-                }
-              }
-            }
-            added.clear();
-            filled = grown.size() > before && this->FillBeyondSliver(grown, sliver, added);
-          }
-          if (!filled)
-          {
-            continue;
-          }
-          removed = grown;
-        }
-      }
-      added.push_back(sliver);
-    }
-    this->Mesh.Replace(removed, added);
-    ++this->Stats.recoveredEdges;
-    progress = 1;
+    this->Mesh.Replace(removed, { sliver });
+    return true;
   }
-  }
-  for (const Tri& f : this->Faces)
+  for (std::size_t k = from; k != to; k = (k + 1) % ring.size())
   {
-    if (this->Mesh.Find(f[0], f[1], f[2]) < 0)
+    removed.push_back(tets[k]);
+  }
+  added.clear();
+  if (triangulation.Best(from, to, added) <= 0.0)
+  {
+    added.clear();
+    if (!sliverInside && !this->FillBeyondSliver(removed, tets, sliver, added))
     {
-      ++this->Stats.missingFaces;
+      return false;
     }
   }
+  added.push_back(sliver);
+  this->Mesh.Replace(removed, added);
   return true;
 }
 
@@ -852,12 +850,10 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets)
   {
     return false;
   }
-  std::unordered_set<FaceKey, FaceKeyHash> shellFaces;
   std::vector<char> label(this->Mesh.T.size(), 0); // 1 inside, 2 outside next to a shell face
   std::deque<Id> queue;
   for (const Tri& f : this->Faces)
   {
-    shellFaces.insert(FaceKey(f));
     const Id t = this->Mesh.Find(f[0], f[1], f[2]);
     const int i = FaceIndexOf(this->Mesh.T[t], FaceKey(f));
     const Id other = this->Mesh.N[t][i];
@@ -890,7 +886,7 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets)
     inside.push_back(t);
     for (int i = 0; i < 4; ++i)
     {
-      if (shellFaces.count(FaceKey(OutwardFace(this->Mesh.T[t], i))))
+      if (this->ShellFaces.count(FaceKey(OutwardFace(this->Mesh.T[t], i))))
       {
         continue;
       }

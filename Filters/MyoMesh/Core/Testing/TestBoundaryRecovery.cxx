@@ -4,14 +4,14 @@
 // inside cells are a valid mesh without a new point, which the mesher then takes as it is. On a
 // fourth some edges stay missing: the triangulation stays consistent (positive cells, a face
 // lookup that agrees with them) and the front meshes around what is left. Our own phantom's
-// surfaces miss nothing.
+// surfaces miss nothing, and their cells inside are a valid mesh at once.
 #include "BoundaryRecovery.h"
 #include "CoreTestUtilities.h"
-#include "LeftVentricleGeometry.h"
 #include "MeshValidation.h"
 #include "Mesher.h"
 #include "Predicates.h"
 #include "ShellPreparation.h"
+#include "TestShells.h"
 #include "TetComplex.h"
 
 #include <cmath>
@@ -196,34 +196,22 @@ void CheckPartial()
   MYOMESH_CHECK(mesh.stats.unrecoveredEdges == stats.missingEdges - stats.recoveredEdges);
 }
 
+// Our own phantom's surfaces (rings turned by half a step) miss nothing: the recovery has nothing
+// to do and the Delaunay cells inside are already a valid mesh.
 void CheckPhantom()
 {
-  TruncatedEllipsoidParameters endo, epi;
-  endo.circumferentialResolution = 24;
-  endo.longitudinalResolution = 10;
-  epi.shortRadius = 10;
-  epi.longRadius = 20;
-  epi.circumferentialResolution = 32;
-  epi.longitudinalResolution = 12;
   Shell shell;
-  std::string error;
-  MYOMESH_CHECK(PrepareShell(MakeTruncatedEllipsoid(endo), MakeTruncatedEllipsoid(epi), shell, error));
+  MYOMESH_CHECK(myomesh_test::SmallLeftVentricleShell(shell));
   RecoveredTriangulation recovered(shell.points, shell.faces);
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
   std::cout << "phantom: " << stats.missingEdges << " shell edges missing, "
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
-  MYOMESH_CHECK(stats.recoveredEdges <= stats.missingEdges);
+  MYOMESH_CHECK(stats.missingEdges == 0 && stats.missingFaces == 0);
   CheckTriangulation(shell, recovered);
   std::vector<Tet> tets;
-  if (recovered.Inside(tets))
-  {
-    MYOMESH_CHECK(ValidateMesh(shell.points, tets, shell.faces).valid);
-  }
-  else
-  {
-    MYOMESH_CHECK(tets.empty());
-  }
+  MYOMESH_CHECK(recovered.Inside(tets));
+  MYOMESH_CHECK(ValidateMesh(shell.points, tets, shell.faces).valid);
 }
 }
 
@@ -231,9 +219,9 @@ int main()
 {
   CheckComplete(0.1, 8, 3, 16, 10);
   CheckComplete(0.2, 6, 4, 12, 6);
-  // Here re-triangulating rings from their edge's ends recovers only 278 of the 300 missing edges
-  // (measured); the rest need the part beyond a quad's sliver filled from its own vertices (with
-  // the tets next to it) or, next to a hole left outside, removed.
+  // Here re-triangulating rings from their edge's ends left 22 missing edges (measured at
+  // a8e4115, before the rest existed): they need the part beyond a quad's sliver filled from its
+  // own vertices (with the tets next to it) or, next to a hole left outside, removed.
   CheckComplete(1.0 / 3.0, 10, 7, 20, 14);
   CheckPartial();
   CheckPhantom();

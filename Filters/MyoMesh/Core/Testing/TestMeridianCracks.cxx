@@ -79,8 +79,9 @@ int main()
   one.retryFailedRuns = false;
   one.method = Method::DelaunayThenFront;
   one.frontPointRadiusRatio = 0.0;
-  // The plain Delaunay start, as in the retry variants that accept any positive tet (with the
-  // shell edges recovered this shell fails both ways: its gaps lie elsewhere).
+  // The plain Delaunay start, as in the retry variants that accept any positive tet. With the
+  // shell edges recovered (measured at 50cd968) even the default run meshes this shell: the
+  // crack this test is about is not left then.
   one.recoverBoundary = false;
 
   const auto start = std::chrono::steady_clock::now();
