@@ -114,6 +114,9 @@ Mesher options (vtkMyocardiumMesher):
                          method, interior points only in cavities)
   --no-improve           no quality-improving flips, edge removal or smoothing of interior
                          points after meshing (the paper's output)
+  --sliver-radius-ratio R  a tet still below radius ratio R after the flips gets an interior
+                         point of its own (0..1, default 0.01; 0: none but for tets flatter
+                         than 1e-6, which always get one)
   --max-edge-length H    quality mode: bisect interior edges longer than H after meshing (default 0:
                          the paper's minimal mesh; surface edges are never split)
 Perfusion options (with --perfusion or --phantom):
@@ -181,6 +184,7 @@ struct Options
   std::optional<vtkIdType> maximumTestsPerFace;
   std::optional<double> frontPointRadiusRatio;
   bool noImprove = false;
+  std::optional<double> sliverRadiusRatio;
   std::optional<double> maximumEdgeLength;
   std::optional<int> phantomShape;
   std::optional<double> phantomScale;
@@ -339,6 +343,8 @@ Options ParseCommandLine(int argc, char* argv[])
       o.maximumTestsPerFace = ParseInteger<vtkIdType>(name, value(), 1, VTK_ID_MAX / 1000000);
     else if (name == "--no-improve")
       o.noImprove = true;
+    else if (name == "--sliver-radius-ratio")
+      o.sliverRadiusRatio = ParsePositive(name, value(), 0.0, 1.0);
     else if (name == "--max-edge-length")
       o.maximumEdgeLength = ParsePositive(name, value(), 0.0, 1e300);
     else if (name == "--front-point-radius-ratio")
@@ -1031,6 +1037,8 @@ int Run(const Options& o)
     mesher->SetMaximumEdgeLength(*o.maximumEdgeLength);
   if (o.noImprove)
     mesher->SetImproveQuality(false);
+  if (o.sliverRadiusRatio)
+    mesher->SetSliverRadiusRatio(*o.sliverRadiusRatio);
 
   // The filter's vtkErrorMacro text is the diagnosis; the executive only adds "returned failure
   // for request" with a dump of the request, so its errors just mark the failure.

@@ -447,8 +447,9 @@
           After meshing, 2-3 flips and edge removal (3-2, 4-4 and rings of up to 7 tets), worst
           tetrahedron first, raise the smallest radius ratios; then the interior (Steiner) points
           move where that raises the worst tet around them, and the flips run again. None of it
-          touches the two surfaces or the base ring or adds a point. Off gives the paper's output
-          as the front and the cavities left it.
+          touches the two surfaces or the base ring; points are added only for the slivers the
+          flips leave (Sliver Radius Ratio). Off gives the paper's output as the front and the
+          cavities left it (tetrahedra flatter than 1e-6 still get a point).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaximumEdgeLength"
@@ -461,6 +462,21 @@
           Quality mode: above 0, interior edges longer than this (world units) are bisected,
           longest first, after meshing, and the new interior points take part in the quality
           improvement. Surface and base-ring edges are never split. 0: the paper's minimal mesh.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="SliverRadiusRatio"
+                            label="Sliver Radius Ratio"
+                            command="SetSliverRadiusRatio"
+                            number_of_elements="1"
+                            default_values="0.01"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          With Improve Quality, a tetrahedron whose radius ratio is still below this after the
+          flips is replaced, with its neighbours, by a cone from one new interior point when that
+          raises the worst radius ratio there. The surfaces keep every triangle. 0: no such
+          point (tetrahedra flatter than 1e-6 get one in any case).
         </Documentation>
       </DoubleVectorProperty>
 

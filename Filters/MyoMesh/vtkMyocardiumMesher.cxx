@@ -444,6 +444,7 @@ int vtkMyocardiumMesher::RequestData(
   options.maximumTestsPerFace = this->MaximumTestsPerFace;
   options.frontPointRadiusRatio = this->FrontPointRadiusRatio;
   options.improveQuality = this->ImproveQuality;
+  options.sliverRadiusRatio = this->SliverRadiusRatio;
   options.maximumEdgeLength = this->MaximumEdgeLength;
   options.recordFront = this->MaximumNumberOfSteps >= 0;
   myomesh::MesherCallbacks callbacks;
@@ -660,6 +661,7 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips23", s.flips23);
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips32", s.flips32);
   AddFieldValue<vtkIdTypeArray>(fd, "SmoothingMoves", s.smoothingMoves);
+  AddFieldValue<vtkIdTypeArray>(fd, "SliverSteinerPoints", s.sliverPoints);
   AddFieldValue<vtkIdTypeArray>(fd, "InteriorEdgeSplits", s.interiorEdgeSplits);
   AddFieldValue<vtkIdTypeArray>(fd, "DelaunayCavityTetrahedra", s.delaunayTets);
   AddFieldValue<vtkIdTypeArray>(fd, "RecoveredShellEdges", s.recoveredEdges);
@@ -755,6 +757,7 @@ void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumTestsPerFace: " << this->MaximumTestsPerFace << "\n";
   os << indent << "FrontPointRadiusRatio: " << this->FrontPointRadiusRatio << "\n";
   os << indent << "ImproveQuality: " << this->ImproveQuality << "\n";
+  os << indent << "SliverRadiusRatio: " << this->SliverRadiusRatio << "\n";
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
   os << indent << "PerfusionArrayName: "
      << (this->PerfusionArrayName ? this->PerfusionArrayName : "(active scalars)") << "\n";

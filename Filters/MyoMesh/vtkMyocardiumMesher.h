@@ -181,12 +181,24 @@ public:
    * After meshing, 2-3 flips and edge removal (3-2, 4-4 and rings of up to 7 tets), worst
    * tetrahedron first, raise the smallest radius ratios; then the interior (Steiner) points move
    * where that raises the worst tet around them, and the flips run again. None of it touches the
-   * two surfaces or the base ring or adds a point. Off gives the paper's output as the front and
-   * the cavities left it. Default on.
+   * two surfaces or the base ring; points are added only for the slivers the flips leave
+   * (SliverRadiusRatio). Off gives the paper's output as the front and the cavities left it
+   * (tetrahedra flatter than 1e-6 still get a point). Default on.
    */
   vtkSetMacro(ImproveQuality, bool);
   vtkGetMacro(ImproveQuality, bool);
   vtkBooleanMacro(ImproveQuality, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With ImproveQuality, a tetrahedron whose radius ratio is still below this after the flips is
+   * replaced, with its neighbours, by a cone from one new interior point (when that raises the
+   * worst radius ratio there); the surfaces keep every triangle. 0: no such point. Tetrahedra
+   * flatter than 1e-6 get one in any case, also without ImproveQuality. Default 0.01.
+   */
+  vtkSetClampMacro(SliverRadiusRatio, double, 0.0, 1.0);
+  vtkGetMacro(SliverRadiusRatio, double);
   ///@}
 
   ///@{
@@ -308,6 +320,7 @@ protected:
   vtkIdType MaximumTestsPerFace = 4000;
   double FrontPointRadiusRatio = 0.1;
   bool ImproveQuality = true;
+  double SliverRadiusRatio = 0.01;
   double MaximumEdgeLength = 0.0;
   char* PerfusionArrayName = nullptr;
   double PerfusionReference = 0.0;

@@ -237,8 +237,9 @@ def main():
     check(abs(mesher.FrontPointRadiusRatio - 0.1) < 1e-12, "FrontPointRadiusRatio %s" % mesher.FrontPointRadiusRatio)
     check(mesher.MaximumTestsPerFace == 4000, "MaximumTestsPerFace %s" % mesher.MaximumTestsPerFace)
     check(mesher.MaximumEdgeLength == 0.0, "MaximumEdgeLength %s" % mesher.MaximumEdgeLength)
+    check(abs(mesher.SliverRadiusRatio - 0.01) < 1e-12, "SliverRadiusRatio %s" % mesher.SliverRadiusRatio)
     for name in ("MaximumCavityGrowth", "MaximumTestsPerFace", "Seed", "MaximumNumberOfSteps",
-                 "FrontPointRadiusRatio", "MaximumEdgeLength"):
+                 "FrontPointRadiusRatio", "MaximumEdgeLength", "SliverRadiusRatio"):
         check(mesher.GetProperty(name).SMProperty.GetDocumentation() is not None,
               "%s has no documentation" % name)
 

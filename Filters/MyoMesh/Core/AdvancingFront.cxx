@@ -4,6 +4,7 @@
 
 #include "EdgeSplitting.h"
 #include "Improvement.h"
+#include "SliverRemoval.h"
 #include "Smoothing.h"
 #include "Predicates.h"
 #include "Quality.h"
@@ -1168,13 +1169,53 @@ namespace
 constexpr std::size_t MaximumSplitTets = 20000000;
 
 // After a successful run: the interior points for maximumEdgeLength, then the quality pass.
+// Interior points no tet uses (the boundary recovery's, when a later recovery replaced every tet
+// of one) are dropped, the others renumbered in order.
+void DropUnusedInteriorPoints(Id firstInterior, MeshResult& result)
+{
+  std::vector<Id> number(result.points.size(), 0);
+  for (const Tet& t : result.tets)
+  {
+    for (Id v : t)
+    {
+      number[v] = 1;
+    }
+  }
+  Id next = firstInterior;
+  for (std::size_t v = static_cast<std::size_t>(firstInterior); v < number.size(); ++v)
+  {
+    if (number[v])
+    {
+      result.points[next] = result.points[v];
+      result.pointLabels[next] = result.pointLabels[v];
+      number[v] = next++;
+    }
+  }
+  if (next == static_cast<Id>(result.points.size()))
+  {
+    return;
+  }
+  result.points.resize(static_cast<std::size_t>(next));
+  result.pointLabels.resize(static_cast<std::size_t>(next));
+  for (Tet& t : result.tets)
+  {
+    for (Id& v : t)
+    {
+      v = v < firstInterior ? v : number[v];
+    }
+  }
+  result.stats.points = next;
+  result.stats.steinerPoints = next - firstInterior;
+}
+
 bool FinishMesh(
   const Shell& shell, const MesherOptions& options, MeshResult& result, std::string& error)
 {
   if (!result.complete)
   {
-    return true;
+    return true; // as the run left it: the front snapshot's ids stay meaningful
   }
+  DropUnusedInteriorPoints(static_cast<Id>(shell.points.size()), result);
   if (options.maximumEdgeLength > 0.0)
   {
     const EdgeSplittingStats split = SplitLongInteriorEdges(result.points, result.tets,
@@ -1193,11 +1234,23 @@ bool FinishMesh(
     result.stats.points = static_cast<Id>(result.points.size());
     result.stats.tets = static_cast<Id>(result.tets.size());
   }
+  // A point for each sliver: the flips first when they may (they add no point), then, in the
+  // paper's output too, the tets flatter than flatRadiusRatio are repaired.
+  ImprovementStats improved;
   if (options.improveQuality)
   {
-    ImprovementStats improved = ImproveByFlips(result.points, result.tets, result.tetOrigins);
-    // Flips first (they leave the points alone), then the interior points move, then the flips
-    // their new positions allow.
+    improved = ImproveByFlips(result.points, result.tets, result.tetOrigins);
+  }
+  const SliverRemovalStats slivers = RemoveSlivers(result.points, result.tets, result.tetOrigins,
+    std::max(options.flatRadiusRatio, options.improveQuality ? options.sliverRadiusRatio : 0.0));
+  result.stats.sliverPoints = slivers.removed;
+  result.pointLabels.resize(result.points.size(), PointLabel::Interior);
+  result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
+  result.stats.points = static_cast<Id>(result.points.size());
+  result.stats.tets = static_cast<Id>(result.tets.size());
+  if (options.improveQuality)
+  {
+    // Then the interior points move, then the flips their new positions allow.
     const SmoothingStats smoothed =
       SmoothInteriorPoints(result.points, result.tets, static_cast<Id>(shell.points.size()));
     result.stats.smoothingMoves = smoothed.moved;

@@ -1,4 +1,5 @@
-// Recovering the shell in the Delaunay tetrahedralization of its points by edge removals.
+// Recovering the shell in the Delaunay tetrahedralization of its points by edge removals, and
+// with interior points where those do not suffice (the surfaces never get a point).
 //
 // A surface triangulation is rarely Delaunay. Where two input triangles (a,c,b) and (c,a,d) form
 // a quad whose other diagonal b-d has the emptier circumsphere, the Delaunay tetrahedralization
@@ -14,7 +15,15 @@
 //      small exact search, alone and then with one or two layers of the tets next to it (never
 //      across a shell face): a twisted part often needs its neighbours to be tetrahedralizable;
 //      where the part lies outside the shell (the sliver inside), it may stay empty, since the
-//      cells there are discarded anyway.
+//      cells there are discarded anyway;
+//   3. where no part of the ring can be filled from its own vertices, interior points: the
+//      centre of the part's kernel coned to its faces, else the search with one point (then
+//      two) among the part's vertices;
+//   4. where b-d's ring does not hold a and c (or none of the above fits), every tet that meets
+//      the two shell faces goes: the part inside the shell is filled as in 2 and 3 (growing by
+//      up to two layers), the part outside stays empty.
+// Measured on the shared cases: land-l needs 8 points for its 8085 missing edges, land-xl 105
+// and still misses 1 of 47100; ico-l none.
 // Nothing else on the way is destroyed but edges inside a filled part, which a later pass sees
 // missing again; passes repeat while they recover something, a bounded number of times. What is
 // not recovered is left to the caller: the Delaunay start then keeps the cells its rules allow
@@ -27,6 +36,7 @@
 #include "DelaunayTypes.h"
 
 #include "Frontier.h"
+#include "Kernel.h"
 #include "MeshValidation.h"
 #include "Predicates.h"
 #include "Quality.h"
@@ -38,6 +48,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <set>
 #include <unordered_set>
 
 namespace myomesh
@@ -383,9 +394,12 @@ private:
 class PolyhedronFiller
 {
 public:
-  PolyhedronFiller(const std::vector<Vec3>& points, std::vector<Tri> faces)
+  // `extra` are more vertices to use, points inside the polyhedron.
+  PolyhedronFiller(
+    const std::vector<Vec3>& points, std::vector<Tri> faces, const std::vector<Id>& extra = {})
     : P(points)
     , Faces(std::move(faces))
+    , Vertices(extra)
   {
     for (const Tri& f : this->Faces)
     {
@@ -582,7 +596,7 @@ public:
     }
     for (Id v : this->Mesh.T[t])
     {
-      if (v >= this->ShellPoints)
+      if (this->Corner(v))
       {
         return false;
       }
@@ -609,9 +623,13 @@ public:
     return found;
   }
 
-  bool Inside(std::vector<Tet>& tets);
+  bool Inside(std::vector<Tet>& tets, bool aroundMissing);
 
-  std::vector<Vec3> All; // the shell's points, then the box corners
+  bool Corner(Id v) const { return v >= this->ShellPoints && v < this->ShellPoints + 8; }
+  // Cells' ids outside: the box corners left out, the new points after the shell's.
+  Id Outside(Id v) const { return v < this->ShellPoints ? v : v - 8; }
+
+  std::vector<Vec3> All; // the shell's points, the box corners, then the new points
   const std::vector<Tri>& Faces;
   const Id ShellPoints;
   RecoveryMesh Mesh;
@@ -620,27 +638,38 @@ public:
   std::unordered_set<EdgeKey> ShellEdges;
   bool Ok = false;
   static constexpr int GrowthLevels = 2;
+  static constexpr double FlatCone = 1e-6;
+  static constexpr std::size_t MaximumCavity = 64;
+  static constexpr std::size_t MaximumPairTries = 12;
   static constexpr int MaximumPasses = 4;
 
 private:
   bool Recover(const std::function<bool()>& abort);
   // Puts back the shell edge (both of its faces given); false when it is there or cannot be.
   bool RecoverEdge(EdgeKey edge, Id face0, Id face1);
+  // Where no edge removal does: every tet that meets the edge's two faces goes, the part of them
+  // inside the shell is filled (from its own vertices, else from one new point), the part outside
+  // is left empty.
+  bool RecoverByCavity(Id face0, Id face1);
+  // The live tets whose interior meets one of `faces` (sorted); false when there are more than
+  // `limit`.
+  bool Meeting(const std::vector<Tri>& faces, std::size_t limit, std::vector<Id>& found);
+  // Adds the tets beyond `faces` (a part to fill, facing in, made of `removed` and `grown`) to
+  // `grown` and updates the faces; false when there are none.
+  bool GrowPart(std::vector<Tri>& faces, const std::vector<Id>& removed, std::vector<Id>& grown);
 
   // The part of the removed tets beyond the sliver (inside the shell), filled from its own
-  // vertices when the fans from b and d do not fit it; `removed` grows with what that took.
+  // vertices when the fans from b and d do not fit it, else from one new point in its kernel;
+  // `removed` grows with what that took.
   bool FillBeyondSliver(
     std::vector<Id>& removed, const std::vector<Id>& ring, const Tet& sliver, std::vector<Tet>& out)
   {
-    if (this->FillPart(removed, sliver, out))
-    {
-      return true;
-    }
     // The part may be untetrahedralizable as it is (a twisted prism): with the tets next to it
     // (not across a shell face, not the ring's) it often is not.
-    std::vector<Id> grown = removed;
+    std::vector<std::vector<Id>> levels{ removed };
     for (int level = 0; level < GrowthLevels; ++level)
     {
+      std::vector<Id> grown = levels.back();
       const std::size_t before = grown.size();
       for (std::size_t k = 0; k < before; ++k)
       {
@@ -656,24 +685,211 @@ private:
           }
         }
       }
-      if (grown.size() > before && this->FillPart(grown, sliver, out))
+      if (grown.size() == before)
       {
-        removed = grown;
+        break;
+      }
+      levels.push_back(grown);
+    }
+    for (const std::vector<Id>& part : levels)
+    {
+      if (PolyhedronFiller(this->All, this->PartFaces(part, sliver)).Fill(out))
+      {
+        removed = part;
+        return true;
+      }
+    }
+    // Measured on the shared land-l: 7 of its 8085 missing edges end here, every one with a part
+    // of 4 to 6 tets that no growth makes tetrahedralizable from its own vertices.
+    for (const std::vector<Id>& part : levels)
+    {
+      if (this->ConeFromKernel(this->PartFaces(part, sliver), out))
+      {
+        removed = part;
+        return true;
+      }
+    }
+    // No kernel (measured on the shared land-xl: all 40 parts left): one new vertex among the
+    // part's own for the search, inside the part next to the quad.
+    for (const std::vector<Id>& part : levels)
+    {
+      if (this->FillWithPoint(part, sliver, out))
+      {
+        removed = part;
         return true;
       }
     }
     return false;
   }
 
-  // The union of `removed` minus the sliver, filled from its own vertices.
-  bool FillPart(const std::vector<Id>& removed, const Tet& sliver, std::vector<Tet>& out)
+  // Tries points off the quad (b, d, a, c: the sliver's vertices) into the part, at a fraction of
+  // the quad's size, as the extra vertex of the search; a point the found filling does not use
+  // is not kept.
+  bool FillWithPoint(const std::vector<Id>& part, const Tet& sliver, std::vector<Tet>& out)
+  {
+    const Vec3 &b = this->All[sliver[0]], &d = this->All[sliver[1]];
+    const Vec3 &a = this->All[sliver[2]], &c = this->All[sliver[3]];
+    Vec3 centre, normal;
+    double size = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] = (a[k] + b[k] + c[k] + d[k]) / 4.0;
+    }
+    // Off the quad's mean plane on both sides: only points in the part are used.
+    const Vec3 u{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const Vec3 w{ d[0] - b[0], d[1] - b[1], d[2] - b[2] };
+    normal = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+    const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    if (!(len > 0.0))
+    {
+      return false;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      normal[k] /= len;
+      size = std::max({ size, std::abs(u[k]), std::abs(w[k]) });
+    }
+    std::vector<Vec3> tries;
+    for (double factor : { 0.3, -0.3, 0.15, -0.15 })
+    {
+      Vec3 p;
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = centre[k] + factor * size * normal[k];
+      }
+      tries.push_back(p);
+    }
+    // The centroids of the part's tets, which lie in it wherever it is too thin for the above.
+    this->AddCentroids(part, tries);
+    auto inPart = [&](const Vec3& p) {
+      bool beyondSliver = false;
+      for (int i = 0; i < 4; ++i)
+      {
+        const Tri f = OutwardFace(sliver, i);
+        beyondSliver = beyondSliver ||
+          exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], p) > 0;
+      }
+      return beyondSliver && this->InsideOneOf(part, p);
+    };
+    return this->FillWithPoints(this->PartFaces(part, sliver), tries, inPart, out);
+  }
+
+  void AddCentroids(const std::vector<Id>& tets, std::vector<Vec3>& tries) const
+  {
+    for (Id r : tets)
+    {
+      const Tet& t = this->Mesh.T[r];
+      Vec3 p;
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = (this->All[t[0]][k] + this->All[t[1]][k] + this->All[t[2]][k] + this->All[t[3]][k]) / 4.0;
+      }
+      tries.push_back(p);
+    }
+  }
+
+  bool InsideOneOf(const std::vector<Id>& tets, const Vec3& p) const
+  {
+    for (Id r : tets)
+    {
+      const Tet& t = this->Mesh.T[r];
+      if (exact::StrictlyInsideTet(this->All[t[0]], this->All[t[1]], this->All[t[2]], this->All[t[3]], p))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // The faces (facing in) filled from their own vertices and one of the points tried that lie
+  // inside them, else two of them (the first MaximumPairTries, in pairs); points the filling
+  // found does not use are not kept.
+  bool FillWithPoints(const std::vector<Tri>& faces, std::vector<Vec3> tries,
+    const std::function<bool(const Vec3&)>& inside, std::vector<Tet>& out)
+  {
+    tries.erase(std::remove_if(tries.begin(), tries.end(), [&](const Vec3& p) { return !inside(p); }),
+      tries.end());
+    for (const Vec3& p : tries)
+    {
+      if (this->FillWith(faces, { p }, out))
+      {
+        return true;
+      }
+    }
+    const std::size_t n = std::min(tries.size(), MaximumPairTries);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (std::size_t j = i + 1; j < n; ++j)
+      {
+        if (this->FillWith(faces, { tries[i], tries[j] }, out))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  bool FillWith(const std::vector<Tri>& faces, const std::vector<Vec3>& points, std::vector<Tet>& out)
+  {
+    const Id first = static_cast<Id>(this->All.size());
+    std::vector<Id> extra;
+    for (const Vec3& p : points)
+    {
+      extra.push_back(static_cast<Id>(this->All.size()));
+      this->All.push_back(p);
+    }
+    const bool filled = PolyhedronFiller(this->All, faces, extra).Fill(out);
+    // Keep the points used, numbered on in order.
+    std::vector<Id> number(points.size(), -1);
+    std::vector<Vec3> kept;
+    if (filled)
+    {
+      for (const Tet& t : out)
+      {
+        for (Id v : t)
+        {
+          if (v >= first)
+          {
+            number[v - first] = 0;
+          }
+        }
+      }
+      for (std::size_t k = 0; k < points.size(); ++k)
+      {
+        if (number[k] == 0)
+        {
+          number[k] = first + static_cast<Id>(kept.size());
+          kept.push_back(points[k]);
+        }
+      }
+      for (Tet& t : out)
+      {
+        for (Id& v : t)
+        {
+          v = v >= first ? number[v - first] : v;
+        }
+      }
+    }
+    this->All.resize(static_cast<std::size_t>(first));
+    for (const Vec3& p : kept)
+    {
+      this->All.push_back(p);
+      this->Mesh.Incident.emplace_back();
+      ++this->Stats.steinerPoints;
+    }
+    return filled;
+  }
+
+  // The faces of the union of `removed` minus the sliver, facing into it.
+  std::vector<Tri> PartFaces(const std::vector<Id>& removed, const Tet& sliver) const
   {
     std::vector<FaceKey> sliverFaces;
     for (int i = 0; i < 4; ++i)
     {
       sliverFaces.push_back(FaceKey(OutwardFace(sliver, i)));
     }
-    std::vector<Tri> faces; // facing into the part to fill
+    std::vector<Tri> faces;
     std::vector<FaceKey> unionFaces;
     for (Id r : removed)
     {
@@ -701,7 +917,34 @@ private:
         faces.push_back(f); // the two shell faces, seen from beyond the sliver
       }
     }
-    return PolyhedronFiller(this->All, faces).Fill(out);
+    return faces;
+  }
+
+  // The cone from the centre of the faces' kernel (an interior Steiner point), when there is one
+  // and its flattest tet is not flatter than FlatCone.
+  bool ConeFromKernel(const std::vector<Tri>& faces, std::vector<Tet>& out)
+  {
+    Vec3 centre;
+    if (!KernelCentre(this->All, faces, centre))
+    {
+      return false;
+    }
+    const Id s = static_cast<Id>(this->All.size());
+    out.clear();
+    for (const Tri& f : faces)
+    {
+      const Vec3 &a = this->All[f[0]], &b = this->All[f[1]], &c = this->All[f[2]];
+      if (RadiusRatio(a, b, c, centre) < FlatCone)
+      {
+        out.clear();
+        return false;
+      }
+      out.push_back(Tet{ f[0], f[1], f[2], s });
+    }
+    this->All.push_back(centre);
+    this->Mesh.Incident.emplace_back();
+    ++this->Stats.steinerPoints;
+    return true;
   }
 };
 
@@ -775,7 +1018,7 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   const auto ic = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), c) - ring.begin());
   if (shape == RecoveryMesh::RingShape::None || ia == ring.size() || ic == ring.size())
   {
-    return false;
+    return this->RecoverByCavity(face0, face1);
   }
   RingTriangulation triangulation(this->All, ring, b, d);
   std::vector<Tet> added;
@@ -793,7 +1036,7 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
   if (o == 0)
   {
-    return false;
+    return this->RecoverByCavity(face0, face1);
   }
   const Tet sliver = o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a };
   const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
@@ -810,7 +1053,7 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
     // way, does not pass the hole (from < to: the part to go does not reach it).
     if (!sliverInside || from < to)
     {
-      return false;
+      return this->RecoverByCavity(face0, face1);
     }
     for (std::size_t k = 0; k < tets.size(); ++k)
     {
@@ -832,7 +1075,7 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
     added.clear();
     if (!sliverInside && !this->FillBeyondSliver(removed, tets, sliver, added))
     {
-      return false;
+      return this->RecoverByCavity(face0, face1);
     }
   }
   added.push_back(sliver);
@@ -840,21 +1083,401 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   return true;
 }
 
-bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets)
+namespace
+{
+// The vertex of `f` not in `g`.
+Id Apex(const Tri& f, const Tri& g)
+{
+  for (Id v : f)
+  {
+    if (std::find(g.begin(), g.end(), v) == g.end())
+    {
+      return v;
+    }
+  }
+  return -1;
+}
+}
+
+bool RecoveredTriangulation::Impl::Meeting(
+  const std::vector<Tri>& faces, std::size_t limit, std::vector<Id>& found)
+{
+  auto meets = [&](Id t) {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Tri f = OutwardFace(this->Mesh.T[t], i);
+      for (const Tri& q : faces)
+      {
+        if (FaceKey(f) == FaceKey(q) || exact::TrianglesConflict(this->All, f, q))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  // From the tets at the faces' vertices through the faces of the tets found.
+  found.clear();
+  std::deque<Id> queue;
+  auto visit = [&](Id t) {
+    if (t >= 0 && this->Mesh.Alive[t] && std::find(found.begin(), found.end(), t) == found.end() &&
+      meets(t))
+    {
+      found.push_back(t);
+      queue.push_back(t);
+    }
+  };
+  for (const Tri& q : faces)
+  {
+    for (Id v : q)
+    {
+      this->Mesh.Find(v, v); // drops the dead entries
+      for (Id t : this->Mesh.Incident[v])
+      {
+        visit(t);
+      }
+    }
+  }
+  while (!queue.empty() && found.size() <= limit)
+  {
+    const Id t = queue.front();
+    queue.pop_front();
+    for (Id n : this->Mesh.N[t])
+    {
+      visit(n);
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found.size() <= limit;
+}
+
+bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
+{
+  const Tri quad[2] = { this->Faces[face0], this->Faces[face1] };
+  std::vector<Id> removed;
+  if (!this->Meeting({ quad[0], quad[1] }, MaximumCavity, removed) || removed.empty())
+  {
+    return false;
+  }
+  // Which side of the two faces a vertex is on: -1 inside the shell, +1 outside, 0 not clear.
+  // The quad's own vertices are on neither; a face of only those (over the other diagonal b-d)
+  // is on the side of the sliver.
+  const Id b = Apex(quad[0], quad[1]), d = Apex(quad[1], quad[0]);
+  const int sliverSide =
+    exact::Orient3D(this->All[quad[0][0]], this->All[quad[0][1]], this->All[quad[0][2]], this->All[d]);
+  if (sliverSide == 0)
+  {
+    return false;
+  }
+  auto onQuad = [&](Id v) {
+    return std::find(quad[0].begin(), quad[0].end(), v) != quad[0].end() || v == d;
+  };
+  auto side = [&](Id v) {
+    const int o0 = exact::Orient3D(this->All[quad[0][0]], this->All[quad[0][1]], this->All[quad[0][2]], this->All[v]);
+    const int o1 = exact::Orient3D(this->All[quad[1][0]], this->All[quad[1][1]], this->All[quad[1][2]], this->All[v]);
+    return o0 + o1 < 0 && o0 <= 0 && o1 <= 0 ? -1 : (o0 + o1 > 0 && o0 >= 0 && o1 >= 0 ? 1 : 0);
+  };
+  // All of it outside, the sliver inside: the sliver alone replaces it (what else it held
+  // outside stays empty, as in RecoverEdge).
+  if (sliverSide < 0)
+  {
+    bool outside = true;
+    for (Id r : removed)
+    {
+      for (Id v : this->Mesh.T[r])
+      {
+        outside = outside && (onQuad(v) || side(v) > 0);
+      }
+    }
+    if (outside)
+    {
+      const Id a = quad[0][0] == b ? quad[0][1] : quad[0][0];
+      const Id c = quad[0][0] != a && quad[0][0] != b ? quad[0][0] : (quad[0][1] != a && quad[0][1] != b ? quad[0][1] : quad[0][2]);
+      const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
+      this->Mesh.Replace(removed, { o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a } });
+      return true;
+    }
+  }
+  // The cavity's faces (facing in), split into the two sides where they meet along the quad's
+  // outline; a shell face inside the cavity would be lost.
+  std::vector<Tri> faces;
+  for (Id r : removed)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Tri f = OutwardFace(this->Mesh.T[r], i);
+      if (!std::binary_search(removed.begin(), removed.end(), this->Mesh.N[r][i]))
+      {
+        faces.push_back({ f[0], f[2], f[1] });
+      }
+      else if (this->ShellFaces.count(FaceKey(f)) && !(FaceKey(f) == FaceKey(quad[0])) &&
+        !(FaceKey(f) == FaceKey(quad[1])))
+      {
+        return false;
+      }
+    }
+  }
+  std::set<EdgeKey> outline{ MakeEdgeKey(b, d) };
+  for (const Tri& q : quad)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      outline.insert(MakeEdgeKey(q[k], q[(k + 1) % 3]));
+    }
+  }
+  std::map<EdgeKey, std::vector<std::size_t>> byEdge;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      byEdge[MakeEdgeKey(faces[f][k], faces[f][(k + 1) % 3])].push_back(f);
+    }
+  }
+  std::vector<int> component(faces.size(), -1);
+  std::vector<int> vote;
+  for (std::size_t seed = 0; seed < faces.size(); ++seed)
+  {
+    if (component[seed] >= 0)
+    {
+      continue;
+    }
+    const int id = static_cast<int>(vote.size());
+    vote.push_back(0);
+    std::vector<std::size_t> stack{ seed };
+    component[seed] = id;
+    while (!stack.empty())
+    {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const EdgeKey e = MakeEdgeKey(faces[f][k], faces[f][(k + 1) % 3]);
+        if (outline.count(e))
+        {
+          continue;
+        }
+        for (std::size_t g : byEdge[e])
+        {
+          if (component[g] < 0)
+          {
+            component[g] = id;
+            stack.push_back(g);
+          }
+        }
+      }
+    }
+  }
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (onQuad(faces[f][0]) && onQuad(faces[f][1]) && onQuad(faces[f][2]))
+    {
+      if (vote[component[f]] != 0 && vote[component[f]] != sliverSide)
+      {
+        return false;
+      }
+      vote[component[f]] = sliverSide;
+    }
+    for (Id v : faces[f])
+    {
+      if (onQuad(v))
+      {
+        continue;
+      }
+      const int sd = side(v);
+      if (sd != 0)
+      {
+        const int c = component[f];
+        if (vote[c] != 0 && vote[c] != sd)
+        {
+          return false; // a side of both kinds: not a clean cut
+        }
+        vote[c] = sd;
+      }
+    }
+  }
+  // The inside part: its faces and the two shell faces seen from it.
+  std::vector<Tri> inside;
+  std::vector<Id> insideTets;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (vote[component[f]] == 0)
+    {
+      return false;
+    }
+    if (vote[component[f]] < 0)
+    {
+      inside.push_back(faces[f]);
+      for (Id v : faces[f])
+      {
+        if (this->Corner(v))
+        {
+          return false;
+        }
+      }
+    }
+  }
+  for (const Tri& q : quad)
+  {
+    inside.push_back({ q[0], q[2], q[1] });
+  }
+  // Closed: every edge of the part twice, once each way.
+  std::map<std::pair<Id, Id>, int> directed;
+  for (const Tri& f : inside)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++directed[{ f[k], f[(k + 1) % 3] }];
+    }
+  }
+  for (const auto& e : directed)
+  {
+    const auto back = directed.find({ e.first.second, e.first.first });
+    if (e.second != 1 || back == directed.end() || back->second != 1)
+    {
+      return false;
+    }
+  }
+  // Filled as it is, else with the tets next to it inside (one layer, then two), as in
+  // FillBeyondSliver.
+  std::vector<Id> grown;
+  for (int level = 0; level <= GrowthLevels; ++level)
+  {
+    if (level > 0 && !this->GrowPart(inside, removed, grown))
+    {
+      break;
+    }
+    std::vector<Tet> added;
+    bool filled = PolyhedronFiller(this->All, inside).Fill(added) ||
+      this->ConeFromKernel(inside, added);
+    if (!filled)
+    {
+      std::vector<Vec3> tries;
+      this->AddCentroids(grown, tries);
+      this->AddCentroids(removed, tries);
+      auto inPart = [&](const Vec3& p) {
+        if (this->InsideOneOf(grown, p))
+        {
+          return true;
+        }
+        for (const Tri& q : quad)
+        {
+          if (exact::Orient3D(this->All[q[0]], this->All[q[1]], this->All[q[2]], p) >= 0)
+          {
+            return false;
+          }
+        }
+        return this->InsideOneOf(removed, p);
+      };
+      filled = this->FillWithPoints(inside, tries, inPart, added);
+    }
+    if (filled)
+    {
+      removed.insert(removed.end(), grown.begin(), grown.end());
+      this->Mesh.Replace(removed, added);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool RecoveredTriangulation::Impl::GrowPart(
+  std::vector<Tri>& faces, const std::vector<Id>& removed, std::vector<Id>& grown)
+{
+  // The tets beyond the part's faces (not across a shell face) join it: each face it shares
+  // with the part goes, its other faces come in.
+  std::vector<Id> layer;
+  for (const Tri& f : faces)
+  {
+    if (this->ShellFaces.count(FaceKey(f)))
+    {
+      continue;
+    }
+    const Id t = this->Mesh.Find(f[0], f[1], f[2]);
+    Id beyond = -1;
+    if (t >= 0)
+    {
+      const Id n = this->Mesh.N[t][FaceIndexOf(this->Mesh.T[t], FaceKey(f))];
+      // The part is on f's positive side: the tet beyond has its fourth vertex on the other.
+      for (Id u : { t, n })
+      {
+        if (u >= 0 && std::find(removed.begin(), removed.end(), u) == removed.end())
+        {
+          const Tet& k = this->Mesh.T[u];
+          const Id apex = k[0] + k[1] + k[2] + k[3] - f[0] - f[1] - f[2];
+          if (exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], this->All[apex]) < 0)
+          {
+            beyond = u;
+          }
+        }
+      }
+    }
+    if (this->Usable(beyond) && std::find(grown.begin(), grown.end(), beyond) == grown.end() &&
+      std::find(layer.begin(), layer.end(), beyond) == layer.end())
+    {
+      layer.push_back(beyond);
+    }
+  }
+  if (layer.empty())
+  {
+    return false;
+  }
+  for (Id g : layer)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Tri f = OutwardFace(this->Mesh.T[g], i);
+      const auto shared = std::find_if(
+        faces.begin(), faces.end(), [&f](const Tri& h) { return FaceKey(h) == FaceKey(f); });
+      if (shared != faces.end())
+      {
+        faces.erase(shared);
+      }
+      else
+      {
+        faces.push_back({ f[0], f[2], f[1] });
+      }
+    }
+    grown.push_back(g);
+  }
+  return true;
+}
+
+bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets, bool aroundMissing)
 {
   // The cells on the inner side of the shell faces and what they reach without crossing one.
   // Reaching the outer side of a shell face or a box corner means the faces do not bound the
   // cells cleanly.
   tets.clear();
-  if (!this->Ok || this->Stats.missingFaces > 0)
+  if (!this->Ok || (this->Stats.missingFaces > 0 && !aroundMissing))
   {
     return false;
   }
   std::vector<char> label(this->Mesh.T.size(), 0); // 1 inside, 2 outside next to a shell face
+  // Around a missing face the walls have a gap: every cell that meets one is left out (labelled
+  // 3), so nothing reaches through it and what is left out is the gap the front closes.
+  if (aroundMissing)
+  {
+    for (const Tri& f : this->Faces)
+    {
+      if (this->Mesh.Find(f[0], f[1], f[2]) < 0)
+      {
+        std::vector<Id> meeting;
+        this->Meeting({ f }, this->Mesh.T.size(), meeting);
+        for (Id t : meeting)
+        {
+          label[t] = 3;
+        }
+      }
+    }
+  }
   std::deque<Id> queue;
   for (const Tri& f : this->Faces)
   {
     const Id t = this->Mesh.Find(f[0], f[1], f[2]);
+    if (t < 0)
+    {
+      continue; // missing (aroundMissing)
+    }
     const int i = FaceIndexOf(this->Mesh.T[t], FaceKey(f));
     const Id other = this->Mesh.N[t][i];
     const bool inner =
@@ -864,7 +1487,7 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets)
     {
       return false;
     }
-    if (out >= 0)
+    if (out >= 0 && label[out] != 3)
     {
       label[out] = 2;
     }
@@ -909,11 +1532,19 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets)
   }
   // The cells were edited in place; before they are the mesh, the independent checker decides
   // (orientation, faces shared by at most two tets on opposite sides, the boundary exactly the
-  // shell's faces, the volume).
-  if (!ValidateMesh(this->All, tets, this->Faces).valid)
+  // shell's faces, the volume). Around missing faces the boundary is not the shell's yet: the
+  // front that closes the gap checks what it adds against them.
+  if (!aroundMissing && !ValidateMesh(this->All, tets, this->Faces).valid)
   {
     tets.clear();
     return false;
+  }
+  for (Tet& t : tets)
+  {
+    for (Id& v : t)
+    {
+      v = this->Outside(v);
+    }
   }
   return true;
 }
@@ -941,9 +1572,24 @@ Id RecoveredTriangulation::CellSlots() const
   return static_cast<Id>(this->P->Mesh.T.size());
 }
 
-const Tet& RecoveredTriangulation::Cell(Id cell) const
+Tet RecoveredTriangulation::Cell(Id cell) const
 {
-  return this->P->Mesh.T[cell];
+  Tet t = this->P->Mesh.T[cell];
+  for (Id& v : t)
+  {
+    v = this->P->Outside(v);
+  }
+  return t;
+}
+
+std::vector<Vec3> RecoveredTriangulation::NewPoints() const
+{
+  const auto first = static_cast<std::size_t>(this->P->ShellPoints + 8);
+  if (this->P->All.size() <= first)
+  {
+    return {};
+  }
+  return std::vector<Vec3>(this->P->All.begin() + static_cast<std::ptrdiff_t>(first), this->P->All.end());
 }
 
 std::array<Id, 2> RecoveredTriangulation::CellsOf(const Tri& f)
@@ -953,6 +1599,11 @@ std::array<Id, 2> RecoveredTriangulation::CellsOf(const Tri& f)
 
 bool RecoveredTriangulation::Inside(std::vector<Tet>& tets)
 {
-  return this->P->Inside(tets);
+  return this->P->Inside(tets, false);
+}
+
+bool RecoveredTriangulation::InsideAroundMissing(std::vector<Tet>& tets)
+{
+  return this->P->Inside(tets, true);
 }
 }

@@ -1,5 +1,5 @@
 // The Delaunay tetrahedralization of the shell's points with the shell edges it misses put back
-// by edge removals (no new point): the Delaunay start's cells.
+// by edge removals, and by an interior point where no removal does: the Delaunay start's cells.
 #pragma once
 
 #include "Types.h"
@@ -15,6 +15,8 @@ struct RecoveryStats
   Id missingEdges = 0;   // shell edges not in the Delaunay tetrahedralization
   Id recoveredEdges = 0; // of those, put back by an edge removal
   Id missingFaces = 0;   // shell faces not in the result
+  Id steinerPoints = 0;  // interior points made where no edge removal recovers an edge (a later
+                         // recovery may replace all tets of one; NewPoints has those still used)
 };
 
 class RecoveredTriangulation
@@ -34,13 +36,20 @@ public:
   // Cells by id, positively oriented; some ids are not cells of the result (removed by a
   // recovery, or with a vertex of the enclosing box) and are never returned by CellsOf.
   Id CellSlots() const;
-  const Tet& Cell(Id cell) const;
+  // The vertices the recovery added have the ids that follow the shell's points (NewPoints).
+  Tet Cell(Id cell) const;
+  // The interior points the recovery added, in id order. A later recovery can replace every tet
+  // of one, so some may be in no cell.
+  std::vector<Vec3> NewPoints() const;
   // The cells with face f, in id order, -1 where there is none.
   std::array<Id, 2> CellsOf(const Tri& f);
 
   // When every shell face is a face of the triangulation and the faces split the cells cleanly
   // into inside and outside: the inside cells (in id order) and true. Otherwise false.
   bool Inside(std::vector<Tet>& tets);
+  // With faces still missing: the inside cells but those that meet a missing face, and true when
+  // nothing reaches the outside through what is left (the gap left is around the missing faces).
+  bool InsideAroundMissing(std::vector<Tet>& tets);
 
 private:
   class Impl;

@@ -8,6 +8,7 @@ add_library(MyoMeshCore STATIC
   EdgeSplitting.cxx
   Frontier.cxx
   Improvement.cxx
+  Kernel.cxx
   LeftVentricleGeometry.cxx
   MeshValidation.cxx
   PerfusionPhantom.cxx
@@ -18,6 +19,7 @@ add_library(MyoMeshCore STATIC
   ShellDiagnostics.cxx
   ShellPreparation.cxx
   Smoothing.cxx
+  SliverRemoval.cxx
   SurfaceCleaning.cxx
   SurfaceEnclosure.cxx
   SurfaceIntersection.cxx

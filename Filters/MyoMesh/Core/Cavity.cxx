@@ -9,12 +9,9 @@
 //      a bounded number of times, before the run fails naming the cavity.
 #include "FrontMesher.h"
 
+#include "Kernel.h"
 #include "Predicates.h"
 #include "Quality.h"
-
-#include <CGAL/Gmpzf.h>
-#include <CGAL/QP_functions.h>
-#include <CGAL/QP_models.h>
 
 #include <algorithm>
 #include <cmath>
@@ -666,95 +663,12 @@ std::vector<Id> CavityCloser::Regrown(
 
 bool CavityCloser::KernelPoint(const std::vector<Id>& faces, Vec3& point) const
 {
-  // Chebyshev centre of the kernel: maximise t with n_i . x - t >= n_i . p_i, |n_i| = 1, in a
-  // frame centred and scaled on the cavity so the LP is well posed at any offset or scale.
-  const std::vector<Id> verts = this->Vertices(faces);
-  Vec3 centre{ 0, 0, 0 };
-  for (Id v : verts)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      centre[k] += M.Points[v][k] / static_cast<double>(verts.size());
-    }
-  }
-  double scale = 0.0;
-  for (Id v : verts)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      scale = std::max(scale, std::abs(M.Points[v][k] - centre[k]));
-    }
-  }
-  if (!(scale > 0.0))
-  {
-    return false;
-  }
-  auto local = [&](Id v) {
-    Vec3 q;
-    for (int k = 0; k < 3; ++k)
-    {
-      q[k] = (M.Points[v][k] - centre[k]) / scale;
-    }
-    return q;
-  };
-  using Program = CGAL::Quadratic_program<double>;
-  Program lp(CGAL::LARGER, false, 0, false, 0);
-  int row = 0;
+  std::vector<Tri> tris;
   for (Id s : faces)
   {
-    const Tri& f = M.Front->Face(s).tri;
-    const Vec3 a = local(f[0]), b = local(f[1]), c = local(f[2]);
-    const Vec3 u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const Vec3 w{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    Vec3 n{ u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(len > 0.0))
-    {
-      return false;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      n[k] /= len;
-      lp.set_a(k, row, n[k]);
-    }
-    lp.set_a(3, row, -1.0);
-    lp.set_b(row, n[0] * a[0] + n[1] * a[1] + n[2] * a[2]);
-    ++row;
+    tris.push_back(M.Front->Face(s).tri);
   }
-  lp.set_l(3, true, 0.0);
-  lp.set_u(3, true, 1.0);
-  lp.set_c(3, -1.0);
-  const auto solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
-  if (!solution.is_optimal())
-  {
-    return false;
-  }
-  double x[4];
-  int k = 0;
-  for (auto it = solution.variable_values_begin(); it != solution.variable_values_end() && k < 4;
-       ++it, ++k)
-  {
-    x[k] = CGAL::to_double(*it);
-  }
-  // A kernel thinner than this (relative to the cavity) would only give flat tets.
-  if (k < 4 || !(x[3] > 1e-3))
-  {
-    return false;
-  }
-  for (int d = 0; d < 3; ++d)
-  {
-    point[d] = centre[d] + scale * x[d];
-  }
-  // The LP ran in floating point: only the exact test decides.
-  for (Id s : faces)
-  {
-    const Tri& f = M.Front->Face(s).tri;
-    if (exact::Orient3D(M.Points[f[0]], M.Points[f[1]], M.Points[f[2]], point) <= 0)
-    {
-      return false;
-    }
-  }
-  return true;
+  return KernelCentre(M.Points, tris, point);
 }
 
 bool CavityCloser::CarveWithPoint(const std::vector<Id>& faces)

@@ -27,6 +27,7 @@
 
 #include <deque>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -84,8 +85,26 @@ Id FrontMesher::FillByDelaunay(
     }
     this->Stats.recoveredEdges = recovered->Stats().recoveredEdges;
     this->Stats.unrecoveredEdges = recovered->Stats().missingEdges - recovered->Stats().recoveredEdges;
+    // The recovery's interior points; one no tet ends up using is dropped with the others after
+    // meshing (FinishMesh).
+    for (const Vec3& p : recovered->NewPoints())
+    {
+      this->AddPoint(p);
+    }
     std::vector<Tet> inside;
     if (recovered->Inside(inside))
+    {
+      for (const Tet& t : inside)
+      {
+        this->InsertTet(t, TetOrigin::Delaunay);
+      }
+      this->Stats.delaunayTets += static_cast<Id>(inside.size());
+      return static_cast<Id>(inside.size());
+    }
+    // A few faces missing (the shared land-xl: 2 of 159000): the cells inside all but those at
+    // the gap they leave, which the front closes. The rules below refuse many cells a complete
+    // recovery keeps, and the front spent its whole budget on what they left (land-xl).
+    if (recovered->InsideAroundMissing(inside))
     {
       for (const Tet& t : inside)
       {
@@ -100,6 +119,12 @@ Id FrontMesher::FillByDelaunay(
       cells[c].tet = recovered->Cell(c);
     }
     cellsOf = [&recovered](const Tri& f) { return recovered->CellsOf(f); };
+    // The recovered cells are one triangulation: a flat one refused leaves a crack only flat
+    // tets fill (the shared land-l: endo- and epicardial rings at the same angles put four points
+    // in one plane up to rounding, and the front fails on a 470-face cavity there). They are
+    // taken as they come, as when the recovery is complete, and the slivers are replaced after
+    // meshing (SliverRemoval.h). Not 0: a radius ratio that rounds to 0 is still refused.
+    minimumRadiusRatio = std::min(minimumRadiusRatio, std::numeric_limits<double>::min());
   }
   else
   {

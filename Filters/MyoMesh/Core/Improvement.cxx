@@ -32,37 +32,10 @@ struct FlipHistory
   std::vector<long> failedAt; // -1: not tried since it was made
 };
 
-class FlipMesh
+class FlipMesh : public EditableTets
 {
 public:
-  FlipMesh(const std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins)
-    : P(points)
-    , T(tets)
-    , O(origins)
-  {
-    this->Alive.assign(this->T.size(), 1);
-    this->Quality.resize(this->T.size());
-    this->Neighbours.assign(this->T.size(), { -1, -1, -1, -1 });
-    // Face matching by hash once; afterwards every flip updates the neighbours it touches.
-    std::unordered_map<FaceKey, std::pair<Id, int>, FaceKeyHash> open;
-    for (Id t = 0; t < static_cast<Id>(this->T.size()); ++t)
-    {
-      this->Quality[t] = this->RR(this->T[t]);
-      for (int i = 0; i < 4; ++i)
-      {
-        const auto inserted = open.try_emplace(FaceKey(OutwardFace(this->T[t], i)), t, i);
-        if (!inserted.second)
-        {
-          const std::pair<Id, int> other = inserted.first->second;
-          this->Neighbours[t][i] = other.first;
-          this->Neighbours[other.first][other.second] = t;
-          open.erase(inserted.first);
-        }
-      }
-    }
-  }
-
-  double RR(const Tet& t) const { return RadiusRatio(P[t[0]], P[t[1]], P[t[2]], P[t[3]]); }
+  using EditableTets::EditableTets;
 
   // The tet across face i of t, or -1 (boundary).
   Id Across(Id t, int i) const { return this->Neighbours[t][i]; }
@@ -107,7 +80,7 @@ public:
         history.touchedAt[v] = history.flips;
       }
     }
-    this->Replace(best.removed, best.added);
+    this->Replace(best.removed, best.added, TetOrigin::Improved);
     ++(best.removed.size() == 2 ? stats.flips23 : stats.flips32);
     if (best.removed.size() > 3)
     {
@@ -115,25 +88,6 @@ public:
     }
     return true;
   }
-
-  void Compact()
-  {
-    std::vector<Tet> tets;
-    std::vector<TetOrigin> origins;
-    for (Id t = 0; t < static_cast<Id>(this->T.size()); ++t)
-    {
-      if (this->Alive[t])
-      {
-        tets.push_back(this->T[t]);
-        origins.push_back(this->O[t]);
-      }
-    }
-    this->T.swap(tets);
-    this->O.swap(origins);
-  }
-
-  std::vector<char> Alive;
-  std::vector<double> Quality;
 
 private:
   struct Candidate
@@ -279,46 +233,8 @@ private:
   }
 
   static constexpr int MaximumRing = 7;
-
-  // The removed tets' outer faces are exactly the added tets' faces that no two added tets
-  // share: each added face is matched either to another added tet or to the tet outside.
-  void Replace(const std::vector<Id>& removed, const std::vector<Tet>& added)
-  {
-    const std::vector<OuterFace> outer = OuterFaces(this->T, this->Neighbours, removed);
-    for (Id r : removed)
-    {
-      this->Alive[r] = 0;
-    }
-    const Id first = static_cast<Id>(this->T.size());
-    for (const Tet& tet : added)
-    {
-      this->T.push_back(tet);
-      this->O.push_back(TetOrigin::Improved);
-      this->Alive.push_back(1);
-      this->Quality.push_back(this->RR(tet));
-      this->Neighbours.push_back({ -1, -1, -1, -1 });
-    }
-    LinkNewTets(this->T, this->Neighbours, outer, first);
-  }
-
-  const std::vector<Vec3>& P;
-  std::vector<Tet>& T;
-  std::vector<TetOrigin>& O;
-  std::vector<TetNeighbours> Neighbours; // across face i of each tet, -1 on the boundary
 };
 
-double Worst(const FlipMesh& mesh)
-{
-  double worst = 1.0;
-  for (std::size_t t = 0; t < mesh.Alive.size(); ++t)
-  {
-    if (mesh.Alive[t])
-    {
-      worst = std::min(worst, mesh.Quality[t]);
-    }
-  }
-  return worst;
-}
 }
 
 ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
@@ -326,7 +242,7 @@ ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet
 {
   ImprovementStats stats;
   FlipMesh mesh(points, tets, origins);
-  stats.minimumRadiusRatioBefore = Worst(mesh);
+  stats.minimumRadiusRatioBefore = mesh.Worst();
   // A tet that found no flip finds none again until a flip touches one of its vertices (every
   // tet a flip of it would involve shares an edge with it), so it is not re-tried before that:
   // the same flips, without repeating the failed searches of earlier passes.
@@ -356,7 +272,7 @@ ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet
       break;
     }
   }
-  stats.minimumRadiusRatioAfter = Worst(mesh);
+  stats.minimumRadiusRatioAfter = mesh.Worst();
   mesh.Compact();
   return stats;
 }

@@ -21,10 +21,12 @@ enum class Method : std::uint8_t
   // The paper's: one tetrahedron, then the front grows through the adjacency of what is built.
   AdvancingFront = 0,
   // The cells of the Delaunay tetrahedralization of the surface points that lie in the shell
-  // first, after the shell edges it misses are put back by edge removals (those a front would
-  // accept: restriction (b), no folds, no overlap with the frontier; all of them when every
-  // shell face came back); the front then starts from every face they leave open. Much faster on walls several
-  // elements thick, and it does not leave the seams where two arms of a front meet.
+  // first, after the shell edges it misses are put back by edge removals and, where those do not
+  // suffice, interior points (all the cells inside when every shell face came back, else all but
+  // those at a missing face, else those a front would accept: restriction (b), no folds, no
+  // overlap with the frontier); the front then starts from every face they leave open. Much
+  // faster on walls several elements thick, and it does not leave the seams where two arms of a
+  // front meet.
   DelaunayThenFront = 1
 };
 
@@ -63,10 +65,14 @@ struct MesherOptions
   // boundary), and smoothing of the interior points; false gives the paper's output as the front
   // and the cavities left it.
   bool improveQuality = true;
+  // With improveQuality, a tet still below this radius ratio after the flips gets an interior
+  // point of its own (SliverRemoval.h; 0: none). A tet flatter than flatRadiusRatio gets one in
+  // any case, also in the paper's output.
+  double sliverRadiusRatio = 0.01;
   // Above 0: after meshing, interior edges longer than this are bisected, longest first, until
   // none is (EdgeSplitting.h), before the flips and the smoothing; the surfaces are not touched.
-  // 0 (default): the paper's minimal mesh, interior points only where the front or a cavity
-  // needs one.
+  // 0 (default): the paper's minimal mesh, interior points only where the front, a cavity, the
+  // boundary recovery or a sliver needs one.
   double maximumEdgeLength = 0.0;
   // The Delaunay start puts back the shell edges its cells miss (BoundaryRecovery.h) before it
   // keeps the cells inside; false keeps only the Delaunay cells themselves (a retry variant).
@@ -95,6 +101,7 @@ struct MesherStats
   Id flips32 = 0;
   Id interiorEdgeSplits = 0;   // points inserted for maximumEdgeLength
   Id smoothingMoves = 0;       // interior points moved to raise the worst tet around them
+  Id sliverPoints = 0;         // interior points that replaced a sliver the flips left
   Id candidateTests = 0;       // candidate nodes judged plus intersection tests: the work budget's unit
 };
 

@@ -5,13 +5,37 @@
 #pragma once
 
 #include "Frontier.h"
+#include "Quality.h"
 #include "TetComplex.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 namespace myomesh
 {
 using TetNeighbours = std::array<Id, 4>;
+
+// Face adjacency of a whole mesh, matched by hash once (the local edits keep it up to date).
+inline std::vector<TetNeighbours> FaceNeighbours(const std::vector<Tet>& tets)
+{
+  std::vector<TetNeighbours> neighbours(tets.size(), { -1, -1, -1, -1 });
+  std::unordered_map<FaceKey, std::pair<Id, int>, FaceKeyHash> open;
+  for (Id t = 0; t < static_cast<Id>(tets.size()); ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const auto inserted = open.try_emplace(FaceKey(OutwardFace(tets[t], i)), t, i);
+      if (!inserted.second)
+      {
+        const std::pair<Id, int> other = inserted.first->second;
+        neighbours[t][i] = other.first;
+        neighbours[other.first][other.second] = t;
+        open.erase(inserted.first);
+      }
+    }
+  }
+  return neighbours;
+}
 
 // Which face of `tet` has the vertices of `key`, or -1.
 inline int FaceIndexOf(const Tet& tet, const FaceKey& key)
@@ -99,4 +123,85 @@ inline void LinkNewTets(const std::vector<Tet>& tets, std::vector<TetNeighbours>
     }
   }
 }
+// Tets edited in place by local re-triangulations (the quality flips, the sliver points): face
+// adjacency, which are alive, each one's radius ratio; Compact keeps the live ones at the end.
+class EditableTets
+{
+public:
+  EditableTets(const std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins)
+    : P(points)
+    , T(tets)
+    , O(origins)
+    , Alive(tets.size(), 1)
+    , Neighbours(FaceNeighbours(tets))
+  {
+    for (const Tet& t : tets)
+    {
+      this->Quality.push_back(this->RR(t));
+    }
+  }
+
+  double RR(const Tet& t) const { return RadiusRatio(P[t[0]], P[t[1]], P[t[2]], P[t[3]]); }
+
+  double Worst() const
+  {
+    double worst = 1.0;
+    for (std::size_t t = 0; t < this->Alive.size(); ++t)
+    {
+      if (this->Alive[t])
+      {
+        worst = std::min(worst, this->Quality[t]);
+      }
+    }
+    return worst;
+  }
+
+  void Compact()
+  {
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < this->T.size(); ++t)
+    {
+      if (this->Alive[t])
+      {
+        this->T[kept] = this->T[t];
+        this->O[kept] = this->O[t];
+        ++kept;
+      }
+    }
+    this->T.resize(kept);
+    this->O.resize(kept);
+  }
+
+  // The removed tets' outer faces are exactly the added tets' faces that no two added tets share.
+  void Replace(const std::vector<Id>& removed, const std::vector<Tet>& added, TetOrigin origin)
+  {
+    const std::vector<OuterFace> outer = OuterFaces(this->T, this->Neighbours, removed);
+    for (Id r : removed)
+    {
+      this->Alive[r] = 0;
+    }
+    const Id first = static_cast<Id>(this->T.size());
+    for (const Tet& tet : added)
+    {
+      this->T.push_back(tet);
+      this->O.push_back(origin);
+      this->Alive.push_back(1);
+      this->Quality.push_back(this->RR(tet));
+      this->Neighbours.push_back({ -1, -1, -1, -1 });
+    }
+    LinkNewTets(this->T, this->Neighbours, outer, first);
+  }
+
+protected:
+  const std::vector<Vec3>& P;
+  std::vector<Tet>& T;
+  std::vector<TetOrigin>& O;
+
+public:
+  std::vector<char> Alive;
+  std::vector<double> Quality;
+
+protected:
+  std::vector<TetNeighbours> Neighbours; // across face i of each tet, -1 on the boundary
+};
 }

@@ -22,6 +22,8 @@ const char* ToString(TetOrigin origin)
       return "Delaunay cavity";
     case TetOrigin::Improved:
       return "improved (flip)";
+    case TetOrigin::Sliver:
+      return "sliver point";
   }
   return "unknown";
 }

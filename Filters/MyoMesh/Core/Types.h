@@ -71,7 +71,8 @@ enum class TetOrigin : std::uint8_t
   Steiner = 4,        // cone from a Steiner point in the cavity's kernel
   Refined = 5,        // made by a later subdivision step
   Delaunay = 6,       // a large cavity filled from the Delaunay tetrahedralization of its vertices
-  Improved = 7        // made by a quality-improving flip after meshing
+  Improved = 7,       // made by a quality-improving flip after meshing
+  Sliver = 8          // cone from an interior point that replaced a sliver after meshing
 };
 
 const char* ToString(TetOrigin origin);

@@ -19,5 +19,6 @@ myomesh_core_test(TestMeridianCracks)
 myomesh_core_test(TestEdgeSplitting)
 myomesh_core_test(TestOrientFilter)
 myomesh_core_test(TestBoundaryRecovery)
+myomesh_core_test(TestSliverRemoval)
 # It compares against CGAL's exact kernel, so it sees CGAL, which the core keeps private.
 target_link_libraries(Core-TestOrientFilter PRIVATE CGAL::CGAL)

@@ -1,19 +1,22 @@
 // The Delaunay start's recovery of the shell edges the Delaunay cells miss (BoundaryRecovery).
 // Ellipsoid pairs whose rings are twisted and whose quads are split along the long diagonal are
-// far from Delaunay: edges are missing, and on three such shells every one is put back and the
-// inside cells are a valid mesh without a new point, which the mesher then takes as it is. On a
-// fourth some edges stay missing: the triangulation stays consistent (positive cells, a face
-// lookup that agrees with them) and the front meshes around what is left. Our own phantom's
-// surfaces miss nothing, and their cells inside are a valid mesh at once.
+// far from Delaunay: edges are missing, and on three such shells every one is put back by edge
+// removals and the inside cells are a valid mesh without a new point, which the mesher then takes
+// as it is; on a fourth one edge needs an interior point, which the mesh then has. On a fifth one
+// edge stays missing: the triangulation stays consistent (positive cells, a face lookup that
+// agrees with them) and the front meshes around what is left. Our own phantom's surfaces miss
+// nothing, and their cells inside are a valid mesh at once.
 #include "BoundaryRecovery.h"
 #include "CoreTestUtilities.h"
 #include "MeshValidation.h"
 #include "Mesher.h"
 #include "Predicates.h"
+#include "Quality.h"
 #include "ShellPreparation.h"
 #include "TestShells.h"
 #include "TetComplex.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -123,8 +126,9 @@ Shell TwistedShell(double twist, int endoAround, int endoRings, int epiAround, i
   return shell;
 }
 
-// Shells whose every missing edge is recovered.
-void CheckComplete(double twist, int endoAround, int endoRings, int epiAround, int epiRings)
+// Shells whose every missing edge is recovered, with `points` new interior points.
+void CheckComplete(
+  double twist, int endoAround, int endoRings, int epiAround, int epiRings, std::size_t points)
 {
   const Shell shell = TwistedShell(twist, endoAround, endoRings, epiAround, epiRings);
   std::string error;
@@ -137,28 +141,38 @@ void CheckComplete(double twist, int endoAround, int endoRings, int epiAround, i
             << epiAround << "x" << epiRings << ": " << stats.missingEdges
             << " shell edges missing from the Delaunay cells, " << stats.recoveredEdges
             << " recovered, " << stats.missingFaces << " faces missing, " << tets.size()
-            << " tets inside\n";
+            << " tets inside, " << recovered.NewPoints().size() << " new points\n";
   // The premise: the Delaunay tetrahedralization alone does not hold these shells.
   MYOMESH_CHECK(stats.missingEdges > 0);
   MYOMESH_CHECK(stats.recoveredEdges == stats.missingEdges);
   MYOMESH_CHECK(stats.missingFaces == 0);
   MYOMESH_CHECK(complete);
-  const ValidationReport report = ValidateMesh(shell.points, tets, shell.faces);
+  MYOMESH_CHECK(stats.steinerPoints == static_cast<Id>(recovered.NewPoints().size()));
+  std::vector<Vec3> all = shell.points;
+  const std::vector<Vec3> added = recovered.NewPoints();
+  all.insert(all.end(), added.begin(), added.end());
+  const ValidationReport report = ValidateMesh(all, tets, shell.faces);
   MYOMESH_CHECK(report.valid);
   if (!report.valid)
   {
     std::cerr << report.message << "\n";
   }
+  // `points` of the new points in tets (a later recovery may have replaced all tets of one).
+  std::vector<char> used(all.size(), 0);
   for (const Tet& t : tets)
   {
     for (Id v : t)
     {
-      MYOMESH_CHECK(v < static_cast<Id>(shell.points.size())); // no new point
+      MYOMESH_CHECK(v < static_cast<Id>(all.size()));
+      used[v] = 1;
     }
   }
+  MYOMESH_CHECK(std::count(used.begin() + static_cast<std::ptrdiff_t>(shell.points.size()),
+                  used.end(), 1) == static_cast<std::ptrdiff_t>(points));
   CheckTriangulation(shell, recovered);
 
-  // The mesher's Delaunay start takes these cells as they are: no front, no cavity, no point.
+  // The mesher's Delaunay start takes these cells as they are: no front, no cavity, no point
+  // but the recovery's.
   MesherOptions options;
   options.method = Method::DelaunayThenFront;
   options.improveQuality = false;
@@ -166,7 +180,9 @@ void CheckComplete(double twist, int endoAround, int endoRings, int epiAround, i
   MYOMESH_CHECK(MeshShell(shell, options, mesh, error));
   MYOMESH_CHECK(mesh.complete);
   MYOMESH_CHECK(mesh.tets.size() == tets.size());
-  MYOMESH_CHECK(mesh.stats.steinerPoints == 0);
+  MYOMESH_CHECK(mesh.stats.steinerPoints == static_cast<Id>(points));
+  MYOMESH_CHECK(mesh.points.size() == shell.points.size() + points);
+  MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
   MYOMESH_CHECK(mesh.stats.recoveredEdges == stats.recoveredEdges);
   MYOMESH_CHECK(mesh.stats.unrecoveredEdges == 0);
 }
@@ -175,15 +191,32 @@ void CheckComplete(double twist, int endoAround, int endoRings, int epiAround, i
 // mesher's front fills around them.
 void CheckPartial()
 {
-  const Shell shell = TwistedShell(0.2, 10, 4, 12, 6);
+  const Shell shell = TwistedShell(0.4, 6, 4, 16, 10);
   RecoveredTriangulation recovered(shell.points, shell.faces);
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
-  std::cout << "twisted ellipsoids (0.2) 10x4 / 12x6: " << stats.missingEdges << " missing, "
+  std::cout << "twisted ellipsoids (0.4) 6x4 / 16x10: " << stats.missingEdges << " missing, "
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
   MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
   std::vector<Tet> tets;
   MYOMESH_CHECK(!recovered.Inside(tets) && tets.empty());
+  // The cells inside but those at the gap: positive, and fewer than a complete mesh would have
+  // (the volume they fill is below the shell's).
+  std::vector<Tet> around;
+  MYOMESH_CHECK(recovered.InsideAroundMissing(around));
+  std::vector<Vec3> all = shell.points;
+  const std::vector<Vec3> added = recovered.NewPoints();
+  all.insert(all.end(), added.begin(), added.end());
+  double filled = 0.0;
+  for (const Tet& t : around)
+  {
+    MYOMESH_CHECK(exact::Orient3D(all[t[0]], all[t[1]], all[t[2]], all[t[3]]) > 0);
+    filled += SignedVolume(all[t[0]], all[t[1]], all[t[2]], all[t[3]]);
+  }
+  const ValidationReport full = ValidateMesh(all, around, shell.faces);
+  std::cout << "  inside around the missing faces: " << around.size() << " tets, "
+            << filled / full.shellVolume << " of the volume\n";
+  MYOMESH_CHECK(!around.empty() && filled < full.shellVolume && filled > 0.9 * full.shellVolume);
   CheckTriangulation(shell, recovered);
   MesherOptions options;
   options.method = Method::DelaunayThenFront;
@@ -217,12 +250,15 @@ void CheckPhantom()
 
 int main()
 {
-  CheckComplete(0.1, 8, 3, 16, 10);
-  CheckComplete(0.2, 6, 4, 12, 6);
+  CheckComplete(0.1, 8, 3, 16, 10, 0);
+  CheckComplete(0.2, 6, 4, 12, 6, 0);
   // Here re-triangulating rings from their edge's ends left 22 missing edges (measured at
   // a8e4115, before the rest existed): they need the part beyond a quad's sliver filled from its
   // own vertices (with the tets next to it) or, next to a hole left outside, removed.
-  CheckComplete(1.0 / 3.0, 10, 7, 20, 14);
+  CheckComplete(1.0 / 3.0, 10, 7, 20, 14, 0);
+  // Partial until 2026-12-14: one part beyond a sliver that no growth makes tetrahedralizable
+  // from its own vertices; one point inside it does.
+  CheckComplete(0.2, 10, 4, 12, 6, 1);
   CheckPartial();
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;

@@ -490,8 +490,8 @@ MeshCheck CheckMyocardiumMesh(
   check.radiusRatioMinimum = 1.0;
   check.minDihedralAngle = 180.0;
   int reportedQuality = 0;
-  // One count per TetOrigin value (0..7).
-  vtkIdType originCount[8] = {};
+  // One count per TetOrigin value (0..8).
+  vtkIdType originCount[9] = {};
   for (std::size_t c = 0; c < tets.size(); ++c)
   {
     const Tet& t = tets[c];
@@ -518,7 +518,7 @@ MeshCheck CheckMyocardiumMesh(
                        << a << ")\n";
       }
       const int o = origin->GetValue(cell);
-      if (o > 7)
+      if (o > 8)
       {
         problems.Add() << "cell " << c << " has Origin " << o << "\n";
       }
@@ -570,6 +570,15 @@ MeshCheck CheckMyocardiumMesh(
     problems.Add() << "no cavities reported but "
                    << originCount[2] + originCount[3] + originCount[4] + delaunayCells
                    << " tets have a cavity origin\n";
+  }
+
+  // Sliver-point tets need sliver points (a later flip may remake every tet of such a point,
+  // so only one way round); meshes made by hand may leave the count out.
+  vtkDataArray* sliverPoints = mesh->GetFieldData()->GetArray("SliverSteinerPoints");
+  if (originCount[8] > 0 && (!sliverPoints || sliverPoints->GetTuple1(0) == 0))
+  {
+    problems.Add() << "no SliverSteinerPoints but " << originCount[8]
+                   << " tets with the sliver-point origin\n";
   }
 
   check.valid = problems.Empty();

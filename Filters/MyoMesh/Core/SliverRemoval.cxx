@@ -1,0 +1,304 @@
+#include "SliverRemoval.h"
+
+#include "Frontier.h"
+#include "Kernel.h"
+#include "Predicates.h"
+#include "Quality.h"
+#include "TetComplex.h"
+#include "TetReplacement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace myomesh
+{
+namespace
+{
+class SliverMesh : public EditableTets
+{
+public:
+  SliverMesh(std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins)
+    : EditableTets(points, tets, origins)
+    , Points(points)
+  {
+  }
+
+  bool Remove(Id sliver, int maximumLayers)
+  {
+    std::vector<Id> cavity{ sliver };
+    for (int layer = 0; layer < maximumLayers; ++layer)
+    {
+      // One more layer: every tet across an interior face of the cavity.
+      std::vector<Id> grown = cavity;
+      for (Id c : cavity)
+      {
+        for (Id n : this->Neighbours[c])
+        {
+          if (n >= 0)
+          {
+            grown.push_back(n);
+          }
+        }
+      }
+      std::sort(grown.begin(), grown.end());
+      grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+      if (grown.size() == cavity.size())
+      {
+        return false;
+      }
+      cavity.swap(grown);
+      if (this->Cone(cavity))
+      {
+        return true;
+      }
+    }
+    return this->ConeFromNearbyPoint(sliver);
+  }
+
+private:
+  // The cavity's faces, facing in, when the cavity (sorted) is one a cone can replace: every
+  // vertex on its faces (none would be lost) and every edge of them bounding exactly two.
+  bool CavityFaces(const std::vector<Id>& cavity, std::vector<Tri>& faces) const
+  {
+    faces.clear();
+    std::set<Id> vertices;
+    for (Id c : cavity)
+    {
+      vertices.insert(this->T[c].begin(), this->T[c].end());
+      for (int i = 0; i < 4; ++i)
+      {
+        const Id n = this->Neighbours[c][i];
+        if (n < 0 || !std::binary_search(cavity.begin(), cavity.end(), n))
+        {
+          const Tri f = OutwardFace(this->T[c], i);
+          faces.push_back(Tri{ f[1], f[0], f[2] });
+        }
+      }
+    }
+    std::set<Id> onFaces;
+    std::map<std::pair<Id, Id>, int> edgeUses;
+    for (const Tri& f : faces)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        onFaces.insert(f[k]);
+        ++edgeUses[std::minmax(f[k], f[(k + 1) % 3])];
+      }
+    }
+    if (onFaces.size() != vertices.size())
+    {
+      return false;
+    }
+    for (const auto& use : edgeUses)
+    {
+      if (use.second != 2)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The smallest radius ratio of the cone from `point` over `faces`, -1 when a tet would not be
+  // positive. With the point seeing every face, the cone covers the cavity exactly once (the
+  // faces' solid angles add up to a whole sphere at most once, the cavity being a union of tets).
+  double ConeQuality(const std::vector<Tri>& faces, const Vec3& point) const
+  {
+    double worst = 1.0;
+    for (const Tri& f : faces)
+    {
+      const Vec3 &a = this->P[f[0]], &b = this->P[f[1]], &c = this->P[f[2]];
+      if (exact::Orient3D(a, b, c, point) <= 0)
+      {
+        return -1.0;
+      }
+      worst = std::min(worst, RadiusRatio(a, b, c, point));
+    }
+    return worst;
+  }
+
+  double WorstOf(const std::vector<Id>& cavity) const
+  {
+    double worst = 1.0;
+    for (Id c : cavity)
+    {
+      worst = std::min(worst, this->Quality[c]);
+    }
+    return worst;
+  }
+
+  // Fills the (sorted) cavity from the centre of its kernel, if that is better than what is there.
+  bool Cone(const std::vector<Id>& cavity)
+  {
+    std::vector<Tri> faces;
+    Vec3 point;
+    if (!this->CavityFaces(cavity, faces) || !KernelCentre(this->P, faces, point) ||
+      !(this->ConeQuality(faces, point) > this->WorstOf(cavity)))
+    {
+      return false;
+    }
+    this->Apply(cavity, faces, point);
+    return true;
+  }
+
+  // Where the kernel of every layered cavity is empty (the shared land-l's apex: needle
+  // triangles around the pole, slivers in planes through the axis), the point comes first: a few
+  // points off the sliver's plane, each with the smallest cavity around the sliver that it sees
+  // whole (the tets behind any face it does not see join, never across the boundary); the best
+  // cone wins.
+  bool ConeFromNearbyPoint(Id sliver)
+  {
+    const Tet& t = this->T[sliver];
+    Vec3 centre{ 0, 0, 0 }, normal{ 0, 0, 0 };
+    double edge = 0.0, largest = -1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] = (P[t[0]][k] + P[t[1]][k] + P[t[2]][k] + P[t[3]][k]) / 4.0;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const Tri f = OutwardFace(t, i);
+      const Vec3 &a = P[f[0]], &b = P[f[1]], &c = P[f[2]];
+      const Vec3 u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const Vec3 n{ u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+      const double area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (area > largest)
+      {
+        largest = area;
+        normal = { n[0] / area, n[1] / area, n[2] / area };
+      }
+      edge += std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) / 4.0;
+    }
+    if (!(largest > 0.0))
+    {
+      return false;
+    }
+    const double before = this->Quality[sliver];
+    double best = before;
+    std::vector<Id> bestCavity;
+    std::vector<Tri> bestFaces;
+    Vec3 bestPoint{ 0, 0, 0 };
+    for (double factor : { 0.15, -0.15, 0.3, -0.3, 0.5, -0.5 })
+    {
+      Vec3 p;
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = centre[k] + factor * edge * normal[k];
+      }
+      std::vector<Id> cavity;
+      std::vector<Tri> faces;
+      if (!this->SeenCavity(sliver, p, cavity) || !this->CavityFaces(cavity, faces))
+      {
+        continue;
+      }
+      const double q = this->ConeQuality(faces, p);
+      if (q > best && q > this->WorstOf(cavity))
+      {
+        best = q;
+        bestCavity = cavity;
+        bestFaces = faces;
+        bestPoint = p;
+      }
+    }
+    if (bestCavity.empty())
+    {
+      return false;
+    }
+    this->Apply(bestCavity, bestFaces, bestPoint);
+    return true;
+  }
+
+  // The sliver and the tets around it that point p needs to see every face of the cavity from
+  // inside; false when that would cross the boundary or grow past MaximumCavity.
+  bool SeenCavity(Id sliver, const Vec3& p, std::vector<Id>& cavity) const
+  {
+    cavity = { sliver };
+    for (bool grew = true; grew;)
+    {
+      grew = false;
+      std::vector<Id> add;
+      for (Id c : cavity)
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          const Id n = this->Neighbours[c][i];
+          if (n >= 0 && std::binary_search(cavity.begin(), cavity.end(), n))
+          {
+            continue;
+          }
+          const Tri f = OutwardFace(this->T[c], i);
+          if (exact::Orient3D(P[f[1]], P[f[0]], P[f[2]], p) > 0)
+          {
+            continue;
+          }
+          if (n < 0)
+          {
+            return false;
+          }
+          add.push_back(n);
+        }
+      }
+      if (!add.empty())
+      {
+        cavity.insert(cavity.end(), add.begin(), add.end());
+        std::sort(cavity.begin(), cavity.end());
+        cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
+        grew = true;
+        if (cavity.size() > MaximumCavity)
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  void Apply(const std::vector<Id>& cavity, const std::vector<Tri>& faces, const Vec3& point)
+  {
+    this->Points.push_back(point);
+    const Id s = static_cast<Id>(this->Points.size() - 1);
+    std::vector<Tet> cone;
+    for (const Tri& f : faces)
+    {
+      cone.push_back(Tet{ f[0], f[1], f[2], s });
+    }
+    this->Replace(cavity, cone, TetOrigin::Sliver);
+  }
+
+  static constexpr std::size_t MaximumCavity = 200;
+
+  std::vector<Vec3>& Points; // the base class reads them, the new points go here
+};
+}
+
+SliverRemovalStats RemoveSlivers(std::vector<Vec3>& points, std::vector<Tet>& tets,
+  std::vector<TetOrigin>& origins, double threshold, int maximumLayers)
+{
+  SliverRemovalStats stats;
+  SliverMesh mesh(points, tets, origins);
+  stats.minimumRadiusRatioBefore = mesh.Worst();
+  std::vector<std::pair<double, Id>> order;
+  for (Id t = 0; t < static_cast<Id>(tets.size()); ++t)
+  {
+    if (mesh.Quality[t] < threshold)
+    {
+      order.emplace_back(mesh.Quality[t], t);
+    }
+  }
+  std::sort(order.begin(), order.end());
+  stats.slivers = static_cast<Id>(order.size());
+  for (const auto& entry : order)
+  {
+    // A sliver may have gone in an earlier one's cavity.
+    if (mesh.Alive[entry.second] && mesh.Remove(entry.second, maximumLayers))
+    {
+      ++stats.removed;
+    }
+  }
+  stats.minimumRadiusRatioAfter = mesh.Worst();
+  mesh.Compact();
+  return stats;
+}
+}
