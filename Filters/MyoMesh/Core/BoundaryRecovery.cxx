@@ -22,8 +22,9 @@
 //   4. where b-d's ring does not hold a and c (or none of the above fits), every tet that meets
 //      the two shell faces goes: the part inside the shell is filled as in 2 and 3 (growing by
 //      up to two layers), the part outside stays empty.
-// Measured on the shared cases: land-l needs 8 points for its 8085 missing edges, land-xl 105
-// and still misses 1 of 47100; ico-l none.
+// Measured on the shared cases: land-l needs 5 points for its 8085 missing edges, land-xl 100
+// for its 47100 (with the search taking up to 40 faces it missed 1: the part there has 42 once
+// grown past two near-degenerate faces of three consecutive ring points); ico-l none.
 // Nothing else on the way is destroyed but edges inside a filled part, which a later pass sees
 // missing again; passes repeat while they recover something, a bounded number of times. What is
 // not recovered is left to the caller: the Delaunay start then keeps the cells its rules allow
@@ -539,7 +540,8 @@ private:
   }
 
   static constexpr int MaximumSteps = 100;
-  static constexpr std::size_t MaximumFaces = 40;
+  // The shared land-xl needs 42 (a part grown past near-degenerate faces); 40 left it refused.
+  static constexpr std::size_t MaximumFaces = 64;
   const std::vector<Vec3>& P;
   std::vector<Tri> Faces;
   std::vector<Id> Vertices;
@@ -699,8 +701,9 @@ private:
         return true;
       }
     }
-    // Measured on the shared land-l: 7 of its 8085 missing edges end here, every one with a part
-    // of 4 to 6 tets that no growth makes tetrahedralizable from its own vertices.
+    // Measured on the shared land-l (before the search took 64 faces): 7 of its 8085 missing
+    // edges ended here, every one with a part of 4 to 6 tets that no growth made
+    // tetrahedralizable from its own vertices.
     for (const std::vector<Id>& part : levels)
     {
       if (this->ConeFromKernel(this->PartFaces(part, sliver), out))
@@ -709,8 +712,8 @@ private:
         return true;
       }
     }
-    // No kernel (measured on the shared land-xl: all 40 parts left): one new vertex among the
-    // part's own for the search, inside the part next to the quad.
+    // No kernel (measured on the shared land-xl: all 40 parts left at that point): one new
+    // vertex among the part's own for the search, inside the part next to the quad.
     for (const std::vector<Id>& part : levels)
     {
       if (this->FillWithPoint(part, sliver, out))
