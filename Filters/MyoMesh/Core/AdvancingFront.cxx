@@ -1282,7 +1282,9 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // a thin region thinner: ico-l meshes in 35 s without them and not in 300 s with them), and
   // the four with the shell edges recovered come before the four without: the recovered start
   // leaves fewer and smaller gaps (the shared ico-l meshes in 2.4 s that way, not at all
-  // without), but not always ones the front can close (the shared land-m meshes only without).
+  // without; since it uses interior points every shared case up to land-xl recovers
+  // completely), but where it does not, not always ones the front can close (the shared land-m
+  // meshed only without, before the points).
   // Last, runs that accept any positive tet (exactly positive orientation, radius ratio not
   // rounded to 0) where a cavity or the Delaunay start would refuse one flatter than
   // flatRadiusRatio. Where two parts of the front meet along points that

@@ -1,5 +1,8 @@
 #include "Predicates.h"
 
+#include <algorithm>
+#include <array>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
@@ -69,9 +72,42 @@ int CoplanarOrientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
   return Sign(CGAL::coplanar_orientation(ToCGAL(a), ToCGAL(b), ToCGAL(c), ToCGAL(d)));
 }
 
+namespace
+{
+// Boxes apart on an axis: the sets cannot meet. Comparing doubles is exact, so this only saves
+// the predicate where its answer is no anyway (closed sets: boxes that touch go on).
+template <std::size_t N, std::size_t M>
+bool BoxesApart(const std::array<const Vec3*, N>& x, const std::array<const Vec3*, M>& y)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    double xLo = (*x[0])[k], xHi = xLo, yLo = (*y[0])[k], yHi = yLo;
+    for (const Vec3* p : x)
+    {
+      xLo = std::min(xLo, (*p)[k]);
+      xHi = std::max(xHi, (*p)[k]);
+    }
+    for (const Vec3* p : y)
+    {
+      yLo = std::min(yLo, (*p)[k]);
+      yHi = std::max(yHi, (*p)[k]);
+    }
+    if (xHi < yLo || yHi < xLo)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
 bool SegmentTriangleIntersect(
   const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c)
 {
+  if (BoxesApart(std::array<const Vec3*, 2>{ &p, &q }, std::array<const Vec3*, 3>{ &a, &b, &c }))
+  {
+    return false;
+  }
   return CGAL::do_intersect(
     K::Segment_3(ToCGAL(p), ToCGAL(q)), K::Triangle_3(ToCGAL(a), ToCGAL(b), ToCGAL(c)));
 }
@@ -79,6 +115,10 @@ bool SegmentTriangleIntersect(
 bool TrianglesIntersect(
   const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q, const Vec3& r)
 {
+  if (BoxesApart(std::array<const Vec3*, 3>{ &a, &b, &c }, std::array<const Vec3*, 3>{ &p, &q, &r }))
+  {
+    return false;
+  }
   return CGAL::do_intersect(K::Triangle_3(ToCGAL(a), ToCGAL(b), ToCGAL(c)),
     K::Triangle_3(ToCGAL(p), ToCGAL(q), ToCGAL(r)));
 }
