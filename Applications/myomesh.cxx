@@ -115,8 +115,8 @@ Mesher options (vtkMyocardiumMesher):
   --no-improve           no quality-improving flips, edge removal or smoothing of interior
                          points after meshing (the paper's output)
   --sliver-radius-ratio R  a tet still below radius ratio R after the flips gets an interior
-                         point of its own (0..1, default 0.01; 0: none but for tets flatter
-                         than 1e-6, which always get one)
+                         point of its own (0..1, default 0.01; 0: none; tets flatter than
+                         1e-6 are always repaired, by flips where they can be)
   --max-edge-length H    quality mode: bisect interior edges longer than H after meshing (default 0:
                          the paper's minimal mesh; surface edges are never split)
 Perfusion options (with --perfusion or --phantom):

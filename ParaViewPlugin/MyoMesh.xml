@@ -449,7 +449,7 @@
           move where that raises the worst tet around them, and the flips run again. None of it
           touches the two surfaces or the base ring; points are added only for the slivers the
           flips leave (Sliver Radius Ratio). Off gives the paper's output as the front and the
-          cavities left it (tetrahedra flatter than 1e-6 still get a point).
+          cavities left it (tetrahedra flatter than 1e-6 are still flipped away, or get a point).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaximumEdgeLength"
@@ -476,7 +476,8 @@
           With Improve Quality, a tetrahedron whose radius ratio is still below this after the
           flips is replaced, with its neighbours, by a cone from one new interior point when that
           raises the worst radius ratio there. The surfaces keep every triangle. 0: no such
-          point (tetrahedra flatter than 1e-6 get one in any case).
+          point (tetrahedra flatter than 1e-6 are repaired in any case, by flips where they can
+          be).
         </Documentation>
       </DoubleVectorProperty>
 

@@ -183,7 +183,7 @@ public:
    * where that raises the worst tet around them, and the flips run again. None of it touches the
    * two surfaces or the base ring; points are added only for the slivers the flips leave
    * (SliverRadiusRatio). Off gives the paper's output as the front and the cavities left it
-   * (tetrahedra flatter than 1e-6 still get a point). Default on.
+   * (tetrahedra flatter than 1e-6 are still flipped away, or get a point). Default on.
    */
   vtkSetMacro(ImproveQuality, bool);
   vtkGetMacro(ImproveQuality, bool);
@@ -195,7 +195,8 @@ public:
    * With ImproveQuality, a tetrahedron whose radius ratio is still below this after the flips is
    * replaced, with its neighbours, by a cone from one new interior point (when that raises the
    * worst radius ratio there); the surfaces keep every triangle. 0: no such point. Tetrahedra
-   * flatter than 1e-6 get one in any case, also without ImproveQuality. Default 0.01.
+   * flatter than 1e-6 are repaired in any case, also without ImproveQuality (by flips of those
+   * alone where they can be). Default 0.01.
    */
   vtkSetClampMacro(SliverRadiusRatio, double, 0.0, 1.0);
   vtkGetMacro(SliverRadiusRatio, double);

@@ -1234,13 +1234,12 @@ bool FinishMesh(
     result.stats.points = static_cast<Id>(result.points.size());
     result.stats.tets = static_cast<Id>(result.tets.size());
   }
-  // A point for each sliver: the flips first when they may (they add no point), then, in the
-  // paper's output too, the tets flatter than flatRadiusRatio are repaired.
-  ImprovementStats improved;
-  if (options.improveQuality)
-  {
-    improved = ImproveByFlips(result.points, result.tets, result.tetOrigins);
-  }
+  // A point for each sliver, the flips first (they add no point). In the paper's output too the
+  // tets flatter than flatRadiusRatio are repaired, by flips of those alone where they can be
+  // (the Delaunay start on UV spheres: 92 points on paper-phantom without them, none with).
+  ImprovementStats improved = options.improveQuality
+    ? ImproveByFlips(result.points, result.tets, result.tetOrigins)
+    : ImproveByFlips(result.points, result.tets, result.tetOrigins, options.flatRadiusRatio);
   const SliverRemovalStats slivers = RemoveSlivers(result.points, result.tets, result.tetOrigins,
     std::max(options.flatRadiusRatio, options.improveQuality ? options.sliverRadiusRatio : 0.0));
   result.stats.sliverPoints = slivers.removed;
@@ -1260,10 +1259,10 @@ bool FinishMesh(
       improved.flips23 += again.flips23;
       improved.flips32 += again.flips32;
     }
-    result.stats.flips23 = improved.flips23;
-    result.stats.flips32 = improved.flips32;
-    result.stats.tets = static_cast<Id>(result.tets.size());
   }
+  result.stats.flips23 = improved.flips23;
+  result.stats.flips32 = improved.flips32;
+  result.stats.tets = static_cast<Id>(result.tets.size());
   return true;
 }
 }

@@ -66,8 +66,8 @@ struct MesherOptions
   // and the cavities left it.
   bool improveQuality = true;
   // With improveQuality, a tet still below this radius ratio after the flips gets an interior
-  // point of its own (SliverRemoval.h; 0: none). A tet flatter than flatRadiusRatio gets one in
-  // any case, also in the paper's output.
+  // point of its own (SliverRemoval.h; 0: none). A tet flatter than flatRadiusRatio is repaired
+  // in any case, also in the paper's output: by flips of those tets alone, else with a point.
   double sliverRadiusRatio = 0.01;
   // Above 0: after meshing, interior edges longer than this are bisected, longest first, until
   // none is (EdgeSplitting.h), before the flips and the smoothing; the surfaces are not touched.
