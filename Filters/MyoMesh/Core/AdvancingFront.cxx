@@ -1169,53 +1169,13 @@ namespace
 constexpr std::size_t MaximumSplitTets = 20000000;
 
 // After a successful run: the interior points for maximumEdgeLength, then the quality pass.
-// Interior points no tet uses (the boundary recovery's, when a later recovery replaced every tet
-// of one) are dropped, the others renumbered in order.
-void DropUnusedInteriorPoints(Id firstInterior, MeshResult& result)
-{
-  std::vector<Id> number(result.points.size(), 0);
-  for (const Tet& t : result.tets)
-  {
-    for (Id v : t)
-    {
-      number[v] = 1;
-    }
-  }
-  Id next = firstInterior;
-  for (std::size_t v = static_cast<std::size_t>(firstInterior); v < number.size(); ++v)
-  {
-    if (number[v])
-    {
-      result.points[next] = result.points[v];
-      result.pointLabels[next] = result.pointLabels[v];
-      number[v] = next++;
-    }
-  }
-  if (next == static_cast<Id>(result.points.size()))
-  {
-    return;
-  }
-  result.points.resize(static_cast<std::size_t>(next));
-  result.pointLabels.resize(static_cast<std::size_t>(next));
-  for (Tet& t : result.tets)
-  {
-    for (Id& v : t)
-    {
-      v = v < firstInterior ? v : number[v];
-    }
-  }
-  result.stats.points = next;
-  result.stats.steinerPoints = next - firstInterior;
-}
-
 bool FinishMesh(
   const Shell& shell, const MesherOptions& options, MeshResult& result, std::string& error)
 {
   if (!result.complete)
   {
-    return true; // as the run left it: the front snapshot's ids stay meaningful
+    return true;
   }
-  DropUnusedInteriorPoints(static_cast<Id>(shell.points.size()), result);
   if (options.maximumEdgeLength > 0.0)
   {
     const EdgeSplittingStats split = SplitLongInteriorEdges(result.points, result.tets,

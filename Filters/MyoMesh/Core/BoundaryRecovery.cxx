@@ -606,9 +606,10 @@ public:
     return true;
   }
 
-  std::array<Id, 2> CellsOf(const Tri& f)
+  std::array<Id, 2> CellsOf(const Tri& outside)
   {
     std::array<Id, 2> found{ -1, -1 };
+    const Tri f{ this->Inward(outside[0]), this->Inward(outside[1]), this->Inward(outside[2]) };
     const Id t = this->Mesh.Find(f[0], f[1], f[2]);
     if (t < 0)
     {
@@ -628,8 +629,9 @@ public:
   bool Inside(std::vector<Tet>& tets, bool aroundMissing);
 
   bool Corner(Id v) const { return v >= this->ShellPoints && v < this->ShellPoints + 8; }
-  // Cells' ids outside: the box corners left out, the new points after the shell's.
-  Id Outside(Id v) const { return v < this->ShellPoints ? v : v - 8; }
+  // Cells' ids outside: a box corner is -1, the new points follow the shell's; and back.
+  Id Outside(Id v) const { return v < this->ShellPoints ? v : (this->Corner(v) ? -1 : v - 8); }
+  Id Inward(Id v) const { return v < this->ShellPoints ? v : v + 8; }
 
   std::vector<Vec3> All; // the shell's points, the box corners, then the new points
   const std::vector<Tri>& Faces;
@@ -1181,7 +1183,8 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
     return o0 + o1 < 0 && o0 <= 0 && o1 <= 0 ? -1 : (o0 + o1 > 0 && o0 >= 0 && o1 >= 0 ? 1 : 0);
   };
   // All of it outside, the sliver inside: the sliver alone replaces it (what else it held
-  // outside stays empty, as in RecoverEdge).
+  // outside stays empty, as in RecoverEdge), when each of its two faces over b-d is a face of a
+  // tet that stays: otherwise what lay below the sliver would become a hole inside the shell.
   if (sliverSide < 0)
   {
     bool outside = true;
@@ -1192,10 +1195,22 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
         outside = outside && (onQuad(v) || side(v) > 0);
       }
     }
+    const Id a = Apex(quad[0], Tri{ b, b, b }); // the edge's ends: quad[0] but b
+    const Id c = quad[0][0] + quad[0][1] + quad[0][2] - a - b;
+    for (Id apex : { a, c })
+    {
+      bool kept = false;
+      this->Mesh.Find(b, b); // drops the dead entries
+      for (Id t : this->Mesh.Incident[b])
+      {
+        kept = kept ||
+          (RecoveryMesh::Has(this->Mesh.T[t], d) && RecoveryMesh::Has(this->Mesh.T[t], apex) &&
+            !std::binary_search(removed.begin(), removed.end(), t));
+      }
+      outside = outside && kept;
+    }
     if (outside)
     {
-      const Id a = quad[0][0] == b ? quad[0][1] : quad[0][0];
-      const Id c = quad[0][0] != a && quad[0][0] != b ? quad[0][0] : (quad[0][1] != a && quad[0][1] != b ? quad[0][1] : quad[0][2]);
       const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
       this->Mesh.Replace(removed, { o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a } });
       return true;
@@ -1420,6 +1435,21 @@ bool RecoveredTriangulation::Impl::GrowPart(
       layer.push_back(beyond);
     }
   }
+  // A tet that shares a shell face with the part would take that face inside it.
+  layer.erase(std::remove_if(layer.begin(), layer.end(),
+                [&](Id g) {
+                  for (int i = 0; i < 4; ++i)
+                  {
+                    const FaceKey key(OutwardFace(this->Mesh.T[g], i));
+                    if (this->ShellFaces.count(key) &&
+                      std::any_of(faces.begin(), faces.end(), [&key](const Tri& h) { return FaceKey(h) == key; }))
+                    {
+                      return true;
+                    }
+                  }
+                  return false;
+                }),
+    layer.end());
   if (layer.empty())
   {
     return false;

@@ -36,7 +36,8 @@ public:
   // Cells by id, positively oriented; some ids are not cells of the result (removed by a
   // recovery, or with a vertex of the enclosing box) and are never returned by CellsOf.
   Id CellSlots() const;
-  // The vertices the recovery added have the ids that follow the shell's points (NewPoints).
+  // The vertices the recovery added have the ids that follow the shell's points (NewPoints); a
+  // vertex of the enclosing box is -1 (such cells are not the result's).
   Tet Cell(Id cell) const;
   // The interior points the recovery added, in id order. A later recovery can replace every tet
   // of one, so some may be in no cell.

@@ -85,8 +85,8 @@ Id FrontMesher::FillByDelaunay(
     }
     this->Stats.recoveredEdges = recovered->Stats().recoveredEdges;
     this->Stats.unrecoveredEdges = recovered->Stats().missingEdges - recovered->Stats().recoveredEdges;
-    // The recovery's interior points; one no tet ends up using is dropped with the others after
-    // meshing (FinishMesh).
+    // The recovery's interior points; one no tet ends up using is dropped with the others when
+    // the run compacts its result.
     for (const Vec3& p : recovered->NewPoints())
     {
       this->AddPoint(p);

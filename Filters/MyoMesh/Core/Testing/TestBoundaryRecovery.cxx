@@ -77,16 +77,21 @@ TriangleSurface TwistedEllipsoid(const Vec3& radii, int around, int rings, doubl
 // Every live cell positive, and every face of it found again by CellsOf with this cell.
 void CheckTriangulation(const Shell& shell, RecoveredTriangulation& recovered)
 {
-  Id checked = 0, bad = 0;
+  std::vector<Vec3> all = shell.points;
+  const std::vector<Vec3> added = recovered.NewPoints();
+  all.insert(all.end(), added.begin(), added.end());
+  Id checked = 0, bad = 0, withNewPoint = 0;
   for (Id c = 0; c < recovered.CellSlots(); ++c)
   {
     const Tet& t = recovered.Cell(c);
-    bool shellOnly = true;
+    // Cells with a box corner (-1) are not cells of the result; those with a new point are,
+    // looked up by the ids that follow the shell's.
+    bool known = true;
     for (Id v : t)
     {
-      shellOnly = shellOnly && v < static_cast<Id>(shell.points.size());
+      known = known && v >= 0 && v < static_cast<Id>(all.size());
     }
-    if (!shellOnly)
+    if (!known)
     {
       continue;
     }
@@ -96,8 +101,8 @@ void CheckTriangulation(const Shell& shell, RecoveredTriangulation& recovered)
       continue; // removed by a recovery
     }
     ++checked;
-    const Vec3 &a = shell.points[t[0]], &b = shell.points[t[1]], &p = shell.points[t[2]],
-               &q = shell.points[t[3]];
+    const Vec3 &a = all[t[0]], &b = all[t[1]], &p = all[t[2]], &q = all[t[3]];
+    withNewPoint += std::any_of(t.begin(), t.end(), [&shell](Id v) { return v >= static_cast<Id>(shell.points.size()); });
     if (exact::Orient3D(a, b, p, q) <= 0)
     {
       ++bad;
@@ -115,6 +120,9 @@ void CheckTriangulation(const Shell& shell, RecoveredTriangulation& recovered)
   }
   MYOMESH_CHECK(checked > 0);
   MYOMESH_CHECK(bad == 0);
+  // Every new point in some cell that the lookup finds (a later recovery may have taken one's
+  // cells: then none).
+  MYOMESH_CHECK(added.empty() || withNewPoint > 0);
 }
 
 Shell TwistedShell(double twist, int endoAround, int endoRings, int epiAround, int epiRings)
