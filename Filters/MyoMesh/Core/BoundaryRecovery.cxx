@@ -1565,9 +1565,15 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets, bool aroundMis
   }
   // The cells were edited in place; before they are the mesh, the independent checker decides
   // (orientation, faces shared by at most two tets on opposite sides, the boundary exactly the
-  // shell's faces, the volume). Around missing faces the boundary is not the shell's yet: the
-  // front that closes the gap checks what it adds against them.
-  if (!aroundMissing && !ValidateMesh(this->All, tets, this->Faces).valid)
+  // shell's faces, the volume). Around missing faces the boundary is not the shell's yet: what
+  // must hold there is the rest (positive, no face overused or folded, no shell face taken from
+  // outside) and a volume short of the shell's; the front closes the gap and checks what it adds.
+  const ValidationReport report = ValidateMesh(this->All, tets, this->Faces);
+  const bool sound = aroundMissing
+    ? report.nonPositiveTets == 0 && report.overusedFaces == 0 && report.foldedFaces == 0 &&
+      report.misorientedBoundaryFaces == 0 && report.meshVolume < report.shellVolume
+    : report.valid;
+  if (!sound)
   {
     tets.clear();
     return false;

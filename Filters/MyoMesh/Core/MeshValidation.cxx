@@ -179,7 +179,6 @@ ValidationReport ValidateMesh(
 
   // Faces used once must be expected boundary faces with the tetrahedron inside; faces used twice
   // need their tetrahedra on opposite sides; no face may be used more often.
-  Id foldedFaces = 0;
   for (const auto& entry : faces)
   {
     const FaceRecord& record = entry.second;
@@ -203,7 +202,7 @@ ValidationReport ValidateMesh(
       const int side1 = exact::Orient3D(a, b, c, points[uses[1].opposite]);
       if (side0 * side1 >= 0)
       {
-        ++foldedFaces;
+        ++report.foldedFaces;
         log.Add() << "interior face " << record.face << ": tets " << uses[0].tet << " and "
                   << uses[1].tet << " lie on the same side (folded)\n";
       }
@@ -260,14 +259,14 @@ ValidationReport ValidateMesh(
 
   report.valid = report.nonPositiveTets == 0 && report.overusedFaces == 0 &&
     report.missingBoundaryFaces == 0 && report.extraBoundaryFaces == 0 &&
-    report.misorientedBoundaryFaces == 0 && foldedFaces == 0 &&
+    report.misorientedBoundaryFaces == 0 && report.foldedFaces == 0 &&
     report.relativeVolumeError < VolumeTolerance;
   report.message = log.Text();
-  if (foldedFaces > 0)
+  if (report.foldedFaces > 0)
   {
     // No counter of its own in ValidationReport: say it in the message, which is what a reader
     // sees.
-    report.message = std::to_string(foldedFaces) + " folded interior faces\n" + report.message;
+    report.message = std::to_string(report.foldedFaces) + " folded interior faces\n" + report.message;
   }
   return report;
 }

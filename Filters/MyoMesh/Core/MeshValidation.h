@@ -16,6 +16,7 @@ struct ValidationReport
   Id missingBoundaryFaces = 0; // expected boundary faces that are not faces of exactly one tet
   Id extraBoundaryFaces = 0;   // faces of exactly one tet that are not expected boundary faces
   Id misorientedBoundaryFaces = 0;
+  Id foldedFaces = 0;          // interior faces whose two tets lie on the same side (folded)
   double meshVolume = 0.0;
   double shellVolume = 0.0;
   double relativeVolumeError = 0.0;
