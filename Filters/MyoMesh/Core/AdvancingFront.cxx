@@ -1206,7 +1206,6 @@ bool FinishMesh(
   result.pointLabels.resize(result.points.size(), PointLabel::Interior);
   result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
   result.stats.points = static_cast<Id>(result.points.size());
-  result.stats.tets = static_cast<Id>(result.tets.size());
   if (options.improveQuality)
   {
     // Then the interior points move, then the flips their new positions allow.

@@ -695,42 +695,48 @@ private:
       }
       levels.push_back(grown);
     }
+    std::vector<std::vector<Tri>> partFaces;
     for (const std::vector<Id>& part : levels)
     {
-      if (PolyhedronFiller(this->All, this->PartFaces(part, sliver)).Fill(out))
+      partFaces.push_back(this->PartFaces(part, sliver));
+    }
+    for (std::size_t level = 0; level < levels.size(); ++level)
+    {
+      if (PolyhedronFiller(this->All, partFaces[level]).Fill(out))
       {
-        removed = part;
+        removed = levels[level];
         return true;
       }
     }
     // Measured on the shared land-l (before the search took 64 faces): 7 of its 8085 missing
     // edges ended here, every one with a part of 4 to 6 tets that no growth made
     // tetrahedralizable from its own vertices.
-    for (const std::vector<Id>& part : levels)
+    for (std::size_t level = 0; level < levels.size(); ++level)
     {
-      if (this->ConeFromKernel(this->PartFaces(part, sliver), out))
+      if (this->ConeFromKernel(partFaces[level], out))
       {
-        removed = part;
+        removed = levels[level];
         return true;
       }
     }
     // No kernel (measured on the shared land-xl: all 40 parts left at that point): one new
     // vertex among the part's own for the search, inside the part next to the quad.
-    for (const std::vector<Id>& part : levels)
+    for (std::size_t level = 0; level < levels.size(); ++level)
     {
-      if (this->FillWithPoint(part, sliver, out))
+      if (this->FillWithPoint(levels[level], partFaces[level], sliver, out))
       {
-        removed = part;
+        removed = levels[level];
         return true;
       }
     }
     return false;
   }
 
-  // Tries points off the quad (b, d, a, c: the sliver's vertices) into the part, at a fraction of
-  // the quad's size, as the extra vertex of the search; a point the found filling does not use
-  // is not kept.
-  bool FillWithPoint(const std::vector<Id>& part, const Tet& sliver, std::vector<Tet>& out)
+  // Tries points off the quad (b, d, a, c: the sliver's vertices) into the part (its `faces`), at
+  // a fraction of the quad's size, as the extra vertex of the search; a point the found filling
+  // does not use is not kept.
+  bool FillWithPoint(const std::vector<Id>& part, const std::vector<Tri>& faces, const Tet& sliver,
+    std::vector<Tet>& out)
   {
     const Vec3 &b = this->All[sliver[0]], &d = this->All[sliver[1]];
     const Vec3 &a = this->All[sliver[2]], &c = this->All[sliver[3]];
@@ -776,7 +782,7 @@ private:
       }
       return beyondSliver && this->InsideOneOf(part, p);
     };
-    return this->FillWithPoints(this->PartFaces(part, sliver), tries, inPart, out);
+    return this->FillWithPoints(faces, tries, inPart, out);
   }
 
   void AddCentroids(const std::vector<Id>& tets, std::vector<Vec3>& tries) const
@@ -1315,7 +1321,6 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
   }
   // The inside part: its faces and the two shell faces seen from it.
   std::vector<Tri> inside;
-  std::vector<Id> insideTets;
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     if (vote[component[f]] == 0)

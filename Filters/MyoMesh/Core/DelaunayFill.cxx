@@ -91,20 +91,12 @@ Id FrontMesher::FillByDelaunay(
     {
       this->AddPoint(p);
     }
+    // With a few faces missing (the shared land-xl, before the recovery's search took parts of
+    // 64 faces: 2 of 159000), the cells inside all but those at the gap they leave, which the
+    // front closes: the rules below refuse many cells a complete recovery keeps, and the front
+    // spent its whole budget on what they left there.
     std::vector<Tet> inside;
-    if (recovered->Inside(inside))
-    {
-      for (const Tet& t : inside)
-      {
-        this->InsertTet(t, TetOrigin::Delaunay);
-      }
-      this->Stats.delaunayTets += static_cast<Id>(inside.size());
-      return static_cast<Id>(inside.size());
-    }
-    // A few faces missing (the shared land-xl: 2 of 159000): the cells inside all but those at
-    // the gap they leave, which the front closes. The rules below refuse many cells a complete
-    // recovery keeps, and the front spent its whole budget on what they left (land-xl).
-    if (recovered->InsideAroundMissing(inside))
+    if (recovered->Inside(inside) || recovered->InsideAroundMissing(inside))
     {
       for (const Tet& t : inside)
       {

@@ -13,7 +13,6 @@
 #include "TetReplacement.h"
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace myomesh
 {

@@ -63,7 +63,7 @@ struct MesherOptions
   Id maximumTestsPerFace = 4000;
   // 2-3 and 3-2 flips and edge removal on the finished mesh, worst tet first (never touching the
   // boundary), and smoothing of the interior points; false gives the paper's output as the front
-  // and the cavities left it.
+  // and the cavities left it (but for tets flatter than flatRadiusRatio, see sliverRadiusRatio).
   bool improveQuality = true;
   // With improveQuality, a tet still below this radius ratio after the flips gets an interior
   // point of its own (SliverRemoval.h; 0: none). A tet flatter than flatRadiusRatio is repaired

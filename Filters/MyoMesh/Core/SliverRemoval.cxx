@@ -194,7 +194,7 @@ private:
         continue;
       }
       const double q = this->ConeQuality(faces, p);
-      if (q > best && q > this->WorstOf(cavity))
+      if (q > best) // best starts at the sliver's, which the cavity's worst cannot exceed
       {
         best = q;
         bestCavity = cavity;

@@ -21,8 +21,9 @@ struct SliverRemovalStats
 // Worst first, each tet with a radius ratio below `threshold` is taken out with its neighbours
 // across interior faces (then one more layer, up to `maximumLayers`), and the cavity is filled by
 // a cone from the centre of its kernel (KernelCentre) when that raises the cavity's smallest
-// radius ratio. Faces on the boundary stay faces of the cone, so the surfaces keep every
-// triangle; a cavity that would swallow a vertex is not used. The new points are appended to
+// radius ratio; where every such kernel is empty, from a point just off the sliver's plane with
+// the smallest cavity it sees whole. Faces on the boundary stay faces of the cone, so the
+// surfaces keep every triangle; a cavity that would swallow a vertex is not used. The new points are appended to
 // `points`, the new tets get origin TetOrigin::Sliver. Every decision is exact.
 SliverRemovalStats RemoveSlivers(std::vector<Vec3>& points, std::vector<Tet>& tets,
   std::vector<TetOrigin>& origins, double threshold, int maximumLayers = 3);
