@@ -6,6 +6,7 @@
 #include "Improvement.h"
 #include "SliverRemoval.h"
 #include "Smoothing.h"
+#include "TetReplacement.h"
 #include "Predicates.h"
 #include "Quality.h"
 
@@ -698,6 +699,35 @@ Id FrontMesher::InsertTet(const Tet& tet, TetOrigin origin)
   }
   this->Register(tet);
   return id;
+}
+
+void FrontMesher::InsertTets(const std::vector<Tet>& tets, TetOrigin origin)
+{
+  // One at a time, every face two of them share would be put in the frontier's grid by the
+  // first and taken out by the second: a tenth of the Delaunay start on the shared ico-xl.
+  const Id first = this->Tets.Size();
+  for (const Tet& tet : tets)
+  {
+    this->Tets.Add(tet, origin);
+    this->Register(tet);
+  }
+  const std::vector<TetNeighbours> shared = FaceNeighbours(tets);
+  this->NewSlots.clear();
+  for (Id k = 0; k < static_cast<Id>(tets.size()); ++k)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Id n = shared[k][i];
+      if (n < 0)
+      {
+        this->JoinFace(first + k, i);
+      }
+      else if (n > k)
+      {
+        this->Tets.Link(first + k, i, first + n, FaceIndexOf(tets[n], FaceKey(OutwardFace(tets[k], i))));
+      }
+    }
+  }
 }
 
 void FrontMesher::JoinFace(Id id, int i)

@@ -98,10 +98,7 @@ Id FrontMesher::FillByDelaunay(
     std::vector<Tet> inside;
     if (recovered->Inside(inside) || recovered->InsideAroundMissing(inside))
     {
-      for (const Tet& t : inside)
-      {
-        this->InsertTet(t, TetOrigin::Delaunay);
-      }
+      this->InsertTets(inside, TetOrigin::Delaunay);
       this->Stats.delaunayTets += static_cast<Id>(inside.size());
       return static_cast<Id>(inside.size());
     }

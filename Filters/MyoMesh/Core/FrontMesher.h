@@ -80,6 +80,9 @@ private:
   // Adds a positive tet in the unmeshed region next to the frontier: those of its faces on the
   // frontier are closed, the others join it (NewSlots).
   Id InsertTet(const Tet& tet, TetOrigin origin);
+  // The same for tets that fill a region together (the recovered start): the faces they share
+  // are matched among themselves and never enter the frontier.
+  void InsertTets(const std::vector<Tet>& tets, TetOrigin origin);
   // Face i of the new tet `id`: closes the frontier face it matches, or joins the frontier.
   void JoinFace(Id id, int i);
   // Skirts and filled volume of a new tet.

@@ -15,28 +15,6 @@ namespace myomesh
 {
 using TetNeighbours = std::array<Id, 4>;
 
-// Face adjacency of a whole mesh, matched by hash once (the local edits keep it up to date).
-inline std::vector<TetNeighbours> FaceNeighbours(const std::vector<Tet>& tets)
-{
-  std::vector<TetNeighbours> neighbours(tets.size(), { -1, -1, -1, -1 });
-  std::unordered_map<FaceKey, std::pair<Id, int>, FaceKeyHash> open;
-  for (Id t = 0; t < static_cast<Id>(tets.size()); ++t)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      const auto inserted = open.try_emplace(FaceKey(OutwardFace(tets[t], i)), t, i);
-      if (!inserted.second)
-      {
-        const std::pair<Id, int> other = inserted.first->second;
-        neighbours[t][i] = other.first;
-        neighbours[other.first][other.second] = t;
-        open.erase(inserted.first);
-      }
-    }
-  }
-  return neighbours;
-}
-
 // Which face of `tet` has the vertices of `key`, or -1.
 inline int FaceIndexOf(const Tet& tet, const FaceKey& key)
 {
@@ -48,6 +26,90 @@ inline int FaceIndexOf(const Tet& tet, const FaceKey& key)
     }
   }
   return -1;
+}
+
+// Face adjacency of a whole mesh, found once (the local edits keep it up to date): the other tet
+// with a face's three vertices is among the tets at any of them. A hash map of the open
+// faces cost a node allocation per face, a twentieth of the Delaunay start on the shared ico-xl.
+// A face of more than two tets (an invalid mesh) pairs the first two in tet order.
+inline std::vector<TetNeighbours> FaceNeighbours(const std::vector<Tet>& tets)
+{
+  const Id n = static_cast<Id>(tets.size());
+  std::vector<TetNeighbours> neighbours(tets.size(), { -1, -1, -1, -1 });
+  Id vertices = 0;
+  for (const Tet& t : tets)
+  {
+    vertices = std::max(vertices, 1 + *std::max_element(t.begin(), t.end()));
+  }
+  std::vector<Id> start(static_cast<std::size_t>(vertices) + 1, 0);
+  for (const Tet& t : tets)
+  {
+    for (Id v : t)
+    {
+      ++start[v + 1];
+    }
+  }
+  for (Id v = 0; v < vertices; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<Id> at(start.begin(), start.end() - 1);
+  std::vector<Id> incident(4 * tets.size());
+  for (Id t = 0; t < n; ++t)
+  {
+    for (Id v : tets[t])
+    {
+      incident[at[v]++] = t; // ascending tet ids at every vertex
+    }
+  }
+  for (Id t = 0; t < n; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (neighbours[t][i] >= 0)
+      {
+        continue;
+      }
+      const FaceKey key(OutwardFace(tets[t], i));
+      Id v = key.v[0];
+      for (Id w : { key.v[1], key.v[2] })
+      {
+        if (start[w + 1] - start[w] < start[v + 1] - start[v])
+        {
+          v = w;
+        }
+      }
+      for (Id k = start[v]; k < start[v + 1]; ++k)
+      {
+        const Id u = incident[k];
+        if (u <= t)
+        {
+          continue;
+        }
+        int j = -1; // the vertex of u not on the face: the face is opposite it
+        int on = 0;
+        for (int q = 0; q < 4; ++q)
+        {
+          const Id x = tets[u][q];
+          if (x == key.v[0] || x == key.v[1] || x == key.v[2])
+          {
+            ++on;
+          }
+          else
+          {
+            j = q;
+          }
+        }
+        if (on == 3 && neighbours[u][j] < 0)
+        {
+          neighbours[t][i] = u;
+          neighbours[u][j] = t;
+          break;
+        }
+      }
+    }
+  }
+  return neighbours;
 }
 
 // A face of a removed tet towards a tet that stays (or towards nothing: tet -1).
