@@ -96,16 +96,24 @@ private:
     std::vector<Tet> added;
   };
 
+  // The radius ratios of the new tets are computed only while the choice is still open: most
+  // candidates lose on their first or second tet.
   void Consider(const std::vector<Id>& removed, const std::vector<Tet>& added, Candidate& best) const
   {
-    double before = 1.0, after = 1.0;
+    double before = 1.0;
     for (Id r : removed)
     {
       before = std::min(before, this->Quality[r]);
     }
+    const double needed = std::max(1e-9, best.gain); // the gain must exceed this
+    double after = 1.0;
     for (const Tet& n : added)
     {
       after = std::min(after, this->RR(n));
+      if (!(after - before > needed))
+      {
+        return;
+      }
     }
     const double gain = after - before;
     if (gain > 1e-9 && gain > best.gain)
@@ -136,7 +144,8 @@ private:
     // Valid exactly when the segment d-e crosses the inside of the shared face: the three new
     // tets then have one orientation.
     int sign = 0;
-    std::vector<Tet> added;
+    std::vector<Tet>& added = this->Added;
+    added.clear();
     for (int k = 0; k < 3; ++k)
     {
       const Id x = f[k], y = f[(k + 1) % 3];
@@ -148,7 +157,8 @@ private:
       sign = o;
       added.push_back(o > 0 ? Tet{ x, y, d, e } : Tet{ y, x, d, e });
     }
-    this->Consider({ t, n }, added, best);
+    this->Pair.assign({ t, n });
+    this->Consider(this->Pair, added, best);
   }
 
   // Edge removal: the n tets around an interior edge a-b (a closed ring, n = 3..7) are replaced by
@@ -156,8 +166,10 @@ private:
   // flip, n = 4 the 4-4 flip; for larger rings every fan of the polygon is tried.
   void Try32(Id t, Id a, Id b, Candidate& best) const
   {
-    std::vector<Id> ring{ t };
-    std::vector<Id> polygon; // the third vertex of each face crossed, in ring order
+    std::vector<Id>& ring = this->Ring;
+    std::vector<Id>& polygon = this->Polygon; // the third vertex of each face crossed, in ring order
+    ring.assign(1, t);
+    polygon.clear();
     Id current = t;
     for (int step = 0; step <= MaximumRing; ++step)
     {
@@ -205,7 +217,8 @@ private:
     // Every fan of the polygon (for n = 3 there is one triangle).
     for (std::size_t k = 0; k < (n == 3 ? 1 : n); ++k)
     {
-      std::vector<Tet> added;
+      std::vector<Tet>& added = this->Added;
+      added.clear();
       int signA = 0, signB = 0;
       bool valid = true;
       for (std::size_t m = 1; m + 1 < n && valid; ++m)
@@ -232,6 +245,9 @@ private:
   }
 
   static constexpr int MaximumRing = 7;
+  // Scratch lists of the candidate being built, kept to spare an allocation per candidate.
+  mutable std::vector<Id> Ring, Polygon, Pair;
+  mutable std::vector<Tet> Added;
 };
 
 }

@@ -15,8 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <sstream>
+#include <tuple>
 
 namespace myomesh
 {
@@ -35,17 +35,69 @@ FaceKey Key(Id a, Id b, Id c)
   return key;
 }
 
-// One tetrahedron seen from one of its faces.
+// One tetrahedron seen from one of its faces (the one opposite its vertex `index`).
 struct FaceUse
 {
+  FaceKey key;
   Id tet;
-  Id opposite; // the tetrahedron's vertex not on the face
+  int index;
+  bool operator<(const FaceUse& o) const
+  {
+    return std::tie(this->key, this->tet, this->index) < std::tie(o.key, o.tet, o.index);
+  }
 };
 
-struct FaceRecord
+// Every tetrahedron's faces sorted by vertex set, so that the uses of a face are adjacent, in
+// tetrahedron order. A map of face records, each with its own list of uses, allocated two blocks
+// per face: a tenth of the Delaunay start on the shared ico-xl, whose recovery is checked here.
+class FaceTable
 {
-  Tri face; // the face's vertices in the order of its first use
-  std::vector<FaceUse> uses;
+public:
+  explicit FaceTable(const std::vector<Tet>& tets)
+    : Tets(tets)
+  {
+  }
+  void Add(Id tet, int index) { this->Uses.push_back({ Key(this->Face(tet, index)), tet, index }); }
+  void Sort() { std::sort(this->Uses.begin(), this->Uses.end()); }
+
+  // f(key, first use, number of uses) for every face, in key order.
+  template <typename F>
+  void ForEachFace(F&& f) const
+  {
+    for (std::size_t k = 0; k < this->Uses.size();)
+    {
+      std::size_t end = k + 1;
+      while (end < this->Uses.size() && this->Uses[end].key == this->Uses[k].key)
+      {
+        ++end;
+      }
+      f(this->Uses[k].key, &this->Uses[k], end - k);
+      k = end;
+    }
+  }
+  std::size_t Count(const FaceKey& key) const
+  {
+    const auto range = std::equal_range(this->Uses.begin(), this->Uses.end(), key, ByKey());
+    return static_cast<std::size_t>(range.second - range.first);
+  }
+  // The face's vertices as that tetrahedron sees it, and its vertex off the face.
+  Tri Face(const FaceUse& use) const { return this->Face(use.tet, use.index); }
+  Id Opposite(const FaceUse& use) const { return this->Tets[use.tet][use.index]; }
+
+private:
+  struct ByKey
+  {
+    bool operator()(const FaceUse& u, const FaceKey& k) const { return u.key < k; }
+    bool operator()(const FaceKey& k, const FaceUse& u) const { return k < u.key; }
+  };
+  Tri Face(Id tet, int i) const
+  {
+    const Tet& t = this->Tets[tet];
+    return Tri{ t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4] };
+  }
+  FaceKey Key(const Tri& f) const { return myomesh::Key(f[0], f[1], f[2]); }
+  const std::vector<Tet>& Tets;
+  std::vector<FaceUse> Uses;
 };
 
 double SignedVolume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
@@ -95,7 +147,7 @@ std::ostream& operator<<(std::ostream& os, const Tri& t)
 // Tetrahedra: ids in range and exactly positive (counted in nonPositiveTets); their faces, keyed
 // by vertex set, into `faces`. Returns 6 times the signed mesh volume.
 long double CollectFaces(const std::vector<Vec3>& points, const std::vector<Tet>& tets,
-  std::map<FaceKey, FaceRecord>& faces, Id& nonPositiveTets, ProblemLog& log)
+  FaceTable& faces, Id& nonPositiveTets, ProblemLog& log)
 {
   const Id numberOfPoints = static_cast<Id>(points.size());
   auto validId = [numberOfPoints](Id id) { return id >= 0 && id < numberOfPoints; };
@@ -117,18 +169,12 @@ long double CollectFaces(const std::vector<Vec3>& points, const std::vector<Tet>
                 << ") is " << (exact::Orient3D(a, b, c, d) == 0 ? "flat" : "inverted") << "\n";
     }
     meshVolume6 += SignedVolume6(a, b, c, d);
-    // Face i is the one opposite vertex i.
     for (int i = 0; i < 4; ++i)
     {
-      const Tri face{ tet[(i + 1) % 4], tet[(i + 2) % 4], tet[(i + 3) % 4] };
-      FaceRecord& record = faces[Key(face[0], face[1], face[2])];
-      if (record.uses.empty())
-      {
-        record.face = face;
-      }
-      record.uses.push_back(FaceUse{ t, tet[i] });
+      faces.Add(t, i);
     }
   }
+  faces.Sort();
   return meshVolume6;
 }
 }
@@ -143,14 +189,34 @@ ValidationReport ValidateMesh(
   auto validId = [numberOfPoints](Id id) { return id >= 0 && id < numberOfPoints; };
 
   // Tetrahedra: ids in range and exactly positive; their faces, keyed by vertex set.
-  std::map<FaceKey, FaceRecord> faces;
+  FaceTable faces(tets);
   const long double meshVolume6 = CollectFaces(points, tets, faces, report.nonPositiveTets, log);
   report.meshVolume = static_cast<double>(meshVolume6 / 6.0L);
 
   // Expected boundary: each face once, ids in range. The enclosed volume by the divergence theorem,
   // as a sum of cones from one reference point near the shell (any point gives the same sum; a near
   // one avoids cancellation when the shell is far from the origin).
-  std::map<FaceKey, Id> expected; // vertex set -> index into boundary
+  std::vector<std::pair<FaceKey, Id>> expected; // vertex set -> index into boundary, sorted
+  for (Id f = 0; f < static_cast<Id>(boundary.size()); ++f)
+  {
+    const Tri& face = boundary[f];
+    if (std::all_of(face.begin(), face.end(), validId))
+    {
+      expected.emplace_back(Key(face[0], face[1], face[2]), f);
+    }
+  }
+  std::sort(expected.begin(), expected.end());
+  std::vector<char> repeated(boundary.size(), 0); // a later copy of an earlier face
+  for (std::size_t k = 1; k < expected.size(); ++k)
+  {
+    if (expected[k].first == expected[k - 1].first)
+    {
+      repeated[expected[k].second] = 1;
+    }
+  }
+  expected.erase(std::unique(expected.begin(), expected.end(),
+                   [](const auto& x, const auto& y) { return x.first == y.first; }),
+    expected.end());
   long double shellVolume6 = 0.0L;
   const Vec3* reference = nullptr;
   for (Id f = 0; f < static_cast<Id>(boundary.size()); ++f)
@@ -162,7 +228,7 @@ ValidationReport ValidateMesh(
       log.Add() << "boundary face " << f << " " << face << " has a vertex id out of range\n";
       continue;
     }
-    if (!expected.emplace(Key(face[0], face[1], face[2]), f).second)
+    if (repeated[f])
     {
       // Listed twice: it cannot be a face of exactly one tetrahedron of a valid mesh of this shell.
       ++report.missingBoundaryFaces;
@@ -176,66 +242,67 @@ ValidationReport ValidateMesh(
     shellVolume6 += SignedVolume6(*reference, points[face[0]], points[face[1]], points[face[2]]);
   }
   report.shellVolume = static_cast<double>(shellVolume6 / 6.0L);
+  auto findExpected = [&expected](const FaceKey& key) {
+    const auto it = std::lower_bound(expected.begin(), expected.end(), key,
+      [](const std::pair<FaceKey, Id>& e, const FaceKey& k) { return e.first < k; });
+    return it != expected.end() && it->first == key ? it->second : Id(-1);
+  };
 
   // Faces used once must be expected boundary faces with the tetrahedron inside; faces used twice
   // need their tetrahedra on opposite sides; no face may be used more often.
-  for (const auto& entry : faces)
-  {
-    const FaceRecord& record = entry.second;
-    const auto& uses = record.uses;
-    const Vec3 &a = points[record.face[0]], &b = points[record.face[1]],
-               &c = points[record.face[2]];
-    if (uses.size() > 2)
+  faces.ForEachFace([&](const FaceKey& key, const FaceUse* uses, std::size_t count) {
+    const Tri face = faces.Face(uses[0]);
+    const Vec3 &a = points[face[0]], &b = points[face[1]], &c = points[face[2]];
+    if (count > 2)
     {
       ++report.overusedFaces;
       std::ostringstream& os = log.Add();
-      os << "face " << record.face << " is shared by " << uses.size() << " tets:";
-      for (const FaceUse& use : uses)
+      os << "face " << face << " is shared by " << count << " tets:";
+      for (std::size_t k = 0; k < count; ++k)
       {
-        os << " " << use.tet;
+        os << " " << uses[k].tet;
       }
       os << "\n";
     }
-    else if (uses.size() == 2)
+    else if (count == 2)
     {
-      const int side0 = exact::Orient3D(a, b, c, points[uses[0].opposite]);
-      const int side1 = exact::Orient3D(a, b, c, points[uses[1].opposite]);
+      const int side0 = exact::Orient3D(a, b, c, points[faces.Opposite(uses[0])]);
+      const int side1 = exact::Orient3D(a, b, c, points[faces.Opposite(uses[1])]);
       if (side0 * side1 >= 0)
       {
         ++report.foldedFaces;
-        log.Add() << "interior face " << record.face << ": tets " << uses[0].tet << " and "
+        log.Add() << "interior face " << face << ": tets " << uses[0].tet << " and "
                   << uses[1].tet << " lie on the same side (folded)\n";
       }
     }
     else // used once
     {
-      const auto it = expected.find(entry.first);
-      if (it == expected.end())
+      const Id f = findExpected(key);
+      if (f < 0)
       {
         ++report.extraBoundaryFaces;
-        log.Add() << "face " << record.face << " of tet " << uses[0].tet
+        log.Add() << "face " << face << " of tet " << uses[0].tet
                   << " is on the boundary but is not an expected boundary face\n";
-        continue;
+        return;
       }
-      const Tri& outward = boundary[it->second];
+      const Tri& outward = boundary[f];
       const Vec3 &p = points[outward[0]], &q = points[outward[1]], &r = points[outward[2]];
-      if (exact::Orient3D(p, q, r, points[uses[0].opposite]) >= 0)
+      if (exact::Orient3D(p, q, r, points[faces.Opposite(uses[0])]) >= 0)
       {
         ++report.misorientedBoundaryFaces;
-        log.Add() << "boundary face " << it->second << " " << outward << ": tet " << uses[0].tet
+        log.Add() << "boundary face " << f << " " << outward << ": tet " << uses[0].tet
                   << " is on its outer side\n";
       }
     }
-  }
+  });
   for (const auto& entry : expected)
   {
-    const auto it = faces.find(entry.first);
-    if (it == faces.end() || it->second.uses.size() != 1)
+    const std::size_t count = faces.Count(entry.first);
+    if (count != 1)
     {
       ++report.missingBoundaryFaces;
       log.Add() << "boundary face " << entry.second << " " << boundary[entry.second]
-                << " is used by " << (it == faces.end() ? 0 : it->second.uses.size())
-                << " tets instead of 1\n";
+                << " is used by " << count << " tets instead of 1\n";
     }
   }
 
@@ -330,7 +397,7 @@ RefinedValidationReport ValidateRefinedMesh(const std::vector<Vec3>& points,
   report.tets = static_cast<Id>(tets.size());
   ProblemLog log;
 
-  std::map<FaceKey, FaceRecord> faces;
+  FaceTable faces(tets);
   const long double meshVolume6 = CollectFaces(points, tets, faces, report.nonPositiveTets, log);
   report.meshVolume = static_cast<double>(meshVolume6 / 6.0L);
 
@@ -384,28 +451,25 @@ RefinedValidationReport ValidateRefinedMesh(const std::vector<Vec3>& points,
   }
 
   std::vector<long double> coveredArea(input.size(), 0.0L);
-  for (const auto& entry : faces)
-  {
-    const FaceRecord& record = entry.second;
-    const auto& uses = record.uses;
-    const Vec3 &a = points[record.face[0]], &b = points[record.face[1]],
-               &c = points[record.face[2]];
-    if (uses.size() > 2)
+  faces.ForEachFace([&](const FaceKey&, const FaceUse* uses, std::size_t count) {
+    const Tri face = faces.Face(uses[0]);
+    const Vec3 &a = points[face[0]], &b = points[face[1]], &c = points[face[2]];
+    if (count > 2)
     {
       ++report.overusedFaces;
-      log.Add() << "face " << record.face << " is shared by " << uses.size() << " tets\n";
-      continue;
+      log.Add() << "face " << face << " is shared by " << count << " tets\n";
+      return;
     }
-    if (uses.size() == 2)
+    if (count == 2)
     {
-      const int side0 = exact::Orient3D(a, b, c, points[uses[0].opposite]);
-      const int side1 = exact::Orient3D(a, b, c, points[uses[1].opposite]);
+      const int side0 = exact::Orient3D(a, b, c, points[faces.Opposite(uses[0])]);
+      const int side1 = exact::Orient3D(a, b, c, points[faces.Opposite(uses[1])]);
       if (side0 * side1 >= 0)
       {
         ++report.foldedFaces;
-        log.Add() << "interior face " << record.face << " is folded\n";
+        log.Add() << "interior face " << face << " is folded\n";
       }
-      continue;
+      return;
     }
     ++report.boundaryFaces;
     const Vec3 centroid{ (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0,
@@ -431,20 +495,20 @@ RefinedValidationReport ValidateRefinedMesh(const std::vector<Vec3>& points,
     if (found < 0)
     {
       ++report.boundaryFacesOffInput;
-      log.Add() << "boundary face " << record.face << " of tet " << uses[0].tet
+      log.Add() << "boundary face " << face << " of tet " << uses[0].tet
                 << " lies on no input triangle\n";
-      continue;
+      return;
     }
     report.maximumPointDistance = std::max(report.maximumPointDistance, distance);
     const InputTriangle& t = input[found];
-    if (exact::Orient3D(t.p, t.q, t.r, points[uses[0].opposite]) >= 0)
+    if (exact::Orient3D(t.p, t.q, t.r, points[faces.Opposite(uses[0])]) >= 0)
     {
       ++report.misorientedBoundaryFaces;
-      log.Add() << "boundary face " << record.face << ": tet " << uses[0].tet
+      log.Add() << "boundary face " << face << ": tet " << uses[0].tet
                 << " is on the outer side of input triangle " << found << "\n";
     }
     coveredArea[found] += 0.5L * Norm(Cross(Sub(b, a), Sub(c, a)));
-  }
+  });
   for (std::size_t k = 0; k < input.size(); ++k)
   {
     const long double area = 0.5L * std::sqrt(static_cast<long double>(input[k].normal2));
