@@ -106,7 +106,7 @@ Mesher options (vtkMyocardiumMesher):
   --max-cavity-growth N  times a cavity may absorb neighbouring tetrahedra (0..1000, default 8)
   --max-tests-per-face N work budget of one run: candidate tests (a node judged, or an
                          intersection test) per input face, at least 250 faces counted
-                         (default 4000; successful runs take 40..1100); a run that uses it
+                         (default 2000; successful runs take 40..2000); a run that uses it
                          up fails and the next variant starts
   --front-point-radius-ratio R
                          the front places a new interior point where the best existing node

@@ -427,13 +427,13 @@
                             label="Maximum Tests Per Face"
                             command="SetMaximumTestsPerFace"
                             number_of_elements="1"
-                            default_values="4000"
+                            default_values="2000"
                             panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100000" />
         <Documentation>
           Work budget of one meshing run, in candidate tests (a candidate node judged, or one
           intersection test) per input face, counting at least 250 faces. A run that uses it up
-          fails and the next retry variant starts. Successful runs take 40 to 1100 per face.
+          fails and the next retry variant starts. Successful runs take 40 to 2000 per face.
         </Documentation>
       </IdTypeVectorProperty>
 

@@ -156,8 +156,8 @@ public:
   /**
    * Work budget of one meshing run, in candidate tests (a candidate node judged against the
    * front's restrictions, or one exact intersection test) per input face, counting at least 250
-   * faces; default 4000. A run that uses it up fails and the next retry variant starts; when every
-   * variant has failed the filter reports an error. Successful runs take 40 to 1100 per face; the
+   * faces; default 2000. A run that uses it up fails and the next retry variant starts; when every
+   * variant has failed the filter reports an error. Successful runs take 40 to 2000 per face; the
    * budget bounds the time a surface the mesher cannot handle takes to be refused, and being a
    * count rather than a clock, the outcome does not depend on the machine.
    */
@@ -318,7 +318,7 @@ protected:
   vtkTypeUInt64 Seed = 0;
   vtkIdType MaximumNumberOfSteps = -1;
   int MaximumCavityGrowth = 8;
-  vtkIdType MaximumTestsPerFace = 4000;
+  vtkIdType MaximumTestsPerFace = 2000;
   double FrontPointRadiusRatio = 0.1;
   bool ImproveQuality = true;
   double SliverRadiusRatio = 0.01;

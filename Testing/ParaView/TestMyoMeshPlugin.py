@@ -235,7 +235,7 @@ def main():
               "no input property %s" % name)
     check(phantom.Shape == "Truncated ellipsoid" and phantom.Scale == 1.0, "phantom defaults")
     check(abs(mesher.FrontPointRadiusRatio - 0.1) < 1e-12, "FrontPointRadiusRatio %s" % mesher.FrontPointRadiusRatio)
-    check(mesher.MaximumTestsPerFace == 4000, "MaximumTestsPerFace %s" % mesher.MaximumTestsPerFace)
+    check(mesher.MaximumTestsPerFace == 2000, "MaximumTestsPerFace %s" % mesher.MaximumTestsPerFace)
     check(mesher.MaximumEdgeLength == 0.0, "MaximumEdgeLength %s" % mesher.MaximumEdgeLength)
     check(abs(mesher.SliverRadiusRatio - 0.01) < 1e-12, "SliverRadiusRatio %s" % mesher.SliverRadiusRatio)
     for name in ("MaximumCavityGrowth", "MaximumTestsPerFace", "Seed", "MaximumNumberOfSteps",
