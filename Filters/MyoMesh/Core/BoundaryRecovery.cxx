@@ -418,17 +418,44 @@ public:
   bool Fill(std::vector<Tet>& out)
   {
     out.clear();
-    return this->Faces.size() <= MaximumFaces && this->Search(this->Faces, out);
+    if (this->Faces.size() > MaximumFaces)
+    {
+      return false;
+    }
+    std::vector<FaceKey> keys;
+    for (const Tri& face : this->Faces)
+    {
+      keys.emplace_back(face);
+    }
+    Table table(this->Faces.size(), std::vector<Id>(this->Vertices.size()));
+    for (std::size_t f = 0; f < this->Faces.size(); ++f)
+    {
+      for (std::size_t k = 0; k < this->Vertices.size(); ++k)
+      {
+        table[f][k] = this->Test(this->Faces, keys, f, this->Vertices[k]);
+      }
+    }
+    return this->Search(this->Faces, keys, table, out);
   }
 
 private:
-  bool Valid(const std::vector<Tri>& faces, std::size_t f, Id v) const
+  // What is known of the tet on face f with apex k at one step of the search: it fits, it never
+  // can (apex behind the face or a vertex inside: fixed by the face and the apex), or it
+  // conflicts with face g of that step. A child step has its parent's faces minus those the new
+  // tet closed, plus the new tet's other faces: a fit only needs testing against the new faces
+  // (losing faces removes constraints), and a conflict holds while face g is there. Testing
+  // every pair at every step afresh was nearly all of the recovery's time on the shared land-l.
+  static constexpr Id Fits = -2;
+  static constexpr Id Never = -1;
+  using Table = std::vector<std::vector<Id>>;
+
+  Id Test(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f, Id v) const
   {
     const Tri& base = faces[f];
     if (v == base[0] || v == base[1] || v == base[2] ||
       exact::Orient3D(P[base[0]], P[base[1]], P[base[2]], P[v]) <= 0)
     {
-      return false;
+      return Never;
     }
     const Tet tet{ base[0], base[1], base[2], v };
     for (Id w : this->Vertices)
@@ -436,36 +463,46 @@ private:
       if (w != tet[0] && w != tet[1] && w != tet[2] && w != tet[3] &&
         exact::StrictlyInsideTet(P[tet[0]], P[tet[1]], P[tet[2]], P[tet[3]], P[w]))
       {
-        return false;
+        return Never;
       }
     }
+    return this->Conflict(faces, keys, f, v, 0);
+  }
+
+  // The first of faces[first..] the tet on face f with apex v conflicts with, or Fits.
+  Id Conflict(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f, Id v,
+    std::size_t first) const
+  {
+    const Tet tet{ faces[f][0], faces[f][1], faces[f][2], v };
     for (int i = 0; i < 3; ++i)
     {
       const Tri side = OutwardFace(tet, i);
-      for (std::size_t g = 0; g < faces.size(); ++g)
+      const FaceKey sideKey(side);
+      for (std::size_t g = first; g < faces.size(); ++g)
       {
         if (g == f)
         {
           continue;
         }
-        if (FaceKey(faces[g]) == FaceKey(side))
+        if (keys[g] == sideKey)
         {
           if (SameOrientation(faces[g], side))
           {
-            return false; // would cover that face from the wrong side
+            return static_cast<Id>(g); // would cover that face from the wrong side
           }
           continue; // closes it
         }
         if (exact::TrianglesConflict(P, side, faces[g]))
         {
-          return false;
+          return static_cast<Id>(g);
         }
       }
     }
-    return true;
+    return Fits;
   }
 
-  bool Search(const std::vector<Tri>& faces, std::vector<Tet>& out)
+  bool Search(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Table& table,
+    std::vector<Tet>& out)
   {
     if (faces.empty())
     {
@@ -475,39 +512,40 @@ private:
     {
       return false;
     }
-    std::size_t best = 0;
-    std::vector<Id> bestApexes;
+    // The face with the fewest apexes first (the earliest of them on a tie); none for one: fail.
+    std::size_t best = 0, fewest = 0;
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      std::vector<Id> apexes;
-      for (Id v : this->Vertices)
-      {
-        if (this->Valid(faces, f, v))
-        {
-          apexes.push_back(v);
-        }
-      }
-      if (apexes.empty())
+      const std::size_t count = static_cast<std::size_t>(std::count(table[f].begin(), table[f].end(), Fits));
+      if (count == 0)
       {
         return false;
       }
-      if (f == 0 || apexes.size() < bestApexes.size())
+      if (f == 0 || count < fewest)
       {
         best = f;
-        bestApexes = apexes;
+        fewest = count;
       }
     }
-    for (Id v : bestApexes)
+    for (std::size_t a = 0; a < this->Vertices.size(); ++a)
     {
-      const Tet tet{ faces[best][0], faces[best][1], faces[best][2], v };
+      if (table[best][a] != Fits)
+      {
+        continue;
+      }
+      const Tet tet{ faces[best][0], faces[best][1], faces[best][2], this->Vertices[a] };
+      const std::array<FaceKey, 3> sides{ FaceKey(OutwardFace(tet, 0)), FaceKey(OutwardFace(tet, 1)),
+        FaceKey(OutwardFace(tet, 2)) };
       std::vector<Tri> next;
-      std::vector<char> closed(3, 0);
+      std::vector<FaceKey> nextKeys;
+      std::vector<Id> moved(faces.size(), -1); // a parent face's index in the child, -1 closed
+      std::array<char, 3> closed{ 0, 0, 0 };
       for (std::size_t g = 0; g < faces.size(); ++g)
       {
         bool keep = g != best;
         for (int i = 0; i < 3 && keep; ++i)
         {
-          if (FaceKey(faces[g]) == FaceKey(OutwardFace(tet, i)))
+          if (keys[g] == sides[i])
           {
             keep = false;
             closed[i] = 1;
@@ -515,18 +553,53 @@ private:
         }
         if (keep)
         {
+          moved[g] = static_cast<Id>(next.size());
           next.push_back(faces[g]);
+          nextKeys.push_back(keys[g]);
         }
       }
+      const std::size_t firstNew = next.size();
       for (int i = 0; i < 3; ++i)
       {
         if (!closed[i])
         {
           next.push_back(OutwardFace(tet, i)); // away from the tet: into the part still unfilled
+          nextKeys.push_back(sides[i]);
+        }
+      }
+      Table nextTable(next.size());
+      for (std::size_t g = 0; g < faces.size(); ++g)
+      {
+        if (moved[g] < 0)
+        {
+          continue;
+        }
+        const std::size_t c = static_cast<std::size_t>(moved[g]);
+        std::vector<Id>& row = nextTable[c];
+        row = table[g];
+        for (std::size_t k = 0; k < row.size(); ++k)
+        {
+          if (row[k] == Fits)
+          {
+            row[k] = this->Conflict(next, nextKeys, c, this->Vertices[k], firstNew);
+          }
+          else if (row[k] >= 0)
+          {
+            const Id blamed = moved[row[k]];
+            row[k] = blamed >= 0 ? blamed : this->Conflict(next, nextKeys, c, this->Vertices[k], 0);
+          }
+        }
+      }
+      for (std::size_t c = firstNew; c < next.size(); ++c)
+      {
+        nextTable[c].resize(this->Vertices.size());
+        for (std::size_t k = 0; k < this->Vertices.size(); ++k)
+        {
+          nextTable[c][k] = this->Test(next, nextKeys, c, this->Vertices[k]);
         }
       }
       out.push_back(tet);
-      if (this->Search(next, out))
+      if (this->Search(next, nextKeys, nextTable, out))
       {
         return true;
       }
