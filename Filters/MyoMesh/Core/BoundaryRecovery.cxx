@@ -427,12 +427,15 @@ public:
     {
       keys.emplace_back(face);
     }
-    Table table(this->Faces.size(), std::vector<Id>(this->Vertices.size()));
+    // A face without an apex ends the search at its first step (most calls: the part cannot be
+    // filled from its own vertices), so the rows after it are not needed.
+    Table table(this->Faces.size());
     for (std::size_t f = 0; f < this->Faces.size(); ++f)
     {
-      for (std::size_t k = 0; k < this->Vertices.size(); ++k)
+      if (!this->Row(this->Faces, keys, f, table[f]))
       {
-        table[f][k] = this->Test(this->Faces, keys, f, this->Vertices[k]);
+        ++this->Steps;
+        return false;
       }
     }
     return this->Search(this->Faces, keys, table, out);
@@ -467,6 +470,20 @@ private:
       }
     }
     return this->Conflict(faces, keys, f, v, 0);
+  }
+
+  // Face f's tests against every vertex; false when none fits.
+  bool Row(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
+    std::vector<Id>& row) const
+  {
+    row.resize(this->Vertices.size());
+    bool any = false;
+    for (std::size_t k = 0; k < this->Vertices.size(); ++k)
+    {
+      row[k] = this->Test(faces, keys, f, this->Vertices[k]);
+      any = any || row[k] == Fits;
+    }
+    return any;
   }
 
   // The first of faces[first..] the tet on face f with apex v conflicts with, or Fits.
@@ -567,7 +584,21 @@ private:
           nextKeys.push_back(sides[i]);
         }
       }
+      // The new faces first: one without an apex fails the child at its first step.
       Table nextTable(next.size());
+      bool open = true;
+      for (std::size_t c = firstNew; c < next.size() && open; ++c)
+      {
+        open = this->Row(next, nextKeys, c, nextTable[c]);
+      }
+      if (!open)
+      {
+        if (++this->Steps > MaximumSteps)
+        {
+          return false;
+        }
+        continue;
+      }
       for (std::size_t g = 0; g < faces.size(); ++g)
       {
         if (moved[g] < 0)
@@ -588,14 +619,6 @@ private:
             const Id blamed = moved[row[k]];
             row[k] = blamed >= 0 ? blamed : this->Conflict(next, nextKeys, c, this->Vertices[k], 0);
           }
-        }
-      }
-      for (std::size_t c = firstNew; c < next.size(); ++c)
-      {
-        nextTable[c].resize(this->Vertices.size());
-        for (std::size_t k = 0; k < this->Vertices.size(); ++k)
-        {
-          nextTable[c][k] = this->Test(next, nextKeys, c, this->Vertices[k]);
         }
       }
       out.push_back(tet);

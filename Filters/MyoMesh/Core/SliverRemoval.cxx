@@ -214,42 +214,37 @@ private:
   // inside; false when that would cross the boundary or grow past MaximumCavity.
   bool SeenCavity(Id sliver, const Vec3& p, std::vector<Id>& cavity) const
   {
-    cavity = { sliver };
-    for (bool grew = true; grew;)
+    // The smallest set closed under "the tet behind a face p does not see joins": each tet's
+    // faces are looked at once, when it joins (looking at every face of the cavity again after
+    // each growth made this the largest cost of the shared land-xl's mesh).
+    cavity = { sliver }; // sorted
+    std::vector<Id> open{ sliver };
+    while (!open.empty())
     {
-      grew = false;
-      std::vector<Id> add;
-      for (Id c : cavity)
+      const Id c = open.back();
+      open.pop_back();
+      for (int i = 0; i < 4; ++i)
       {
-        for (int i = 0; i < 4; ++i)
+        const Id n = this->Neighbours[c][i];
+        if (n >= 0 && std::binary_search(cavity.begin(), cavity.end(), n))
         {
-          const Id n = this->Neighbours[c][i];
-          if (n >= 0 && std::binary_search(cavity.begin(), cavity.end(), n))
-          {
-            continue;
-          }
-          const Tri f = OutwardFace(this->T[c], i);
-          if (exact::Orient3D(P[f[1]], P[f[0]], P[f[2]], p) > 0)
-          {
-            continue;
-          }
-          if (n < 0)
-          {
-            return false;
-          }
-          add.push_back(n);
+          continue;
         }
-      }
-      if (!add.empty())
-      {
-        cavity.insert(cavity.end(), add.begin(), add.end());
-        std::sort(cavity.begin(), cavity.end());
-        cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
-        grew = true;
+        const Tri f = OutwardFace(this->T[c], i);
+        if (exact::Orient3D(P[f[1]], P[f[0]], P[f[2]], p) > 0)
+        {
+          continue;
+        }
+        if (n < 0)
+        {
+          return false;
+        }
+        cavity.insert(std::lower_bound(cavity.begin(), cavity.end(), n), n);
         if (cavity.size() > MaximumCavity)
         {
           return false;
         }
+        open.push_back(n);
       }
     }
     return true;
