@@ -726,6 +726,9 @@ void WriteData(vtkDataObject* data, const std::string& path, bool unstructured)
     else
       xml = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
     xml->SetFileName(path.c_str());
+    // zlib's fastest level: the default (5) spent 6 % of the shared ico-xl's whole run
+    // compressing, for files only a few percent smaller.
+    xml->SetCompressionLevel(1);
     write = [xml]() { return xml->Write(); };
     writer = xml;
   }

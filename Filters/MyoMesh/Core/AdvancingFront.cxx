@@ -11,6 +11,7 @@
 #include "Quality.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -1087,9 +1088,15 @@ void FrontMesher::Snapshot(MeshResult& result)
 
 std::string FrontMesher::ExhaustedMessage() const
 {
+  // How far it got tells a thrashing front (most of the volume filled, a few cracks left) from
+  // one that never got going.
+  const double filled = this->ShellVolume > 0.0 ? 100.0 * this->FilledVolume / this->ShellVolume : 0.0;
+  char percent[32];
+  std::snprintf(percent, sizeof(percent), "%.1f", filled);
   return "the run exceeded its work limit (" + std::to_string(this->TestLimit) +
     " candidate tests, MaximumTestsPerFace " + std::to_string(this->Options.maximumTestsPerFace) +
-    " per input face)";
+    " per input face) with " + std::to_string(this->Tets.AliveCount()) + " tetrahedra built, " +
+    percent + " % of the volume, and " + std::to_string(this->Front->Count()) + " frontier faces left";
 }
 
 bool FrontMesher::Run(MeshResult& result, std::string& error)
@@ -1116,8 +1123,7 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
     {
       if (this->Exhausted)
       {
-        error = this->ExhaustedMessage() + " while closing cavities, " +
-          std::to_string(this->Front->Count()) + " frontier faces left";
+        error = this->ExhaustedMessage() + ", while closing cavities";
       }
       return false;
     }
