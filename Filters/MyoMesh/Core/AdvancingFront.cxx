@@ -7,6 +7,7 @@
 #include "SliverRemoval.h"
 #include "Smoothing.h"
 #include "TetReplacement.h"
+#include "VectorMath.h"
 #include "Predicates.h"
 #include "Quality.h"
 
@@ -41,16 +42,6 @@ void InsertSorted(std::vector<Id>& list, Id value)
 Tri Reversed(const Tri& t)
 {
   return Tri{ t[0], t[2], t[1] };
-}
-
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return Vec3{ a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 }

@@ -41,6 +41,7 @@
 #include "MeshValidation.h"
 #include "Predicates.h"
 #include "Quality.h"
+#include "VectorMath.h"
 #include "TetComplex.h"
 #include "TetReplacement.h"
 
@@ -434,7 +435,6 @@ public:
     {
       if (!this->Row(this->Faces, keys, f, table[f]))
       {
-        ++this->Steps;
         return false;
       }
     }
@@ -843,10 +843,9 @@ private:
       centre[k] = (a[k] + b[k] + c[k] + d[k]) / 4.0;
     }
     // Off the quad's mean plane on both sides: only points in the part are used.
-    const Vec3 u{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const Vec3 w{ d[0] - b[0], d[1] - b[1], d[2] - b[2] };
-    normal = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
-    const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    const Vec3 u = Sub(c, a), w = Sub(d, b);
+    normal = Cross(u, w);
+    const double len = Norm(normal);
     if (!(len > 0.0))
     {
       return false;
@@ -1297,8 +1296,15 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
         outside = outside && (onQuad(v) || side(v) > 0);
       }
     }
-    const Id a = Apex(quad[0], Tri{ b, b, b }); // the edge's ends: quad[0] but b
-    const Id c = quad[0][0] + quad[0][1] + quad[0][2] - a - b;
+    Id ends[2], n = 0; // the edge's ends: quad[0] but b
+    for (Id v : quad[0])
+    {
+      if (v != b)
+      {
+        ends[n++] = v;
+      }
+    }
+    const Id a = ends[0], c = ends[1];
     for (Id apex : { a, c })
     {
       bool kept = false;

@@ -1,6 +1,7 @@
 #include "Kernel.h"
 
 #include "Predicates.h"
+#include "VectorMath.h"
 
 #include <CGAL/Gmpzf.h>
 #include <CGAL/QP_functions.h>
@@ -61,10 +62,8 @@ bool KernelCentre(
   for (const Tri& f : faces)
   {
     const Vec3 a = local(f[0]), b = local(f[1]), c = local(f[2]);
-    const Vec3 u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const Vec3 w{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    Vec3 n{ u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    Vec3 n = Cross(Sub(b, a), Sub(c, a));
+    const double len = Norm(n);
     if (!(len > 0.0))
     {
       return false;
@@ -75,7 +74,7 @@ bool KernelCentre(
       lp.set_a(k, row, n[k]);
     }
     lp.set_a(3, row, -1.0);
-    lp.set_b(row, n[0] * a[0] + n[1] * a[1] + n[2] * a[2]);
+    lp.set_b(row, Dot(n, a));
     ++row;
   }
   lp.set_l(3, true, 0.0);

@@ -11,6 +11,7 @@
 #include "MeshValidation.h"
 
 #include "Predicates.h"
+#include "VectorMath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -331,8 +332,7 @@ ValidationReport ValidateMesh(
   report.message = log.Text();
   if (report.foldedFaces > 0)
   {
-    // No counter of its own in ValidationReport: say it in the message, which is what a reader
-    // sees.
+    // First in the message: the folded faces' own lines may be past the dozen it lists.
     report.message = std::to_string(report.foldedFaces) + " folded interior faces\n" + report.message;
   }
   return report;
@@ -343,23 +343,6 @@ namespace myomesh
 {
 namespace
 {
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double Norm(const Vec3& a)
-{
-  return std::sqrt(Dot(a, a));
-}
-
 // An input triangle prepared for point-on-triangle tests.
 struct InputTriangle
 {

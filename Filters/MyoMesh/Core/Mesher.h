@@ -59,9 +59,10 @@ struct MesherOptions
   // or one intersection test) per input face (at least 250 faces): past it the run fails and the
   // next variant starts. Successful runs take 40 to 2000 per face (thin 40, the shared ico-m 1074,
   // the benchmark's ico-m between 1500 and 2000); failing ones go on for many thousands, and
-  // every test past the budget is time before the next variant (4000 cost the default front on
-  // the shared ico-l 42 s against 19 s at 1500; its Delaunay start takes 2.5 s). It keeps an input the mesher cannot handle from running on for an hour or
-  // more, and being a count, not a clock, it gives the same outcome on every machine.
+  // every test past the budget is time before the next variant (the front alone on the shared
+  // ico-l: 50.9 s at 4000, 33.8 s at 2000, 81.3 % and 78.6 % of the volume filled; its Delaunay
+  // start takes 1.6 s). It keeps an input the mesher cannot handle from running on for an hour
+  // or more, and being a count, not a clock, it gives the same outcome on every machine.
   Id maximumTestsPerFace = 2000;
   // 2-3 and 3-2 flips and edge removal on the finished mesh, worst tet first (never touching the
   // boundary), and smoothing of the interior points; false gives the paper's output as the front

@@ -3,6 +3,8 @@
 // against large coordinates) nor on its size (no under- or overflow for tiny or huge elements).
 #include "Quality.h"
 
+#include "VectorMath.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -13,26 +15,6 @@ namespace myomesh
 namespace
 {
 constexpr double DegreesPerRadian = 57.295779513082320876798; // 180 / pi
-
-Vec3 Sub(const Vec3& p, const Vec3& q)
-{
-  return { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
-}
-
-Vec3 Cross(const Vec3& p, const Vec3& q)
-{
-  return { p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0] };
-}
-
-double Dot(const Vec3& p, const Vec3& q)
-{
-  return p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
-}
-
-double Norm(const Vec3& p)
-{
-  return std::sqrt(Dot(p, p));
-}
 
 Vec3 Scale(const Vec3& p, double s)
 {

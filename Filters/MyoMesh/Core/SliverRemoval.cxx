@@ -6,6 +6,7 @@
 #include "Quality.h"
 #include "TetComplex.h"
 #include "TetReplacement.h"
+#include "VectorMath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -161,15 +162,15 @@ private:
     {
       const Tri f = OutwardFace(t, i);
       const Vec3 &a = P[f[0]], &b = P[f[1]], &c = P[f[2]];
-      const Vec3 u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      const Vec3 n{ u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
-      const double area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      const Vec3 u = Sub(b, a);
+      const Vec3 n = Cross(u, Sub(c, a));
+      const double area = Norm(n);
       if (area > largest)
       {
         largest = area;
         normal = { n[0] / area, n[1] / area, n[2] / area };
       }
-      edge += std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) / 4.0;
+      edge += Norm(u) / 4.0;
     }
     if (!(largest > 0.0))
     {

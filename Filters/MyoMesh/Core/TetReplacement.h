@@ -9,23 +9,27 @@
 #include "TetComplex.h"
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace myomesh
 {
 using TetNeighbours = std::array<Id, 4>;
 
-// Which face of `tet` has the vertices of `key`, or -1.
+// Which face of `tet` has the vertices of `key`, or -1: the one opposite its vertex off the key.
 inline int FaceIndexOf(const Tet& tet, const FaceKey& key)
 {
-  for (int i = 0; i < 4; ++i)
+  int off = -1, on = 0;
+  for (int q = 0; q < 4; ++q)
   {
-    if (FaceKey(OutwardFace(tet, i)) == key)
+    if (tet[q] == key.v[0] || tet[q] == key.v[1] || tet[q] == key.v[2])
     {
-      return i;
+      ++on;
+    }
+    else
+    {
+      off = q;
     }
   }
-  return -1;
+  return on == 3 ? off : -1;
 }
 
 // Face adjacency of a whole mesh, found once (the local edits keep it up to date): the other tet
@@ -86,21 +90,8 @@ inline std::vector<TetNeighbours> FaceNeighbours(const std::vector<Tet>& tets)
         {
           continue;
         }
-        int j = -1; // the vertex of u not on the face: the face is opposite it
-        int on = 0;
-        for (int q = 0; q < 4; ++q)
-        {
-          const Id x = tets[u][q];
-          if (x == key.v[0] || x == key.v[1] || x == key.v[2])
-          {
-            ++on;
-          }
-          else
-          {
-            j = q;
-          }
-        }
-        if (on == 3 && neighbours[u][j] < 0)
+        const int j = FaceIndexOf(tets[u], key);
+        if (j >= 0 && neighbours[u][j] < 0)
         {
           neighbours[t][i] = u;
           neighbours[u][j] = t;

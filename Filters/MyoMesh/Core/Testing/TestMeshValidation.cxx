@@ -224,6 +224,7 @@ int main()
     const ValidationReport r = ValidateMesh(p, folded, exposed);
     Print("folded", r);
     MYOMESH_CHECK(!r.valid);
+    MYOMESH_CHECK(r.foldedFaces == 1);
     MYOMESH_CHECK(OnlyVolumeWrong(r));
     MYOMESH_CHECK(r.message.find("folded") != std::string::npos);
   }
