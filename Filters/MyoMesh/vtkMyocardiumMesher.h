@@ -157,9 +157,11 @@ public:
    * Work budget of one meshing run, in candidate tests (a candidate node judged against the
    * front's restrictions, or one exact intersection test) per input face, counting at least 250
    * faces; default 2000. A run that uses it up fails and the next retry variant starts; when every
-   * variant has failed the filter reports an error. Successful runs take 40 to 2000 per face; the
-   * budget bounds the time a surface the mesher cannot handle takes to be refused, and being a
-   * count rather than a clock, the outcome does not depend on the machine.
+   * variant has failed the filter reports an error. A run also fails early when it stalls: under
+   * 90 % of the volume filled and less than 1 % more over the last eighth of the budget.
+   * Successful runs take 40 to 2000 per face; the budget bounds the time a surface the mesher
+   * cannot handle takes to be refused, and being a count rather than a clock, the outcome does
+   * not depend on the machine.
    */
   vtkSetClampMacro(MaximumTestsPerFace, vtkIdType, 1, VTK_ID_MAX / 1000000);
   vtkGetMacro(MaximumTestsPerFace, vtkIdType);

@@ -236,7 +236,42 @@ bool FrontMesher::Aborted()
   {
     this->Exhausted = true;
   }
+  else if (this->Stats.candidateTests >= this->NextProgressCheck)
+  {
+    this->CheckProgress();
+  }
   return this->Stopped || this->Exhausted;
+}
+
+void FrontMesher::CheckProgress()
+{
+  // A failing front does not run out of room at the end: it stalls early and spends the rest of
+  // its budget on slivers. Measured with the budget in sixty-fourths on the shared cases and the
+  // benchmark's (candidate tests, filled volume): the runs that fail stop gaining below 85 % of
+  // the volume (land-m 83 %, ico-l 79 %, ico-xl 11.5 %, land-xl 9.5 %: they then gain 0.0-0.5 %
+  // per eighth of the budget until it is spent), while every run that succeeds either gains more
+  // than 3.6 % per eighth (the benchmark's ico-m while its front is below 15 %) or is above 91 %.
+  // So a run whose best filled fraction is under 90 % and rose by less than 1 % of the volume over
+  // the last eighth of the budget fails now, as if exhausted. Its best fraction, not the current
+  // one: growing a cavity removes tets, and that is not a stall. In candidate tests, not seconds,
+  // so that the outcome is the same on every machine.
+  const double filled = this->ShellVolume > 0.0 ? this->FilledVolume / this->ShellVolume : 1.0;
+  this->BestFilled = std::max(this->BestFilled, filled);
+  this->Progress.push_back({ this->Stats.candidateTests, this->BestFilled });
+  this->NextProgressCheck = this->Stats.candidateTests + std::max<Id>(1, this->TestLimit / 64);
+  const Id window = std::max<Id>(1, this->TestLimit / 8);
+  while (this->ProgressWindowStart + 1 < this->Progress.size() &&
+    this->Progress[this->ProgressWindowStart + 1].tests <= this->Stats.candidateTests - window)
+  {
+    ++this->ProgressWindowStart;
+  }
+  const ProgressSample& then = this->Progress[this->ProgressWindowStart];
+  if (this->Stats.candidateTests - then.tests >= window && this->BestFilled < 0.9 &&
+    this->BestFilled - then.bestFilled < 0.01)
+  {
+    this->Exhausted = true;
+    this->StalledAfter = this->Stats.candidateTests - then.tests;
+  }
 }
 
 double FrontMesher::ObjectiveValue(const Tri& face, Id d, Objective objective) const
@@ -1084,10 +1119,18 @@ std::string FrontMesher::ExhaustedMessage() const
   const double filled = this->ShellVolume > 0.0 ? 100.0 * this->FilledVolume / this->ShellVolume : 0.0;
   char percent[32];
   std::snprintf(percent, sizeof(percent), "%.1f", filled);
-  return "the run exceeded its work limit (" + std::to_string(this->TestLimit) +
-    " candidate tests, MaximumTestsPerFace " + std::to_string(this->Options.maximumTestsPerFace) +
-    " per input face) with " + std::to_string(this->Tets.AliveCount()) + " tetrahedra built, " +
+  const std::string reached = std::to_string(this->Tets.AliveCount()) + " tetrahedra built, " +
     percent + " % of the volume, and " + std::to_string(this->Front->Count()) + " frontier faces left";
+  const std::string budget = ", MaximumTestsPerFace " +
+    std::to_string(this->Options.maximumTestsPerFace) + " per input face)";
+  if (this->StalledAfter > 0)
+  {
+    return "the run stalled: its last " + std::to_string(this->StalledAfter) +
+      " candidate tests (an eighth of its work limit of " + std::to_string(this->TestLimit) +
+      budget + " filled less than 1 % of the volume, with " + reached;
+  }
+  return "the run exceeded its work limit (" + std::to_string(this->TestLimit) + " candidate tests" +
+    budget + " with " + reached;
 }
 
 bool FrontMesher::Run(MeshResult& result, std::string& error)

@@ -38,7 +38,7 @@ public:
   FrontMesher(const Shell& shell, const MesherOptions& options, const MesherCallbacks& callbacks);
 
   bool Run(MeshResult& result, std::string& error);
-  // After Run: whether it stopped because its budget of candidate tests was spent.
+  // After Run: whether it stopped because its budget of candidate tests was spent or it stalled.
   bool WorkLimitReached() const { return this->Exhausted; }
 
 private:
@@ -97,6 +97,8 @@ private:
   bool StepLimitReached() const;
   // True once the user aborted or the run used up its budget of candidate tests.
   bool Aborted();
+  // Every sixty-fourth of the budget: ends a run that has stopped filling the shell (Exhausted).
+  void CheckProgress();
   std::string ExhaustedMessage() const;
 
   // --- cavities (Cavity.cxx, DelaunayFill.cxx)
@@ -166,8 +168,18 @@ private:
   Vec3 SeedPoint{ 0, 0, 0 }; // centre of the initial tetrahedron's epicardial face
   Id PendingFace = -1; // the face that would have been advanced next when a step limit hit
   bool Stopped = false;   // the user aborted
-  bool Exhausted = false; // the run's work budget is spent: it fails, and the next variant runs
+  bool Exhausted = false; // the run's work budget is spent, or it stalled: it fails, and the next variant runs
   Id TestLimit = 0;
+  struct ProgressSample
+  {
+    Id tests;
+    double bestFilled;
+  };
+  std::vector<ProgressSample> Progress; // at each CheckProgress
+  std::size_t ProgressWindowStart = 0;  // the last sample an eighth of the budget back
+  Id NextProgressCheck = 0;
+  double BestFilled = 0.0;
+  Id StalledAfter = 0; // > 0: the run stalled, after this many tests without progress
   Id WorkLimit = 0;
   Id PointLimit = 0; // cap on the points the front may place
 };

@@ -62,7 +62,8 @@ struct MesherOptions
   // every test past the budget is time before the next variant (the front alone on the shared
   // ico-l: 50.9 s at 4000, 33.8 s at 2000, 81.3 % and 78.6 % of the volume filled; its Delaunay
   // start takes 1.6 s). It keeps an input the mesher cannot handle from running on for an hour
-  // or more, and being a count, not a clock, it gives the same outcome on every machine.
+  // or more, and being a count, not a clock, it gives the same outcome on every machine. A run
+  // that stalls (FrontMesher::CheckProgress) fails before spending it all.
   Id maximumTestsPerFace = 2000;
   // 2-3 and 3-2 flips and edge removal on the finished mesh, worst tet first (never touching the
   // boundary), and smoothing of the interior points; false gives the paper's output as the front

@@ -2,6 +2,8 @@
 #include "CoreTestUtilities.h"
 #include "MeshValidation.h"
 #include "Mesher.h"
+#include "ShellPreparation.h"
+#include "TestShells.h"
 
 #include <chrono>
 #include <cmath>
@@ -179,6 +181,29 @@ int main(int argc, char* argv[])
     options.maximumTestsPerFace = MesherOptions().maximumTestsPerFace;
     MYOMESH_CHECK(MeshShell(shell, options, result, error));
     MYOMESH_CHECK(result.stats.candidateTests < options.maximumTestsPerFace * 250);
+  }
+  {
+    // A front that stops filling the shell fails long before its budget is spent. This staggered
+    // LV (1216 faces) is one: measured, the front alone reaches 74.5 % of the volume and then
+    // gains less than 1 % per eighth of the budget; the rule ends it after 0.17 s instead of
+    // letting it run through all 2.4 million tests. (No variant meshes this shell, with or
+    // without the rule: every one ends in the cavity stage. The rule makes that 3.6 s -> 1.0 s.)
+    Shell shell;
+    std::string error;
+    MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 16, 18),
+      myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 16, 20), shell, error));
+    MesherOptions options;
+    options.retryFailedRuns = false;
+    options.method = Method::AdvancingFront;
+    MeshResult result;
+    const bool ok = MeshShell(shell, options, result, error);
+    std::cout << "staggered LV, front only: " << (ok ? "meshed" : error) << "\n";
+    MYOMESH_CHECK(!ok);
+    MYOMESH_CHECK(error.find("the run stalled: its last ") == 0);
+    MYOMESH_CHECK(error.find("filled less than 1 % of the volume") != std::string::npos);
+    // It stopped below 90 % filled, as the rule says.
+    const std::size_t at = error.find(" % of the volume, and");
+    MYOMESH_CHECK(at != std::string::npos && std::stod(error.substr(error.rfind(' ', at - 1))) < 90.0);
   }
   return MYOMESH_TEST_RESULT();
 }

@@ -4,6 +4,7 @@
 #include "LeftVentricleGeometry.h"
 #include "ShellPreparation.h"
 
+#include <cmath>
 #include <iostream>
 #include <string>
 
@@ -31,5 +32,48 @@ inline bool SmallLeftVentricleShell(myomesh::Shell& shell)
     return false;
   }
   return true;
+}
+
+// Apex on the axis, then `rings` rings of `around` points from the apex to the base plane z =
+// zBase (equal steps of the ellipsoid angle), odd rings turned by half a step. Open at the base.
+inline myomesh::TriangleSurface StaggeredTruncatedEllipsoid(double rs, double rl, double zBase, int around, int rings)
+{
+  const double pi = std::acos(-1.0);
+  const double uBase = std::acos(zBase / rl);
+  myomesh::TriangleSurface s;
+  s.points.push_back({ 0.0, 0.0, -rl });
+  for (int i = 1; i <= rings; ++i)
+  {
+    const double u = pi + (uBase - pi) * i / rings;
+    for (int j = 0; j < around; ++j)
+    {
+      const double v = 2.0 * pi * j / around + (i % 2 ? pi / around : 0.0);
+      s.points.push_back({ rs * std::sin(u) * std::cos(v), rs * std::sin(u) * std::sin(v), rl * std::cos(u) });
+    }
+  }
+  auto at = [around](int ring, int j) { return static_cast<myomesh::Id>(1 + (ring - 1) * around + (j % around)); };
+  for (int j = 0; j < around; ++j)
+  {
+    s.triangles.push_back({ 0, at(1, j + 1), at(1, j) });
+  }
+  for (int i = 1; i < rings; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      // Each quad between the rings split along the diagonal that leans the same way on every
+      // ring: the triangles are skewed, and neighbouring ones nearly coplanar.
+      if (i % 2)
+      {
+        s.triangles.push_back({ at(i, j), at(i, j + 1), at(i + 1, j) });
+        s.triangles.push_back({ at(i, j + 1), at(i + 1, j + 1), at(i + 1, j) });
+      }
+      else
+      {
+        s.triangles.push_back({ at(i, j), at(i + 1, j + 1), at(i + 1, j) });
+        s.triangles.push_back({ at(i, j), at(i, j + 1), at(i + 1, j + 1) });
+      }
+    }
+  }
+  return s;
 }
 }
