@@ -11,6 +11,11 @@ dihedral angles, validity). A tool that fails, crashes or times out is a row of 
     nice /usr/bin/python3 scripts/benchmark.py --quick          # small cases, a few minutes
     nice /usr/bin/python3 scripts/benchmark.py --cases ico-m land-m --tools myomesh tetgen-pY
     nice /usr/bin/python3 scripts/benchmark.py --cases scaling --timeout 900
+    nice /usr/bin/python3 scripts/benchmark.py --cases /data/patient7   # your own surfaces
+
+A case that is a directory is meshed from the surfaces in it: endo.* and epi.* (.vtp, .vtk, .stl,
+.ply or .obj; exactly coincident points merged, so STL triangle soup works), named after the
+directory. The shared shells.py writes such directories.
 
 Tools: myomesh (`myomesh --endo E --epi P -o OUT.vtu --json`), tetgen-pY (`tetgen -pY`: boundary
 preserved, no refinement), tetgen-pq (`tetgen -pq1.4/15Y`), gmsh-del3d and gmsh-hxt (`gmsh -3 -algo
@@ -197,8 +202,53 @@ ALL = MAIN + [c for c in SCALING if c not in MAIN]
 TOOLS = ["myomesh", "myomesh-delaunay", "myomesh-quality", "tetgen-pY", "tetgen-pq", "gmsh-del3d", "gmsh-hxt"]
 
 
+def read_surface(path):
+    """Triangles of a surface file, exactly coincident points merged (as the mesher does)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
+    from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+    from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+    from vtkmodules.vtkIOPLY import vtkPLYReader
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    readers = {".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader, ".stl": vtkSTLReader,
+               ".ply": vtkPLYReader, ".obj": vtkOBJReader}
+    r = readers[os.path.splitext(path)[1].lower()]()
+    r.SetFileName(path)
+    clean = vtkCleanPolyData()
+    clean.SetInputConnection(r.GetOutputPort())
+    clean.PointMergingOn()
+    clean.SetTolerance(0.0)
+    tf = vtkTriangleFilter()
+    tf.SetInputConnection(clean.GetOutputPort())
+    tf.Update()
+    pd = tf.GetOutput()
+    if pd.GetNumberOfPolys() == 0:
+        raise SystemExit("%s: no triangles" % path)
+    p = vtk_to_numpy(pd.GetPoints().GetData()).astype(float)
+    return p, vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64)
+
+
+def surface_file(directory, stem):
+    found = [f for f in sorted(os.listdir(directory))
+             if os.path.splitext(f)[0] == stem and os.path.splitext(f)[1].lower() in (".vtp", ".vtk", ".stl", ".ply", ".obj")]
+    if not found:
+        raise SystemExit("%s: no %s.vtp/.vtk/.stl/.ply/.obj" % (directory, stem))
+    return os.path.join(directory, found[0])
+
+
+def case_name(spec):
+    """The table's name of a case: a directory case is named after the directory."""
+    return os.path.basename(os.path.normpath(spec)) if os.path.isdir(spec) else spec
+
+
 def make_case(name, myomesh, work):
     """dict(endo=(p, t), epi=(p, t), open=bool, note=str)."""
+    if os.path.isdir(name):
+        endo, epi = surface_file(name, "endo"), surface_file(name, "epi")
+        ip, it = read_surface(endo)
+        ep, et = read_surface(epi)
+        return dict(endo=(ip, it), epi=(ep, et), open=base_loop(ip, it) is not None,
+                    note="%s, %s" % (os.path.abspath(endo), os.path.basename(epi)), source=os.path.abspath(name))
     if name in PAPER:
         (ta, pa), (tb, pb) = PAPER[name]
         return dict(epi=uv_ellipsoid(ta, pa, 25.0, 25.0, 40.0), endo=uv_ellipsoid(tb, pb, 15.0, 15.0, 30.0),
@@ -226,7 +276,7 @@ def make_case(name, myomesh, work):
         subprocess.run([myomesh, "--phantom", "--no-perfusion", "--phantom-resolution", str(PHANTOM[name]),
                         "--write-surfaces", d, "--max-steps", "0", "-o", os.path.join(work, "unused.vtu")],
                        check=True, capture_output=True)
-        endo, epi = read_vtp(os.path.join(d, "endo.vtp")), read_vtp(os.path.join(d, "epi.vtp"))
+        endo, epi = read_surface(os.path.join(d, "endo.vtp")), read_surface(os.path.join(d, "epi.vtp"))
         return dict(endo=endo, epi=epi, open=base_loop(*endo) is not None,
                     note="myomesh --phantom --phantom-resolution %d surfaces" % PHANTOM[name])
     raise SystemExit("unknown case %s (known: %s)" % (name, " ".join(ALL)))
@@ -250,20 +300,6 @@ def annulus(case):
 
 
 # ------------------------------------------------------------------------------------ I/O
-def read_vtp(path):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-    r = vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    tf = vtkTriangleFilter()
-    tf.SetInputConnection(r.GetOutputPort())
-    tf.Update()
-    pd = tf.GetOutput()
-    p = vtk_to_numpy(pd.GetPoints().GetData()).astype(float)
-    return p, vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64)
-
-
 def write_vtp(path, p, t):
     from vtkmodules.util.numpy_support import numpy_to_vtk
     from vtkmodules.vtkCommonCore import vtkPoints
@@ -681,7 +717,8 @@ def plot(rows, path):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cases", nargs="+", default=["all"],
-                    help="case names, or groups: all, main, scaling, quick (default all). Known: " + " ".join(ALL))
+                    help="case names, groups (all, main, scaling, quick; default all) or directories holding "
+                         "endo.* and epi.* surfaces. Known: " + " ".join(ALL))
     ap.add_argument("--quick", action="store_true", help="the small cases only (%s)" % " ".join(QUICK))
     ap.add_argument("--tools", nargs="+", default=TOOLS, choices=TOOLS)
     ap.add_argument("--timeout", type=float, default=600, help="seconds per tool run (default 600)")
@@ -709,7 +746,8 @@ def main():
         work = tempfile.mkdtemp(prefix="myomesh-bench-")
         try:
             for name in dict.fromkeys(r["case"] for r in rows):
-                case = make_case(name, os.path.abspath(args.myomesh), work)
+                source = next((r["source"] for r in rows if r["case"] == name and r.get("source")), name)
+                case = make_case(source, os.path.abspath(args.myomesh), work)
                 print(table(name, case, [r for r in rows if r["case"] == name]))
         finally:
             shutil.rmtree(work, ignore_errors=True)
@@ -742,10 +780,14 @@ def main():
         print("myomesh: %s (modified %s)\n" % (args.myomesh, time.strftime(
             "%Y-%m-%d %H:%M", time.localtime(os.path.getmtime(args.myomesh)))), flush=True)
     try:
-        for name in names:
+        for spec in names:
+            name = case_name(spec)
             print("%s ..." % name, file=sys.stderr, flush=True)
-            case = make_case(name, args.myomesh, work)
+            case = make_case(spec, args.myomesh, work)
             rows = run_case(name, case, args.tools, args, work)
+            for r in rows:
+                if case.get("source"):
+                    r["source"] = case["source"]
             all_rows += rows
             print(table(name, case, rows), flush=True)
             if args.json:
