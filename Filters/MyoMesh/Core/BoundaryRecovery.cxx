@@ -747,6 +747,12 @@ private:
   bool Recover(const std::function<bool()>& abort);
   // Puts back the shell edge (both of its faces given); false when it is there or cannot be.
   bool RecoverEdge(EdgeKey edge, Id face0, Id face1);
+  // Where neither the quad's other diagonal nor the cavity step puts a-c back: the removal of an
+  // edge p-q of the common link of a and c (tets (a,p,q,*) and (c,p,q,*)) whose ring holds a
+  // and c, by the steps of RecoverEdge with p-q for b-d. On skewed surfaces (staggered rings
+  // with the long diagonal, rings closer than half the triangles' width) the edge crossing a-c
+  // is not the quad's b-d, and the quad's sides are missing too, so neither step applies.
+  bool RecoverByLinkEdge(Id a, Id c);
   // Where no edge removal does: every tet that meets the edge's two faces goes, the part of them
   // inside the shell is filled (from its own vertices, else from one new point), the part outside
   // is left empty.
@@ -1090,7 +1096,10 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
       {
         return false;
       }
-      if (entry.second.size() == 2 && this->RecoverEdge(entry.first, entry.second[0], entry.second[1]))
+      if (entry.second.size() == 2 &&
+        (this->RecoverEdge(entry.first, entry.second[0], entry.second[1]) ||
+          this->RecoverByLinkEdge(static_cast<Id>(entry.first >> 32),
+            static_cast<Id>(entry.first & 0xffffffffu))))
       {
         progress = true;
       }
@@ -1187,6 +1196,83 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   added.push_back(sliver);
   this->Mesh.Replace(removed, added);
   return true;
+}
+
+bool RecoveredTriangulation::Impl::RecoverByLinkEdge(Id a, Id c)
+{
+  if (this->Mesh.Find(a, c) >= 0)
+  {
+    return false;
+  }
+  std::set<EdgeKey> candidates; // in key order: the result does not depend on the lists' order
+  for (Id t : this->Mesh.Incident[a]) // Find dropped the dead entries
+  {
+    const Tet& k = this->Mesh.T[t];
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const Id p = k[i], q = k[j];
+        if (p != a && q != a && p != c && q != c && !this->ShellEdges.count(MakeEdgeKey(p, q)) &&
+          this->Mesh.Find(c, p, q) >= 0)
+        {
+          candidates.insert(MakeEdgeKey(p, q));
+        }
+      }
+    }
+  }
+  for (const EdgeKey e : candidates)
+  {
+    const Id p = static_cast<Id>(e >> 32), q = static_cast<Id>(e & 0xffffffffu);
+    const Id t = this->Mesh.Find(p, q);
+    std::vector<Id> tets, ring;
+    if (t < 0 || this->Mesh.Ring(t, p, q, tets, ring) != RecoveryMesh::RingShape::Closed)
+    {
+      continue;
+    }
+    const auto ia = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), a) - ring.begin());
+    const auto ic = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), c) - ring.begin());
+    if (ia == ring.size() || ic == ring.size())
+    {
+      continue;
+    }
+    // The whole ring with a-c imposed, else the part on one side of a-c closed by the sliver
+    // (p, q, a, c), re-triangulated from p and q or filled as in RecoverEdge. Which side of the
+    // shell that part lies on is not known here (p and q are not the faces' apexes): it is
+    // always filled.
+    RingTriangulation triangulation(this->All, ring, p, q);
+    std::vector<Tet> added;
+    if (triangulation.Best(ia, ic, added) > 0.0 && triangulation.Best(ic, ia, added) > 0.0)
+    {
+      this->Mesh.Replace(tets, added);
+      return true;
+    }
+    const int o = exact::Orient3D(this->All[p], this->All[q], this->All[a], this->All[c]);
+    if (o == 0)
+    {
+      continue;
+    }
+    const Tet sliver = o > 0 ? Tet{ p, q, a, c } : Tet{ p, q, c, a };
+    const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
+    std::vector<Id> removed;
+    for (std::size_t k = from; k != to; k = (k + 1) % ring.size())
+    {
+      removed.push_back(tets[k]);
+    }
+    added.clear();
+    if (triangulation.Best(from, to, added) <= 0.0)
+    {
+      added.clear();
+      if (!this->FillBeyondSliver(removed, tets, sliver, added))
+      {
+        continue;
+      }
+    }
+    added.push_back(sliver);
+    this->Mesh.Replace(removed, added);
+    return true;
+  }
+  return false;
 }
 
 namespace

@@ -186,8 +186,8 @@ int main(int argc, char* argv[])
     // A front that stops filling the shell fails long before its budget is spent. This staggered
     // LV (1216 faces) is one: measured, the front alone reaches 74.5 % of the volume and then
     // gains less than 1 % per eighth of the budget; the rule ends it after 0.17 s instead of
-    // letting it run through all 2.4 million tests. (No variant meshes this shell, with or
-    // without the rule: every one ends in the cavity stage. The rule makes that 3.6 s -> 1.0 s.)
+    // letting it run through all 2.4 million tests. (The Delaunay start meshes it, see
+    // TestBoundaryRecovery.)
     Shell shell;
     std::string error;
     MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 16, 18),

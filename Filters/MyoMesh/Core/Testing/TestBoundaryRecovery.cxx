@@ -4,8 +4,9 @@
 // removals and the inside cells are a valid mesh without a new point, which the mesher then takes
 // as it is; on a fourth one edge needs an interior point, which the mesh then has. On a fifth one
 // edge stays missing: the triangulation stays consistent (positive cells, a face lookup that
-// agrees with them) and the front meshes around what is left. Our own phantom's surfaces miss
-// nothing, and their cells inside are a valid mesh at once.
+// agrees with them) and the front meshes around what is left. Two staggered LVs with long,
+// skewed triangles need edges of the links removed. Our own phantom's surfaces miss nothing, and
+// their cells inside are a valid mesh at once.
 #include "BoundaryRecovery.h"
 #include "CoreTestUtilities.h"
 #include "MeshValidation.h"
@@ -237,6 +238,42 @@ void CheckPartial()
   MYOMESH_CHECK(mesh.stats.unrecoveredEdges == stats.missingEdges - stats.recoveredEdges);
 }
 
+// Staggered LV pairs with long, skewed triangles whose rings are closer than half a triangle's
+// width on the epicardium: the Delaunay cells join every other ring and miss the ring edges
+// between as well as the diagonals, and the edge crossing a missing one is not its quad's other
+// diagonal but a chord of the link of its ends. Until 2026-12-18 204 of 12x14 / 12x16's 386
+// missing edges stayed missing and no variant of the mesher meshed it (TetGen -pY does, with no
+// new point); removing such a link edge recovers them all.
+void CheckStaggered(int around, int rings)
+{
+  Shell shell;
+  std::string error;
+  MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, around, rings),
+    myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, around, rings + 2), shell, error));
+  RecoveredTriangulation recovered(shell.points, shell.faces);
+  MYOMESH_CHECK(recovered.Valid());
+  const RecoveryStats& stats = recovered.Stats();
+  std::vector<Tet> tets;
+  const bool complete = recovered.Inside(tets);
+  std::cout << "staggered LV " << around << "x" << rings << " / " << around << "x" << rings + 2
+            << ": " << stats.missingEdges << " shell edges missing, " << stats.recoveredEdges
+            << " recovered, " << stats.missingFaces << " faces missing, " << tets.size()
+            << " tets inside, " << recovered.NewPoints().size() << " new points\n";
+  MYOMESH_CHECK(stats.missingEdges > 0);
+  MYOMESH_CHECK(stats.recoveredEdges == stats.missingEdges);
+  MYOMESH_CHECK(complete);
+  std::vector<Vec3> all = shell.points;
+  const std::vector<Vec3> added = recovered.NewPoints();
+  all.insert(all.end(), added.begin(), added.end());
+  MYOMESH_CHECK(ValidateMesh(all, tets, shell.faces).valid);
+  CheckTriangulation(shell, recovered);
+  // And the mesher, with its defaults (the front first), meshes it.
+  MeshResult mesh;
+  MYOMESH_CHECK(MeshShell(shell, MesherOptions(), mesh, error));
+  MYOMESH_CHECK(mesh.complete);
+  MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
+}
+
 // Our own phantom's surfaces (rings turned by half a step) miss nothing: the recovery has nothing
 // to do and the Delaunay cells inside are already a valid mesh.
 void CheckPhantom()
@@ -268,6 +305,8 @@ int main()
   // from its own vertices; one point inside it does.
   CheckComplete(0.2, 10, 4, 12, 6, 1);
   CheckPartial();
+  CheckStaggered(12, 14);
+  CheckStaggered(16, 18);
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
 }
