@@ -746,6 +746,9 @@ public:
 private:
   bool Recover(const std::function<bool()>& abort);
   // Puts back the shell edge (both of its faces given); false when it is there or cannot be.
+  // The shell edge a-c when it is missing (false when it is there) and the apexes b, d of its two
+  // faces: the quad a-b-c-d whose other diagonal the Delaunay cells may hold.
+  bool MissingQuad(EdgeKey edge, Id face0, Id face1, Id& a, Id& b, Id& c, Id& d);
   bool RecoverEdge(EdgeKey edge, Id face0, Id face1);
   // Where neither the quad's other diagonal nor the cavity step puts a-c back: the removal of an
   // edge p-q of the common link of a and c (tets (a,p,q,*) and (c,p,q,*)) whose ring holds a
@@ -753,6 +756,12 @@ private:
   // with the long diagonal, rings closer than half the triangles' width) the edge crossing a-c
   // is not the quad's b-d, and the quad's sides are missing too, so neither step applies.
   bool RecoverByLinkEdge(Id a, Id c);
+  // Where the quad's other diagonal b-d has, over its two faces with a and with c, kept tets on
+  // one side and a hole (left outside the shell by an earlier recovery) on the side of the
+  // quad's sliver: the sliver goes into the hole, and the tets around b-d beyond it (outside,
+  // across the two shell faces) go. On skewed staggered surfaces this is what the last missing
+  // edge of a wall needs after its neighbours' recoveries left the hole.
+  bool RecoverIntoHole(EdgeKey edge, Id face0, Id face1);
   // Where no edge removal does: every tet that meets the edge's two faces goes, the part of them
   // inside the shell is filled (from its own vertices, else from one new point), the part outside
   // is left empty.
@@ -1099,7 +1108,8 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
       if (entry.second.size() == 2 &&
         (this->RecoverEdge(entry.first, entry.second[0], entry.second[1]) ||
           this->RecoverByLinkEdge(static_cast<Id>(entry.first >> 32),
-            static_cast<Id>(entry.first & 0xffffffffu))))
+            static_cast<Id>(entry.first & 0xffffffffu)) ||
+          this->RecoverIntoHole(entry.first, entry.second[0], entry.second[1])))
       {
         progress = true;
       }
@@ -1113,18 +1123,31 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
   return true;
 }
 
-bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
+bool RecoveredTriangulation::Impl::MissingQuad(
+  EdgeKey edge, Id face0, Id face1, Id& a, Id& b, Id& c, Id& d)
 {
-  const Id a = static_cast<Id>(edge >> 32), c = static_cast<Id>(edge & 0xffffffffu);
+  a = static_cast<Id>(edge >> 32);
+  c = static_cast<Id>(edge & 0xffffffffu);
   if (this->Mesh.Find(a, c) >= 0)
   {
     return false;
   }
-  const Tri& face = this->Faces[face0];
   auto apex = [&](const Tri& f) {
     return f[0] != a && f[0] != c ? f[0] : (f[1] != a && f[1] != c ? f[1] : f[2]);
   };
-  const Id b = apex(face), d = apex(this->Faces[face1]);
+  b = apex(this->Faces[face0]);
+  d = apex(this->Faces[face1]);
+  return true;
+}
+
+bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
+{
+  Id a, b, c, d;
+  if (!this->MissingQuad(edge, face0, face1, a, b, c, d))
+  {
+    return false;
+  }
+  const Tri& face = this->Faces[face0];
   const Id t = this->ShellEdges.count(MakeEdgeKey(b, d)) ? -1 : this->Mesh.Find(b, d); // a shell edge stays
   std::vector<Id> tets, ring;
   const RecoveryMesh::RingShape shape =
@@ -1195,6 +1218,70 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   }
   added.push_back(sliver);
   this->Mesh.Replace(removed, added);
+  return true;
+}
+
+bool RecoveredTriangulation::Impl::RecoverIntoHole(EdgeKey edge, Id face0, Id face1)
+{
+  Id a, b, c, d;
+  if (!this->MissingQuad(edge, face0, face1, a, b, c, d))
+  {
+    return false;
+  }
+  const Tri& face = this->Faces[face0];
+  if (this->ShellEdges.count(MakeEdgeKey(b, d)) || this->Mesh.Find(b, d) < 0)
+  {
+    return false;
+  }
+  const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
+  const bool sliverInside =
+    exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
+  if (o == 0 || !sliverInside)
+  {
+    return false;
+  }
+  // Both faces of the sliver over b-d: faces of a kept tet, with a hole on the sliver's side.
+  for (Id x : { a, c })
+  {
+    const Id t = this->Mesh.Find(b, d, x);
+    if (t < 0)
+    {
+      return false;
+    }
+    const Tet& k = this->Mesh.T[t];
+    const auto opposite = static_cast<std::size_t>(std::find_if(k.begin(), k.end(), [&](Id v) {
+      return v != b && v != d && v != x;
+    }) - k.begin());
+    if (this->Mesh.N[t][opposite] >= 0)
+    {
+      return false;
+    }
+  }
+  // The other tets around b-d lie between those two faces on the sliver's side, reaching across
+  // the two shell faces: outside the shell, where a hole may stay. They go.
+  std::vector<Id> removed;
+  std::set<Id> seen;
+  const std::vector<Id> around = this->Mesh.Incident[b];
+  for (Id t : around)
+  {
+    if (!this->Mesh.Alive[t] || !RecoveryMesh::Has(this->Mesh.T[t], d) || seen.count(t))
+    {
+      continue;
+    }
+    std::vector<Id> tets, ring;
+    if (this->Mesh.Ring(t, b, d, tets, ring) != RecoveryMesh::RingShape::Open)
+    {
+      return false;
+    }
+    seen.insert(tets.begin(), tets.end());
+    if (std::find(ring.begin(), ring.end(), a) != ring.end() ||
+      std::find(ring.begin(), ring.end(), c) != ring.end())
+    {
+      continue; // the kept side
+    }
+    removed.insert(removed.end(), tets.begin(), tets.end());
+  }
+  this->Mesh.Replace(removed, { o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a } });
   return true;
 }
 

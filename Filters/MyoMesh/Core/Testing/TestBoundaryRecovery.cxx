@@ -243,7 +243,9 @@ void CheckPartial()
 // between as well as the diagonals, and the edge crossing a missing one is not its quad's other
 // diagonal but a chord of the link of its ends. Until 2026-12-18 204 of 12x14 / 12x16's 386
 // missing edges stayed missing and no variant of the mesher meshed it (TetGen -pY does, with no
-// new point); removing such a link edge recovers them all.
+// new point); removing such a link edge recovers them all. With 8 points per ring and 19 rings
+// the last missing edge's quad borders a hole that its neighbours' recoveries left outside the
+// shell: its sliver goes into the hole (until then no variant meshed that shell either).
 void CheckStaggered(int around, int rings)
 {
   Shell shell;
@@ -307,6 +309,7 @@ int main()
   CheckPartial();
   CheckStaggered(12, 14);
   CheckStaggered(16, 18);
+  CheckStaggered(8, 19);
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
 }
