@@ -745,10 +745,10 @@ public:
 
 private:
   bool Recover(const std::function<bool()>& abort);
-  // Puts back the shell edge (both of its faces given); false when it is there or cannot be.
   // The shell edge a-c when it is missing (false when it is there) and the apexes b, d of its two
   // faces: the quad a-b-c-d whose other diagonal the Delaunay cells may hold.
   bool MissingQuad(EdgeKey edge, Id face0, Id face1, Id& a, Id& b, Id& c, Id& d);
+  // Puts back the shell edge (both of its faces given); false when it is there or cannot be.
   bool RecoverEdge(EdgeKey edge, Id face0, Id face1);
   // Where neither the quad's other diagonal nor the cavity step puts a-c back: the removal of an
   // edge p-q of the common link of a and c (tets (a,p,q,*) and (c,p,q,*)) whose ring holds a

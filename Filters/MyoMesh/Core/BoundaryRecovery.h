@@ -1,5 +1,7 @@
 // The Delaunay tetrahedralization of the shell's points with the shell edges it misses put back
-// by edge removals, and by an interior point where no removal does: the Delaunay start's cells.
+// by edge removals (of the quad's other diagonal, else of an edge of the link of the edge's ends),
+// by the quad's sliver put into a hole left outside the shell, and by an interior point where
+// none of those does: the Delaunay start's cells.
 #pragma once
 
 #include "Types.h"
