@@ -1126,7 +1126,7 @@ std::string FrontMesher::ExhaustedMessage() const
   if (this->StalledAfter > 0)
   {
     return "the run stalled: its last " + std::to_string(this->StalledAfter) +
-      " candidate tests (an eighth of its work limit of " + std::to_string(this->TestLimit) +
+      " candidate tests (at least an eighth of its work limit of " + std::to_string(this->TestLimit) +
       budget + " filled less than 1 % of the volume, with " + reached;
   }
   return "the run exceeded its work limit (" + std::to_string(this->TestLimit) + " candidate tests" +

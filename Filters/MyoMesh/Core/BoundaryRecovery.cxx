@@ -1240,7 +1240,8 @@ bool RecoveredTriangulation::Impl::RecoverIntoHole(EdgeKey edge, Id face0, Id fa
   {
     return false;
   }
-  // Both faces of the sliver over b-d: faces of a kept tet, with a hole on the sliver's side.
+  // Both faces of the sliver over b-d: faces of a kept tet across them from the sliver, with a
+  // hole on the sliver's side.
   for (Id x : { a, c })
   {
     const Id t = this->Mesh.Find(b, d, x);
@@ -1252,13 +1253,17 @@ bool RecoveredTriangulation::Impl::RecoverIntoHole(EdgeKey edge, Id face0, Id fa
     const auto opposite = static_cast<std::size_t>(std::find_if(k.begin(), k.end(), [&](Id v) {
       return v != b && v != d && v != x;
     }) - k.begin());
-    if (this->Mesh.N[t][opposite] >= 0)
+    // The sliver's fourth vertex over (b, d, a) is c, on side o; over (b, d, c) it is a, on -o.
+    const int across = x == a ? -o : o;
+    if (this->Mesh.N[t][opposite] >= 0 ||
+      exact::Orient3D(this->All[b], this->All[d], this->All[x], this->All[k[opposite]]) != across)
     {
       return false;
     }
   }
-  // The other tets around b-d lie between those two faces on the sliver's side, reaching across
-  // the two shell faces: outside the shell, where a hole may stay. They go.
+  // The other tets around b-d must lie between those two faces on the sliver's side (every ring
+  // vertex strictly inside the sliver's wedge at b-d), reaching across the two shell faces:
+  // outside the shell, where a hole may stay. They go.
   std::vector<Id> removed;
   std::set<Id> seen;
   const std::vector<Id> around = this->Mesh.Incident[b];
@@ -1279,6 +1284,14 @@ bool RecoveredTriangulation::Impl::RecoverIntoHole(EdgeKey edge, Id face0, Id fa
     {
       continue; // the kept side
     }
+    for (Id r : ring)
+    {
+      if (exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[r]) != o ||
+        exact::Orient3D(this->All[b], this->All[d], this->All[c], this->All[r]) != -o)
+      {
+        return false;
+      }
+    }
     removed.insert(removed.end(), tets.begin(), tets.end());
   }
   this->Mesh.Replace(removed, { o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a } });
@@ -1292,7 +1305,8 @@ bool RecoveredTriangulation::Impl::RecoverByLinkEdge(Id a, Id c)
     return false;
   }
   std::set<EdgeKey> candidates; // in key order: the result does not depend on the lists' order
-  for (Id t : this->Mesh.Incident[a]) // Find dropped the dead entries
+  const std::vector<Id> around = this->Mesh.Incident[a]; // Find dropped the dead entries
+  for (Id t : around)
   {
     const Tet& k = this->Mesh.T[t];
     for (int i = 0; i < 4; ++i)
