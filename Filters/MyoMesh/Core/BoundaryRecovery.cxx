@@ -748,14 +748,21 @@ private:
   // The shell edge a-c when it is missing (false when it is there) and the apexes b, d of its two
   // faces: the quad a-b-c-d whose other diagonal the Delaunay cells may hold.
   bool MissingQuad(EdgeKey edge, Id face0, Id face1, Id& a, Id& b, Id& c, Id& d);
+  // Removes edge p-q, whose closed ring (`tets`, `ring`) holds a at ia and c at ic, so that a-c
+  // becomes an edge: the whole ring re-triangulated with a-c imposed, else only its part on the
+  // side of the sliver (p, q, a, c), closed by the sliver, re-triangulated from p and q or filled
+  // beyond the sliver (left empty when `beyondMayStayEmpty`: it is outside the shell). False,
+  // with nothing changed, when none of that works.
+  bool RemoveRingEdge(Id p, Id q, Id a, Id c, const std::vector<Id>& tets,
+    const std::vector<Id>& ring, std::size_t ia, std::size_t ic, bool beyondMayStayEmpty);
   // Puts back the shell edge (both of its faces given); false when it is there or cannot be.
   bool RecoverEdge(EdgeKey edge, Id face0, Id face1);
   // Where neither the quad's other diagonal nor the cavity step puts a-c back: the removal of an
   // edge p-q of the common link of a and c (tets (a,p,q,*) and (c,p,q,*)) whose ring holds a
-  // and c, by the steps of RecoverEdge with p-q for b-d. On skewed surfaces (staggered rings
-  // with the long diagonal, rings closer than half the triangles' width) the edge crossing a-c
-  // is not the quad's b-d, and the quad's sides are missing too, so neither step applies.
-  bool RecoverByLinkEdge(Id a, Id c);
+  // and c, by RemoveRingEdge. On skewed surfaces (staggered rings with the long diagonal, rings
+  // closer than half the triangles' width) the edge crossing a-c is not the quad's b-d, and the
+  // quad's sides are missing too, so neither step applies.
+  bool RecoverByLinkEdge(EdgeKey edge, Id face0, Id face1);
   // Where the quad's other diagonal b-d has, over its two faces with a and with c, kept tets on
   // one side and a hole (left outside the shell by an earlier recovery) on the side of the
   // quad's sliver: the sliver goes into the hole, and the tets around b-d beyond it (outside,
@@ -1107,8 +1114,7 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
       }
       if (entry.second.size() == 2 &&
         (this->RecoverEdge(entry.first, entry.second[0], entry.second[1]) ||
-          this->RecoverByLinkEdge(static_cast<Id>(entry.first >> 32),
-            static_cast<Id>(entry.first & 0xffffffffu)) ||
+          this->RecoverByLinkEdge(entry.first, entry.second[0], entry.second[1]) ||
           this->RecoverIntoHole(entry.first, entry.second[0], entry.second[1])))
       {
         progress = true;
@@ -1158,51 +1164,61 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   {
     return this->RecoverByCavity(face0, face1);
   }
-  RingTriangulation triangulation(this->All, ring, b, d);
+  // The part of the ring that goes reaches from b-d through the sliver and across the two shell
+  // faces. When the sliver lies inside the shell, what lies beyond them is outside and may stay
+  // empty: the cells there are discarded anyway.
+  const bool sliverInside =
+    exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
+  if (shape == RecoveryMesh::RingShape::Closed)
+  {
+    return this->RemoveRingEdge(b, d, a, c, tets, ring, ia, ic, sliverInside) ||
+      this->RecoverByCavity(face0, face1);
+  }
+  // Open, next to a hole an earlier recovery left (outside the shell): what lies between a and c
+  // through the hole goes, when the sliver is inside and the part kept, from c to a the other
+  // way, does not pass the hole (from < to: the part to go does not reach it).
+  const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
+  const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
+  if (o == 0 || !sliverInside || from < to)
+  {
+    return this->RecoverByCavity(face0, face1);
+  }
+  std::vector<Id> removed;
+  for (std::size_t k = 0; k < tets.size(); ++k)
+  {
+    if (k >= from || k < to)
+    {
+      removed.push_back(tets[k]);
+    }
+  }
+  this->Mesh.Replace(removed, { o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a } });
+  return true;
+}
+
+bool RecoveredTriangulation::Impl::RemoveRingEdge(Id p, Id q, Id a, Id c,
+  const std::vector<Id>& tets, const std::vector<Id>& ring, std::size_t ia, std::size_t ic,
+  bool beyondMayStayEmpty)
+{
+  RingTriangulation triangulation(this->All, ring, p, q);
   std::vector<Tet> added;
-  if (shape == RecoveryMesh::RingShape::Closed && triangulation.Best(ia, ic, added) > 0.0 &&
-    triangulation.Best(ic, ia, added) > 0.0)
+  if (triangulation.Best(ia, ic, added) > 0.0 && triangulation.Best(ic, ia, added) > 0.0)
   {
     this->Mesh.Replace(tets, added);
     return true;
   }
   // Not the whole ring: only its part on one side of a-c (from a to c in ring order, or from c
-  // to a), closed by the tet (b, d, a, c) that keeps b-d. That tet is the sliver of the quad's
-  // four points, on the side of the two shell faces the removed part is not on (on the shared
-  // ico-l the whole ring recovers none of the 1568 missing edges, this step 1348: the ring
-  // reaches across the blood pool there).
-  const int o = exact::Orient3D(this->All[b], this->All[d], this->All[a], this->All[c]);
+  // to a), closed by the tet (p, q, a, c) that keeps p-q. That tet is the sliver of the four
+  // points, on the side of a-c the removed part is not on (on the shared ico-l the whole ring
+  // recovers none of the 1568 missing edges, this step 1348: the ring reaches across the blood
+  // pool there).
+  const int o = exact::Orient3D(this->All[p], this->All[q], this->All[a], this->All[c]);
   if (o == 0)
   {
-    return this->RecoverByCavity(face0, face1);
+    return false;
   }
-  const Tet sliver = o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a };
+  const Tet sliver = o > 0 ? Tet{ p, q, a, c } : Tet{ p, q, c, a };
   const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
-  // The removed part reaches from b-d through the sliver and across the two shell faces. When
-  // the sliver lies inside the shell, what lies beyond them is outside and may stay empty: the
-  // cells there are discarded anyway.
-  const bool sliverInside =
-    exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]], this->All[d]) < 0;
   std::vector<Id> removed;
-  if (shape == RecoveryMesh::RingShape::Open)
-  {
-    // Next to a hole an earlier recovery left (outside the shell): what lies between a and c
-    // through the hole goes, when the sliver is inside and the part kept, from c to a the other
-    // way, does not pass the hole (from < to: the part to go does not reach it).
-    if (!sliverInside || from < to)
-    {
-      return this->RecoverByCavity(face0, face1);
-    }
-    for (std::size_t k = 0; k < tets.size(); ++k)
-    {
-      if (k >= from || k < to)
-      {
-        removed.push_back(tets[k]);
-      }
-    }
-    this->Mesh.Replace(removed, { sliver });
-    return true;
-  }
   for (std::size_t k = from; k != to; k = (k + 1) % ring.size())
   {
     removed.push_back(tets[k]);
@@ -1211,9 +1227,9 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   if (triangulation.Best(from, to, added) <= 0.0)
   {
     added.clear();
-    if (!sliverInside && !this->FillBeyondSliver(removed, tets, sliver, added))
+    if (!beyondMayStayEmpty && !this->FillBeyondSliver(removed, tets, sliver, added))
     {
-      return this->RecoverByCavity(face0, face1);
+      return false;
     }
   }
   added.push_back(sliver);
@@ -1298,9 +1314,10 @@ bool RecoveredTriangulation::Impl::RecoverIntoHole(EdgeKey edge, Id face0, Id fa
   return true;
 }
 
-bool RecoveredTriangulation::Impl::RecoverByLinkEdge(Id a, Id c)
+bool RecoveredTriangulation::Impl::RecoverByLinkEdge(EdgeKey edge, Id face0, Id face1)
 {
-  if (this->Mesh.Find(a, c) >= 0)
+  Id a, b, c, d;
+  if (!this->MissingQuad(edge, face0, face1, a, b, c, d))
   {
     return false;
   }
@@ -1333,45 +1350,13 @@ bool RecoveredTriangulation::Impl::RecoverByLinkEdge(Id a, Id c)
     }
     const auto ia = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), a) - ring.begin());
     const auto ic = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), c) - ring.begin());
-    if (ia == ring.size() || ic == ring.size())
+    // Which side of the shell the part beyond the sliver lies on is not known here (p and q are
+    // not the faces' apexes): it is always filled.
+    if (ia != ring.size() && ic != ring.size() &&
+      this->RemoveRingEdge(p, q, a, c, tets, ring, ia, ic, false))
     {
-      continue;
-    }
-    // The whole ring with a-c imposed, else the part on one side of a-c closed by the sliver
-    // (p, q, a, c), re-triangulated from p and q or filled as in RecoverEdge. Which side of the
-    // shell that part lies on is not known here (p and q are not the faces' apexes): it is
-    // always filled.
-    RingTriangulation triangulation(this->All, ring, p, q);
-    std::vector<Tet> added;
-    if (triangulation.Best(ia, ic, added) > 0.0 && triangulation.Best(ic, ia, added) > 0.0)
-    {
-      this->Mesh.Replace(tets, added);
       return true;
     }
-    const int o = exact::Orient3D(this->All[p], this->All[q], this->All[a], this->All[c]);
-    if (o == 0)
-    {
-      continue;
-    }
-    const Tet sliver = o > 0 ? Tet{ p, q, a, c } : Tet{ p, q, c, a };
-    const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
-    std::vector<Id> removed;
-    for (std::size_t k = from; k != to; k = (k + 1) % ring.size())
-    {
-      removed.push_back(tets[k]);
-    }
-    added.clear();
-    if (triangulation.Best(from, to, added) <= 0.0)
-    {
-      added.clear();
-      if (!this->FillBeyondSliver(removed, tets, sliver, added))
-      {
-        continue;
-      }
-    }
-    added.push_back(sliver);
-    this->Mesh.Replace(removed, added);
-    return true;
   }
   return false;
 }

@@ -4,8 +4,8 @@
 // removals and the inside cells are a valid mesh without a new point, which the mesher then takes
 // as it is; on a fourth one edge needs an interior point, which the mesh then has. On a fifth one
 // edge stays missing: the triangulation stays consistent (positive cells, a face lookup that
-// agrees with them) and the front meshes around what is left. Two staggered LVs with long,
-// skewed triangles need edges of the links removed. Our own phantom's surfaces miss nothing, and
+// agrees with them) and the front meshes around what is left. Three staggered LVs with long,
+// skewed triangles need edges of the links removed, or a sliver put into a hole. Our own phantom's surfaces miss nothing, and
 // their cells inside are a valid mesh at once.
 #include "BoundaryRecovery.h"
 #include "CoreTestUtilities.h"
@@ -135,29 +135,26 @@ Shell TwistedShell(double twist, int endoAround, int endoRings, int epiAround, i
   return shell;
 }
 
-// Shells whose every missing edge is recovered, with `points` new interior points.
-void CheckComplete(
-  double twist, int endoAround, int endoRings, int epiAround, int epiRings, std::size_t points)
+// A shell the Delaunay cells do not hold (edges missing) whose every missing edge and face the
+// recovery puts back: the inside cells are a valid mesh over the shell's and the new points.
+// Returns those cells; `all` gets the points.
+std::vector<Tet> CheckRecovered(const Shell& shell, RecoveredTriangulation& recovered,
+  const std::string& label, std::vector<Vec3>& all)
 {
-  const Shell shell = TwistedShell(twist, endoAround, endoRings, epiAround, epiRings);
-  std::string error;
-  RecoveredTriangulation recovered(shell.points, shell.faces);
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
   std::vector<Tet> tets;
   const bool complete = recovered.Inside(tets);
-  std::cout << "twisted ellipsoids (" << twist << ") " << endoAround << "x" << endoRings << " / "
-            << epiAround << "x" << epiRings << ": " << stats.missingEdges
+  std::cout << label << ": " << stats.missingEdges
             << " shell edges missing from the Delaunay cells, " << stats.recoveredEdges
             << " recovered, " << stats.missingFaces << " faces missing, " << tets.size()
             << " tets inside, " << recovered.NewPoints().size() << " new points\n";
-  // The premise: the Delaunay tetrahedralization alone does not hold these shells.
   MYOMESH_CHECK(stats.missingEdges > 0);
   MYOMESH_CHECK(stats.recoveredEdges == stats.missingEdges);
   MYOMESH_CHECK(stats.missingFaces == 0);
   MYOMESH_CHECK(complete);
   MYOMESH_CHECK(stats.steinerPoints == static_cast<Id>(recovered.NewPoints().size()));
-  std::vector<Vec3> all = shell.points;
+  all = shell.points;
   const std::vector<Vec3> added = recovered.NewPoints();
   all.insert(all.end(), added.begin(), added.end());
   const ValidationReport report = ValidateMesh(all, tets, shell.faces);
@@ -166,6 +163,23 @@ void CheckComplete(
   {
     std::cerr << report.message << "\n";
   }
+  CheckTriangulation(shell, recovered);
+  return tets;
+}
+
+// Shells whose every missing edge is recovered, with `points` new interior points.
+void CheckComplete(
+  double twist, int endoAround, int endoRings, int epiAround, int epiRings, std::size_t points)
+{
+  const Shell shell = TwistedShell(twist, endoAround, endoRings, epiAround, epiRings);
+  std::string error;
+  RecoveredTriangulation recovered(shell.points, shell.faces);
+  std::vector<Vec3> all;
+  const std::vector<Tet> tets = CheckRecovered(shell, recovered,
+    "twisted ellipsoids (" + std::to_string(twist) + ") " + std::to_string(endoAround) + "x" +
+      std::to_string(endoRings) + " / " + std::to_string(epiAround) + "x" + std::to_string(epiRings),
+    all);
+  const RecoveryStats& stats = recovered.Stats();
   // `points` of the new points in tets (a later recovery may have replaced all tets of one).
   std::vector<char> used(all.size(), 0);
   for (const Tet& t : tets)
@@ -178,7 +192,6 @@ void CheckComplete(
   }
   MYOMESH_CHECK(std::count(used.begin() + static_cast<std::ptrdiff_t>(shell.points.size()),
                   used.end(), 1) == static_cast<std::ptrdiff_t>(points));
-  CheckTriangulation(shell, recovered);
 
   // The mesher's Delaunay start takes these cells as they are: no front, no cavity, no point
   // but the recovery's.
@@ -253,22 +266,11 @@ void CheckStaggered(int around, int rings)
   MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, around, rings),
     myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, around, rings + 2), shell, error));
   RecoveredTriangulation recovered(shell.points, shell.faces);
-  MYOMESH_CHECK(recovered.Valid());
-  const RecoveryStats& stats = recovered.Stats();
-  std::vector<Tet> tets;
-  const bool complete = recovered.Inside(tets);
-  std::cout << "staggered LV " << around << "x" << rings << " / " << around << "x" << rings + 2
-            << ": " << stats.missingEdges << " shell edges missing, " << stats.recoveredEdges
-            << " recovered, " << stats.missingFaces << " faces missing, " << tets.size()
-            << " tets inside, " << recovered.NewPoints().size() << " new points\n";
-  MYOMESH_CHECK(stats.missingEdges > 0);
-  MYOMESH_CHECK(stats.recoveredEdges == stats.missingEdges);
-  MYOMESH_CHECK(complete);
-  std::vector<Vec3> all = shell.points;
-  const std::vector<Vec3> added = recovered.NewPoints();
-  all.insert(all.end(), added.begin(), added.end());
-  MYOMESH_CHECK(ValidateMesh(all, tets, shell.faces).valid);
-  CheckTriangulation(shell, recovered);
+  std::vector<Vec3> all;
+  CheckRecovered(shell, recovered,
+    "staggered LV " + std::to_string(around) + "x" + std::to_string(rings) + " / " +
+      std::to_string(around) + "x" + std::to_string(rings + 2),
+    all);
   // And the mesher, with its defaults (the front first), meshes it.
   MeshResult mesh;
   MYOMESH_CHECK(MeshShell(shell, MesherOptions(), mesh, error));
