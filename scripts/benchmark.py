@@ -14,8 +14,8 @@ dihedral angles, validity). A tool that fails, crashes or times out is a row of 
     nice /usr/bin/python3 scripts/benchmark.py --cases /data/patient7   # your own surfaces
 
 A case that is a directory is meshed from the surfaces in it: endo.* and epi.* (.vtp, .vtk, .stl,
-.ply or .obj; exactly coincident points merged, so STL triangle soup works), named after the
-directory. The shared shells.py writes such directories.
+.ply or .obj; MyoMesh reads the files themselves, TetGen and gmsh get them with exactly
+coincident points merged, so STL triangle soup works), named after the directory. The shared shells.py writes such directories.
 
 Tools: myomesh (`myomesh --endo E --epi P -o OUT.vtu --json`), tetgen-pY (`tetgen -pY`: boundary
 preserved, no refinement), tetgen-pq (`tetgen -pq1.4/15Y`), gmsh-del3d and gmsh-hxt (`gmsh -3 -algo
@@ -202,35 +202,44 @@ ALL = MAIN + [c for c in SCALING if c not in MAIN]
 TOOLS = ["myomesh", "myomesh-delaunay", "myomesh-quality", "tetgen-pY", "tetgen-pq", "gmsh-del3d", "gmsh-hxt"]
 
 
+SURFACE_EXTENSIONS = (".vtp", ".vtk", ".stl", ".ply", ".obj")
+
+
 def read_surface(path):
-    """Triangles of a surface file, exactly coincident points merged (as the mesher does)."""
+    """Triangles of a surface file, exactly coincident points merged (as the mesher does), the
+    points kept in the order of their first occurrence: a file without duplicates reads as it is."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
     from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
     from vtkmodules.vtkIOLegacy import vtkPolyDataReader
     from vtkmodules.vtkIOPLY import vtkPLYReader
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-    readers = {".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader, ".stl": vtkSTLReader,
-               ".ply": vtkPLYReader, ".obj": vtkOBJReader}
+    readers = dict(zip(SURFACE_EXTENSIONS, (vtkXMLPolyDataReader, vtkPolyDataReader, vtkSTLReader,
+                                            vtkPLYReader, vtkOBJReader)))
     r = readers[os.path.splitext(path)[1].lower()]()
     r.SetFileName(path)
-    clean = vtkCleanPolyData()
-    clean.SetInputConnection(r.GetOutputPort())
-    clean.PointMergingOn()
-    clean.SetTolerance(0.0)
     tf = vtkTriangleFilter()
-    tf.SetInputConnection(clean.GetOutputPort())
+    tf.SetInputConnection(r.GetOutputPort())
     tf.Update()
     pd = tf.GetOutput()
     if pd.GetNumberOfPolys() == 0:
         raise SystemExit("%s: no triangles" % path)
     p = vtk_to_numpy(pd.GetPoints().GetData()).astype(float)
-    return p, vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64)
+    t = vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64)
+    _, first, inverse = np.unique(p, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(first)  # merged points in order of first occurrence
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    used = np.unique(t)
+    if len(first) == len(p) and len(used) == len(p):
+        return p, t
+    new_id = rank[inverse.ravel()]
+    return p[first[order]], new_id[t]
 
 
 def surface_file(directory, stem):
     found = [f for f in sorted(os.listdir(directory))
-             if os.path.splitext(f)[0] == stem and os.path.splitext(f)[1].lower() in (".vtp", ".vtk", ".stl", ".ply", ".obj")]
+             if os.path.splitext(f)[0] == stem and os.path.splitext(f)[1].lower() in SURFACE_EXTENSIONS]
     if not found:
         raise SystemExit("%s: no %s.vtp/.vtk/.stl/.ply/.obj" % (directory, stem))
     return os.path.join(directory, found[0])
@@ -247,8 +256,11 @@ def make_case(name, myomesh, work):
         endo, epi = surface_file(name, "endo"), surface_file(name, "epi")
         ip, it = read_surface(endo)
         ep, et = read_surface(epi)
+        # MyoMesh reads the user's files as they are (its own merging and point order); the
+        # arrays, cleaned, are for TetGen, gmsh and the scoring, which matches points by coordinates.
         return dict(endo=(ip, it), epi=(ep, et), open=base_loop(ip, it) is not None,
-                    note="%s, %s" % (os.path.abspath(endo), os.path.basename(epi)), source=os.path.abspath(name))
+                    note="%s, %s" % (os.path.abspath(endo), os.path.basename(epi)), source=os.path.abspath(name),
+                    files=(os.path.abspath(endo), os.path.abspath(epi)))
     if name in PAPER:
         (ta, pa), (tb, pb) = PAPER[name]
         return dict(epi=uv_ellipsoid(ta, pa, 25.0, 25.0, 40.0), endo=uv_ellipsoid(tb, pb, 15.0, 15.0, 30.0),
@@ -576,7 +588,8 @@ def run_case(name, case, tools, args, work):
             if not os.path.exists(os.path.join(td, f)):
                 os.link(os.path.join(d, f), os.path.join(td, f))
         if tool.startswith("myomesh"):
-            cmd = [args.myomesh, "--endo", "../endo.vtp", "--epi", "../epi.vtp", "-o", "out.vtu", "--json"]
+            endo_file, epi_file = case.get("files", ("../endo.vtp", "../epi.vtp"))
+            cmd = [args.myomesh, "--endo", endo_file, "--epi", epi_file, "-o", "out.vtu", "--json"]
             if tool == "myomesh-delaunay":
                 cmd += ["--method", "delaunay"]
             elif tool == "myomesh-quality":
