@@ -120,6 +120,9 @@ Mesher options (vtkMyocardiumMesher):
                          1e-6 are always repaired, by flips where they can be)
   --max-edge-length H    quality mode: bisect interior edges longer than H after meshing (default 0:
                          the paper's minimal mesh; surface edges are never split)
+  --target-dihedral-angle A  quality mode: tets with a dihedral angle under A degrees get interior
+                         points after meshing (Delaunay refinement, never across a surface; 0..60,
+                         default 0: none; 18 is a good start)
 Perfusion options (with --perfusion or --phantom):
   --perfusion-array NAME point array of the image to sample (default: the active scalars)
   --perfusion-reference C counts that make 100 % (default: 95th percentile of the samples)
@@ -187,6 +190,7 @@ struct Options
   bool noImprove = false;
   std::optional<double> sliverRadiusRatio;
   std::optional<double> maximumEdgeLength;
+  std::optional<double> targetDihedralAngle;
   std::optional<int> phantomShape;
   std::optional<double> phantomScale;
   std::optional<int> phantomResolution;
@@ -348,6 +352,8 @@ Options ParseCommandLine(int argc, char* argv[])
       o.sliverRadiusRatio = ParsePositive(name, value(), 0.0, 1.0);
     else if (name == "--max-edge-length")
       o.maximumEdgeLength = ParsePositive(name, value(), 0.0, 1e300);
+    else if (name == "--target-dihedral-angle")
+      o.targetDihedralAngle = ParsePositive(name, value(), 0.0, 60.0);
     else if (name == "--front-point-radius-ratio")
       o.frontPointRadiusRatio = ParsePositive(name, value(), 0.0, 1.0);
     else if (name == "--phantom-shape")
@@ -1039,6 +1045,8 @@ int Run(const Options& o)
     mesher->SetFrontPointRadiusRatio(*o.frontPointRadiusRatio);
   if (o.maximumEdgeLength)
     mesher->SetMaximumEdgeLength(*o.maximumEdgeLength);
+  if (o.targetDihedralAngle)
+    mesher->SetTargetDihedralAngle(*o.targetDihedralAngle);
   if (o.noImprove)
     mesher->SetImproveQuality(false);
   if (o.sliverRadiusRatio)

@@ -466,6 +466,18 @@
           improvement. Surface and base-ring edges are never split. 0: the paper's minimal mesh.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetDihedralAngle"
+                            label="Target Dihedral Angle"
+                            command="SetTargetDihedralAngle"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="60" />
+        <Documentation>
+          Quality mode: above 0 (degrees), with Improve Quality, tetrahedra with a smaller
+          dihedral angle get interior points, worst first (Delaunay refinement, never across a
+          surface, never making the worst tetrahedron worse). 18 is a good start. 0: none.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <DoubleVectorProperty name="SliverRadiusRatio"
                             label="Sliver Radius Ratio"

@@ -280,6 +280,22 @@ def mode_phantom_default(myomesh, workdir):
         check(summary.get("InteriorEdgeSplits", 0) > 0, "--max-edge-length 2 inserted no point")
         check(summary.get("NumberOfSteinerPoints", 0) >= summary.get("InteriorEdgeSplits", 0),
               "the inserted points are not counted as Steiner points")
+    # Quality mode by angle: points where dihedral angles are small, the worst angle raised.
+    output = os.path.join(workdir, "angle.vtu")
+    result = run(myomesh, ["--phantom", "--no-perfusion", "--target-dihedral-angle", "18", "--json", "-o",
+                           output], workdir)
+    angle = parse_json(result)
+    check_mesh_summary(angle, result, output)
+    plain = parse_json(run(myomesh, ["--phantom", "--no-perfusion", "--json", "-o",
+                                     os.path.join(workdir, "plain.vtu")], workdir))
+    if angle and plain:
+        check(angle.get("QualityRefinementPoints", 0) > 0, "--target-dihedral-angle 18 inserted no point")
+        check(angle["MinDihedralAngleMinimum"] > plain["MinDihedralAngleMinimum"],
+              "--target-dihedral-angle 18: smallest dihedral %s, without %s" % (
+                  angle["MinDihedralAngleMinimum"], plain["MinDihedralAngleMinimum"]))
+    result = run(myomesh, ["--phantom", "--target-dihedral-angle", "61", "-o", output], workdir)
+    check(result.returncode != 0 and "--target-dihedral-angle" in result.stderr,
+          "--target-dihedral-angle 61 accepted")
     # The other method: its own mesh, and the summary says which method made it.
     output = os.path.join(workdir, "delaunay.vtu")
     result = run(myomesh, ["--phantom", "--no-perfusion", "--method", "delaunay", "--json", "-o",

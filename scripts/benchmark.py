@@ -294,14 +294,6 @@ def make_case(name, myomesh, work):
     raise SystemExit("unknown case %s (known: %s)" % (name, " ".join(ALL)))
 
 
-def mean_edge_length(points, triangles):
-    """Mean length of the surface triangles' edges (each edge once per triangle)."""
-    t = np.asarray(triangles)
-    e = np.concatenate([points[t[:, 1]] - points[t[:, 0]], points[t[:, 2]] - points[t[:, 1]],
-                        points[t[:, 0]] - points[t[:, 2]]])
-    return float(np.linalg.norm(e, axis=1).mean())
-
-
 def annulus(case):
     """Triangles closing the base between the endocardial and epicardial base loops, as
     (points, triangles over indices into [endo points, epi points])."""
@@ -593,10 +585,10 @@ def run_case(name, case, tools, args, work):
             if tool == "myomesh-delaunay":
                 cmd += ["--method", "delaunay"]
             elif tool == "myomesh-quality":
-                # Quality mode: interior edges down to 1.5 x the surfaces' mean edge length (at 1 x
-                # the mesh grew 20-40 times).
-                h = 1.5 * mean_edge_length(P, np.vstack([it, et + len(ip)]))
-                cmd += ["--method", "delaunay", "--max-edge-length", "%.6g" % h]
+                # Quality mode: interior points where a dihedral angle is under 18 degrees (the
+                # Delaunay refinement; with interior edges bisected down to 1.5 x the mean surface
+                # edge as well, ico-3 ended at 13.3 instead of 15.4 degrees, with more tets).
+                cmd += ["--method", "delaunay", "--target-dihedral-angle", "18"]
         elif tool == "tetgen-pY":
             cmd = ["tetgen", "-pY", "plc.smesh"]
         elif tool == "tetgen-pq":

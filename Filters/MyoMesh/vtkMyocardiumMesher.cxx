@@ -446,6 +446,7 @@ int vtkMyocardiumMesher::RequestData(
   options.improveQuality = this->ImproveQuality;
   options.sliverRadiusRatio = this->SliverRadiusRatio;
   options.maximumEdgeLength = this->MaximumEdgeLength;
+  options.targetDihedralAngle = this->TargetDihedralAngle;
   options.recordFront = this->MaximumNumberOfSteps >= 0;
   myomesh::MesherCallbacks callbacks;
   callbacks.progress = [this](double f) { this->UpdateProgress(0.1 + 0.85 * f); };
@@ -663,6 +664,7 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "SmoothingMoves", s.smoothingMoves);
   AddFieldValue<vtkIdTypeArray>(fd, "SliverSteinerPoints", s.sliverPoints);
   AddFieldValue<vtkIdTypeArray>(fd, "InteriorEdgeSplits", s.interiorEdgeSplits);
+  AddFieldValue<vtkIdTypeArray>(fd, "QualityRefinementPoints", s.qualityPoints);
   AddFieldValue<vtkIdTypeArray>(fd, "DelaunayCavityTetrahedra", s.delaunayTets);
   AddFieldValue<vtkIdTypeArray>(fd, "RecoveredShellEdges", s.recoveredEdges);
   AddFieldValue<vtkIdTypeArray>(fd, "UnrecoveredShellEdges", s.unrecoveredEdges);
@@ -759,6 +761,7 @@ void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImproveQuality: " << this->ImproveQuality << "\n";
   os << indent << "SliverRadiusRatio: " << this->SliverRadiusRatio << "\n";
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
+  os << indent << "TargetDihedralAngle: " << this->TargetDihedralAngle << "\n";
   os << indent << "PerfusionArrayName: "
      << (this->PerfusionArrayName ? this->PerfusionArrayName : "(active scalars)") << "\n";
   os << indent << "PerfusionReference: " << this->PerfusionReference << "\n";

@@ -219,6 +219,21 @@ public:
 
   ///@{
   /**
+   * Quality mode: above 0 (degrees), with ImproveQuality, tetrahedra with a smaller dihedral
+   * angle get interior points after the sliver points, worst first (Delaunay refinement: the
+   * circumcentre or another point near the tet, joined to the tets whose circumsphere holds it;
+   * never across a surface, and never making a tet worse than the mesh's worst or, where it
+   * replaces better ones, than half this angle). The smoothing and flips follow. 18 meets the
+   * benchmark's quality goals on its smaller cases with fewer tetrahedra than TetGen -q and gmsh
+   * (README). Field data QualityRefinementPoints counts the points; their tets have Origin 9.
+   * Default 0: none.
+   */
+  vtkSetClampMacro(TargetDihedralAngle, double, 0.0, 60.0);
+  vtkGetMacro(TargetDihedralAngle, double);
+  ///@}
+
+  ///@{
+  /**
    * Name of the point array of the perfusion image to sample; empty or null (default) uses the
    * active point scalars.
    */
@@ -325,6 +340,7 @@ protected:
   bool ImproveQuality = true;
   double SliverRadiusRatio = 0.01;
   double MaximumEdgeLength = 0.0;
+  double TargetDihedralAngle = 0.0;
   char* PerfusionArrayName = nullptr;
   double PerfusionReference = 0.0;
   double DefectThreshold = 60.0;

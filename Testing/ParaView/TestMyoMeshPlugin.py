@@ -237,9 +237,11 @@ def main():
     check(abs(mesher.FrontPointRadiusRatio - 0.1) < 1e-12, "FrontPointRadiusRatio %s" % mesher.FrontPointRadiusRatio)
     check(mesher.MaximumTestsPerFace == 2000, "MaximumTestsPerFace %s" % mesher.MaximumTestsPerFace)
     check(mesher.MaximumEdgeLength == 0.0, "MaximumEdgeLength %s" % mesher.MaximumEdgeLength)
+    check(mesher.TargetDihedralAngle == 0.0, "TargetDihedralAngle %s" % mesher.TargetDihedralAngle)
     check(abs(mesher.SliverRadiusRatio - 0.01) < 1e-12, "SliverRadiusRatio %s" % mesher.SliverRadiusRatio)
     for name in ("MaximumCavityGrowth", "MaximumTestsPerFace", "Seed", "MaximumNumberOfSteps",
-                 "FrontPointRadiusRatio", "MaximumEdgeLength", "SliverRadiusRatio"):
+                 "FrontPointRadiusRatio", "MaximumEdgeLength", "TargetDihedralAngle",
+                 "SliverRadiusRatio"):
         check(mesher.GetProperty(name).SMProperty.GetDocumentation() is not None,
               "%s has no documentation" % name)
 

@@ -15,6 +15,7 @@ add_library(MyoMeshCore STATIC
   PerfusionQuantification.cxx
   Predicates.cxx
   Quality.cxx
+  QualityRefinement.cxx
   Refinement.cxx
   ShellDiagnostics.cxx
   ShellPreparation.cxx

@@ -78,6 +78,10 @@ struct MesherOptions
   // 0 (default): the paper's minimal mesh, interior points only where the front, a cavity, the
   // boundary recovery or a sliver needs one.
   double maximumEdgeLength = 0.0;
+  // Above 0 (degrees), with improveQuality: after the sliver points, tets with a smaller dihedral
+  // angle get interior points (Delaunay refinement, QualityRefinement.h) before the smoothing;
+  // the surfaces are not touched. 0 (default): none.
+  double targetDihedralAngle = 0.0;
   // The Delaunay start puts back the shell edges its cells miss (BoundaryRecovery.h) before it
   // keeps the cells inside; false keeps only the Delaunay cells themselves (a retry variant).
   bool recoverBoundary = true;
@@ -106,6 +110,7 @@ struct MesherStats
   Id interiorEdgeSplits = 0;   // points inserted for maximumEdgeLength
   Id smoothingMoves = 0;       // interior points moved to raise the worst tet around them
   Id sliverPoints = 0;         // interior points that replaced a sliver the flips left
+  Id qualityPoints = 0;        // interior points of the quality refinement (targetDihedralAngle)
   Id candidateTests = 0;       // candidate nodes judged plus intersection tests: the work budget's unit
 };
 

@@ -50,7 +50,7 @@ public:
         return false;
       }
       cavity.swap(grown);
-      if (this->Cone(cavity))
+      if (this->KernelCone(cavity))
       {
         return true;
       }
@@ -59,49 +59,6 @@ public:
   }
 
 private:
-  // The cavity's faces, facing in, when the cavity (sorted) is one a cone can replace: every
-  // vertex on its faces (none would be lost) and every edge of them bounding exactly two.
-  bool CavityFaces(const std::vector<Id>& cavity, std::vector<Tri>& faces) const
-  {
-    faces.clear();
-    std::set<Id> vertices;
-    for (Id c : cavity)
-    {
-      vertices.insert(this->T[c].begin(), this->T[c].end());
-      for (int i = 0; i < 4; ++i)
-      {
-        const Id n = this->Neighbours[c][i];
-        if (n < 0 || !std::binary_search(cavity.begin(), cavity.end(), n))
-        {
-          const Tri f = OutwardFace(this->T[c], i);
-          faces.push_back(Tri{ f[1], f[0], f[2] });
-        }
-      }
-    }
-    std::set<Id> onFaces;
-    std::map<std::pair<Id, Id>, int> edgeUses;
-    for (const Tri& f : faces)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        onFaces.insert(f[k]);
-        ++edgeUses[std::minmax(f[k], f[(k + 1) % 3])];
-      }
-    }
-    if (onFaces.size() != vertices.size())
-    {
-      return false;
-    }
-    for (const auto& use : edgeUses)
-    {
-      if (use.second != 2)
-      {
-        return false;
-      }
-    }
-    return true;
-  }
-
   // The smallest radius ratio of the cone from `point` over `faces`, -1 when a tet would not be
   // positive. With the point seeing every face, the cone covers the cavity exactly once (the
   // faces' solid angles add up to a whole sphere at most once, the cavity being a union of tets).
@@ -131,7 +88,7 @@ private:
   }
 
   // Fills the (sorted) cavity from the centre of its kernel, if that is better than what is there.
-  bool Cone(const std::vector<Id>& cavity)
+  bool KernelCone(const std::vector<Id>& cavity)
   {
     std::vector<Tri> faces;
     Vec3 point;
@@ -140,7 +97,7 @@ private:
     {
       return false;
     }
-    this->Apply(cavity, faces, point);
+    this->ApplyCone(this->Points, { cavity, faces, point, 0.0 }, TetOrigin::Sliver);
     return true;
   }
 
@@ -176,11 +133,8 @@ private:
     {
       return false;
     }
-    const double before = this->Quality[sliver];
-    double best = before;
-    std::vector<Id> bestCavity;
-    std::vector<Tri> bestFaces;
-    Vec3 bestPoint{ 0, 0, 0 };
+    Cone best;
+    best.quality = this->Quality[sliver]; // the cavity's worst cannot exceed it
     for (double factor : { 0.15, -0.15, 0.3, -0.3, 0.5, -0.5 })
     {
       Vec3 p;
@@ -195,19 +149,16 @@ private:
         continue;
       }
       const double q = this->ConeQuality(faces, p);
-      if (q > best) // best starts at the sliver's, which the cavity's worst cannot exceed
+      if (q > best.quality)
       {
-        best = q;
-        bestCavity = cavity;
-        bestFaces = faces;
-        bestPoint = p;
+        best = { cavity, faces, p, q };
       }
     }
-    if (bestCavity.empty())
+    if (best.cavity.empty())
     {
       return false;
     }
-    this->Apply(bestCavity, bestFaces, bestPoint);
+    this->ApplyCone(this->Points, best, TetOrigin::Sliver);
     return true;
   }
 
@@ -215,52 +166,8 @@ private:
   // inside; false when that would cross the boundary or grow past MaximumCavity.
   bool SeenCavity(Id sliver, const Vec3& p, std::vector<Id>& cavity) const
   {
-    // The smallest set closed under "the tet behind a face p does not see joins": each tet's
-    // faces are looked at once, when it joins (looking at every face of the cavity again after
-    // each growth made this the largest cost of the shared land-xl's mesh).
-    cavity = { sliver }; // sorted
-    std::vector<Id> open{ sliver };
-    while (!open.empty())
-    {
-      const Id c = open.back();
-      open.pop_back();
-      for (int i = 0; i < 4; ++i)
-      {
-        const Id n = this->Neighbours[c][i];
-        if (n >= 0 && std::binary_search(cavity.begin(), cavity.end(), n))
-        {
-          continue;
-        }
-        const Tri f = OutwardFace(this->T[c], i);
-        if (exact::Orient3D(P[f[1]], P[f[0]], P[f[2]], p) > 0)
-        {
-          continue;
-        }
-        if (n < 0)
-        {
-          return false;
-        }
-        cavity.insert(std::lower_bound(cavity.begin(), cavity.end(), n), n);
-        if (cavity.size() > MaximumCavity)
-        {
-          return false;
-        }
-        open.push_back(n);
-      }
-    }
-    return true;
-  }
-
-  void Apply(const std::vector<Id>& cavity, const std::vector<Tri>& faces, const Vec3& point)
-  {
-    this->Points.push_back(point);
-    const Id s = static_cast<Id>(this->Points.size() - 1);
-    std::vector<Tet> cone;
-    for (const Tri& f : faces)
-    {
-      cone.push_back(Tet{ f[0], f[1], f[2], s });
-    }
-    this->Replace(cavity, cone, TetOrigin::Sliver);
+    cavity = { sliver };
+    return this->GrowUntilSeen(p, cavity, MaximumCavity);
   }
 
   static constexpr std::size_t MaximumCavity = 200;

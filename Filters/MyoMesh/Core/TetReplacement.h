@@ -5,10 +5,13 @@
 #pragma once
 
 #include "Frontier.h"
+#include "Predicates.h"
 #include "Quality.h"
 #include "TetComplex.h"
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 namespace myomesh
 {
@@ -243,6 +246,111 @@ public:
       this->Neighbours.push_back({ -1, -1, -1, -1 });
     }
     LinkNewTets(this->T, this->Neighbours, outer, first);
+  }
+
+  // A cavity (sorted), its faces (facing in) and the new point whose cone over them replaces it.
+  struct Cone
+  {
+    std::vector<Id> cavity;
+    std::vector<Tri> faces;
+    Vec3 point{ 0, 0, 0 };
+    double quality = 0.0; // of the cone, by the caller's measure
+  };
+
+  // Appends the cone's point to `points` (the vector this mesh reads its points from) and
+  // replaces the cavity by the cone.
+  void ApplyCone(std::vector<Vec3>& points, const Cone& cone, TetOrigin origin)
+  {
+    points.push_back(cone.point);
+    const Id s = static_cast<Id>(points.size() - 1);
+    std::vector<Tet> tets;
+    for (const Tri& f : cone.faces)
+    {
+      tets.push_back(Tet{ f[0], f[1], f[2], s });
+    }
+    this->Replace(cone.cavity, tets, origin);
+  }
+
+  // Adds to the (sorted) cavity the tets behind its faces that p does not see from inside, until
+  // p sees every face; false when that would cross the boundary (p outside the mesh, or too near
+  // its boundary) or pass `limit` tets. Each tet's faces are looked at once, when it joins
+  // (looking at every face of the cavity again after each growth made this the largest cost of
+  // the shared land-xl's mesh).
+  bool GrowUntilSeen(const Vec3& p, std::vector<Id>& cavity, std::size_t limit) const
+  {
+    std::vector<Id> open = cavity;
+    while (!open.empty())
+    {
+      const Id c = open.back();
+      open.pop_back();
+      for (int i = 0; i < 4; ++i)
+      {
+        const Id n = this->Neighbours[c][i];
+        if (n >= 0 && std::binary_search(cavity.begin(), cavity.end(), n))
+        {
+          continue;
+        }
+        const Tri f = OutwardFace(this->T[c], i);
+        if (exact::Orient3D(P[f[1]], P[f[0]], P[f[2]], p) > 0)
+        {
+          continue;
+        }
+        if (n < 0)
+        {
+          return false;
+        }
+        cavity.insert(std::lower_bound(cavity.begin(), cavity.end(), n), n);
+        if (cavity.size() > limit)
+        {
+          return false;
+        }
+        open.push_back(n);
+      }
+    }
+    return true;
+  }
+
+  // The cavity's faces, facing in, when the cavity (sorted) is one a cone can replace: every
+  // vertex on its faces (none would be lost) and every edge of them bounding exactly two.
+  bool CavityFaces(const std::vector<Id>& cavity, std::vector<Tri>& faces) const
+  {
+    faces.clear();
+    std::set<Id> vertices;
+    for (Id c : cavity)
+    {
+      vertices.insert(this->T[c].begin(), this->T[c].end());
+      for (int i = 0; i < 4; ++i)
+      {
+        const Id n = this->Neighbours[c][i];
+        if (n < 0 || !std::binary_search(cavity.begin(), cavity.end(), n))
+        {
+          const Tri f = OutwardFace(this->T[c], i);
+          faces.push_back(Tri{ f[1], f[0], f[2] });
+        }
+      }
+    }
+    std::set<Id> onFaces;
+    std::map<std::pair<Id, Id>, int> edgeUses;
+    for (const Tri& f : faces)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        onFaces.insert(f[k]);
+        ++edgeUses[std::minmax(f[k], f[(k + 1) % 3])];
+      }
+    }
+    if (onFaces.size() != vertices.size())
+    {
+      return false;
+    }
+    for (const auto& use : edgeUses)
+    {
+      if (use.second != 2)
+      {
+        return false;
+      }
+    }
+    return true;
   }
 
 protected:

@@ -24,6 +24,8 @@ const char* ToString(TetOrigin origin)
       return "improved (flip)";
     case TetOrigin::Sliver:
       return "sliver point";
+    case TetOrigin::Quality:
+      return "quality point";
   }
   return "unknown";
 }

@@ -72,7 +72,8 @@ enum class TetOrigin : std::uint8_t
   Refined = 5,        // made by a later subdivision step
   Delaunay = 6,       // a large cavity filled from the Delaunay tetrahedralization of its vertices
   Improved = 7,       // made by a quality-improving flip after meshing
-  Sliver = 8          // cone from an interior point that replaced a sliver after meshing
+  Sliver = 8,         // cone from an interior point that replaced a sliver after meshing
+  Quality = 9         // cone from an interior point of the quality refinement (targetDihedralAngle)
 };
 
 const char* ToString(TetOrigin origin);

@@ -490,8 +490,8 @@ MeshCheck CheckMyocardiumMesh(
   check.radiusRatioMinimum = 1.0;
   check.minDihedralAngle = 180.0;
   int reportedQuality = 0;
-  // One count per TetOrigin value (0..8).
-  vtkIdType originCount[9] = {};
+  // One count per TetOrigin value (0..9).
+  vtkIdType originCount[10] = {};
   for (std::size_t c = 0; c < tets.size(); ++c)
   {
     const Tet& t = tets[c];
@@ -518,7 +518,7 @@ MeshCheck CheckMyocardiumMesh(
                        << a << ")\n";
       }
       const int o = origin->GetValue(cell);
-      if (o > 8)
+      if (o > 9)
       {
         problems.Add() << "cell " << c << " has Origin " << o << "\n";
       }
@@ -579,6 +579,12 @@ MeshCheck CheckMyocardiumMesh(
   {
     problems.Add() << "no SliverSteinerPoints but " << originCount[8]
                    << " tets with the sliver-point origin\n";
+  }
+  vtkDataArray* qualityPoints = mesh->GetFieldData()->GetArray("QualityRefinementPoints");
+  if (originCount[9] > 0 && (!qualityPoints || qualityPoints->GetTuple1(0) == 0))
+  {
+    problems.Add() << "no QualityRefinementPoints but " << originCount[9]
+                   << " tets with the quality-point origin\n";
   }
 
   check.valid = problems.Empty();
