@@ -1238,8 +1238,10 @@ namespace
 // Bound of the interior point insertion (about 2 GB of mesh): a MaximumEdgeLength far below the
 // triangles' size is refused with an error rather than exhausting memory.
 constexpr std::size_t MaximumSplitTets = 20000000;
-// Passes of the quality refinement; the benchmark's cases stop inserting after 5-12.
+// Passes of one round of the quality refinement (the benchmark's cases stop inserting after
+// 5-12), and rounds of it with the smoothing and flips in between.
 constexpr int RefinementPasses = 12;
+constexpr int RefinementRounds = 6;
 
 double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>& tets)
 {
@@ -1249,6 +1251,69 @@ double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>&
     smallest = std::min(smallest, MinDihedralAngle(points[t[0]], points[t[1]], points[t[2]], points[t[3]]));
   }
   return smallest;
+}
+
+// The quality points (after the smoothing, so that the worst tet they may not make worse is the
+// finished mesh's: before it, phantom-24 ended at 5.3° instead of its 8.3° without them), in
+// rounds: the points, then the smoothing and flips again. Those raise radius ratios, which can
+// cost dihedral angle (phantom-24: 9.1° after the points, 5.3° after the smoothing), so they are
+// kept only when the smallest angle is not smaller; and a round after the first is kept only when
+// it raises the smallest angle (ico-4: 12.6° after one round, 14.5° after two, 17.4° after three;
+// phantom-24 gains nothing after the first, and kept its rounds' points for nothing: 3732 tets
+// became 5729).
+void RefineToAngle(const Shell& shell, double target, MeshResult& result, ImprovementStats& improved)
+{
+  double worst = SmallestDihedral(result.points, result.tets);
+  for (int round = 0; round < RefinementRounds; ++round)
+  {
+    const std::vector<Vec3> points = result.points;
+    const std::vector<Tet> tets = result.tets;
+    const std::vector<TetOrigin> origins = result.tetOrigins;
+    // At most as many points as the mesh has tets: the benchmark's cases take 0.03-0.1 per tet.
+    const QualityRefinementStats refined = RefineBadTets(
+      result.points, result.tets, result.tetOrigins, target, result.tets.size(), RefinementPasses);
+    if (refined.inserted == 0)
+    {
+      return;
+    }
+    const std::vector<Vec3> refinedPoints = result.points;
+    const std::vector<Tet> refinedTets = result.tets;
+    const std::vector<TetOrigin> refinedOrigins = result.tetOrigins;
+    const SmoothingStats smoothed =
+      SmoothInteriorPoints(result.points, result.tets, static_cast<Id>(shell.points.size()));
+    ImprovementStats again;
+    if (smoothed.moved > 0)
+    {
+      again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
+    }
+    const bool smoothingKept =
+      !(SmallestDihedral(result.points, result.tets) < SmallestDihedral(refinedPoints, refinedTets));
+    if (!smoothingKept)
+    {
+      result.points = refinedPoints;
+      result.tets = refinedTets;
+      result.tetOrigins = refinedOrigins;
+    }
+    const double now = SmallestDihedral(result.points, result.tets);
+    if (round > 0 && !(now > worst))
+    {
+      result.points = points;
+      result.tets = tets;
+      result.tetOrigins = origins;
+      return;
+    }
+    worst = now;
+    result.stats.qualityPoints += refined.inserted;
+    if (smoothingKept)
+    {
+      result.stats.smoothingMoves += smoothed.moved;
+      improved.flips23 += again.flips23;
+      improved.flips32 += again.flips32;
+    }
+    result.pointLabels.resize(result.points.size(), PointLabel::Interior);
+    result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
+    result.stats.points = static_cast<Id>(result.points.size());
+  }
 }
 
 // After a successful run: the interior points for maximumEdgeLength, then the quality pass.
@@ -1291,53 +1356,19 @@ bool FinishMesh(
   result.stats.points = static_cast<Id>(result.points.size());
   if (options.improveQuality)
   {
-    // Then the interior points move, then the flips their new positions allow; with a target
-    // angle, the quality points come last (after those, so that the worst tet they may not make
-    // worse is the finished mesh's: before the smoothing, phantom-24 ended at 5.3° instead of
-    // its 8.3° without them), and the smoothing and flips run again for them.
-    for (int round = 0; round < 2; ++round)
+    // Then the interior points move, then the flips their new positions allow.
+    const SmoothingStats smoothed =
+      SmoothInteriorPoints(result.points, result.tets, static_cast<Id>(shell.points.size()));
+    result.stats.smoothingMoves = smoothed.moved;
+    if (smoothed.moved > 0)
     {
-      if (round == 1)
-      {
-        if (!(options.targetDihedralAngle > 0.0))
-        {
-          break;
-        }
-        // At most as many points as the mesh has tets: the benchmark's cases take 0.03-0.1 per tet.
-        const QualityRefinementStats refined = RefineBadTets(result.points, result.tets,
-          result.tetOrigins, options.targetDihedralAngle, result.tets.size(), RefinementPasses);
-        result.stats.qualityPoints = refined.inserted;
-        if (refined.inserted == 0)
-        {
-          break;
-        }
-        result.pointLabels.resize(result.points.size(), PointLabel::Interior);
-        result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
-        result.stats.points = static_cast<Id>(result.points.size());
-      }
-      // The smoothing and the flips raise radius ratios; after the quality points that can cost
-      // dihedral angle (phantom-24: 9.1° after the points, 5.3° after smoothing), so there
-      // the result is kept only when its smallest angle is not smaller.
-      const std::vector<Vec3> points = round == 1 ? result.points : std::vector<Vec3>();
-      const std::vector<Tet> tets = round == 1 ? result.tets : std::vector<Tet>();
-      const std::vector<TetOrigin> origins = round == 1 ? result.tetOrigins : std::vector<TetOrigin>();
-      const SmoothingStats smoothed =
-        SmoothInteriorPoints(result.points, result.tets, static_cast<Id>(shell.points.size()));
-      ImprovementStats again;
-      if (smoothed.moved > 0)
-      {
-        again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
-      }
-      if (round == 1 && SmallestDihedral(result.points, result.tets) < SmallestDihedral(points, tets))
-      {
-        result.points = points;
-        result.tets = tets;
-        result.tetOrigins = origins;
-        continue;
-      }
-      result.stats.smoothingMoves += smoothed.moved;
+      const ImprovementStats again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
       improved.flips23 += again.flips23;
       improved.flips32 += again.flips32;
+    }
+    if (options.targetDihedralAngle > 0.0)
+    {
+      RefineToAngle(shell, options.targetDihedralAngle, result, improved);
     }
   }
   result.stats.flips23 = improved.flips23;
