@@ -1264,14 +1264,18 @@ double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>&
 void RefineToAngle(const Shell& shell, double target, MeshResult& result, ImprovementStats& improved)
 {
   double worst = SmallestDihedral(result.points, result.tets);
-  for (int round = 0; round < RefinementRounds; ++round)
+  // At most as many points, over all rounds, as the mesh had tets: the benchmark's cases take
+  // 0.1-0.36 per tet (ico-4 2 539 for 15 352, paper-phantom 357 for 990), and the bound keeps a
+  // surface where the rounds go on from growing the mesh without limit.
+  const std::size_t budget = result.tets.size();
+  std::size_t used = 0;
+  for (int round = 0; round < RefinementRounds && used < budget; ++round)
   {
     const std::vector<Vec3> points = result.points;
     const std::vector<Tet> tets = result.tets;
     const std::vector<TetOrigin> origins = result.tetOrigins;
-    // At most as many points as the mesh has tets: the benchmark's cases take 0.03-0.1 per tet.
     const QualityRefinementStats refined = RefineBadTets(
-      result.points, result.tets, result.tetOrigins, target, result.tets.size(), RefinementPasses);
+      result.points, result.tets, result.tetOrigins, target, budget - used, RefinementPasses);
     if (refined.inserted == 0)
     {
       return;
@@ -1303,6 +1307,7 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
       return;
     }
     worst = now;
+    used += static_cast<std::size_t>(refined.inserted);
     result.stats.qualityPoints += refined.inserted;
     if (smoothingKept)
     {
