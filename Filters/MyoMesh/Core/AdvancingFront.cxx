@@ -1254,7 +1254,7 @@ double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>&
 }
 
 // The quality points (after the smoothing, so that the worst tet they may not make worse is the
-// finished mesh's: before it, phantom-24 ended at 5.3° instead of its 8.3° without them), in
+// finished mesh's: run before it, the core test's small LV ended at 10.9° instead of 14.4°), in
 // rounds: the points, then the smoothing and flips again. Those raise radius ratios, which can
 // cost dihedral angle (phantom-24: 9.1° after the points, 5.3° after the smoothing), so they are
 // kept only when the smallest angle is not smaller; and a round after the first is kept only when
