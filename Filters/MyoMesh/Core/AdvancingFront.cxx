@@ -1263,6 +1263,13 @@ double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>&
 // became 5729).
 void RefineToAngle(const Shell& shell, double target, MeshResult& result, ImprovementStats& improved)
 {
+  // Flips by dihedral angle first and in every round (after the smoothing's flips by radius
+  // ratio): the same points, better connected (the shared thin shell: 10.2° -> 18.5°; gmsh HXT
+  // reaches 20.7° there without a point).
+  const ImprovementStats first =
+    ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, target);
+  improved.flips23 += first.flips23;
+  improved.flips32 += first.flips32;
   double worst = SmallestDihedral(result.points, result.tets);
   // At most as many points, over all rounds, as the mesh had tets: the benchmark's cases take
   // 0.1-0.36 per tet (ico-4 2 539 for 15 352, paper-phantom 357 for 990), and the bound keeps a
@@ -1290,6 +1297,10 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
     {
       again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
     }
+    const ImprovementStats byAngle =
+      ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, target);
+    again.flips23 += byAngle.flips23;
+    again.flips32 += byAngle.flips32;
     const bool smoothingKept =
       !(SmallestDihedral(result.points, result.tets) < SmallestDihedral(refinedPoints, refinedTets));
     if (!smoothingKept)

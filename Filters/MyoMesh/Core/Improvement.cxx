@@ -100,13 +100,13 @@ private:
   // candidates lose on their first or second tet.
   void Consider(const std::vector<Id>& removed, const std::vector<Tet>& added, Candidate& best) const
   {
-    double before = 1.0;
+    double before = this->Best;
     for (Id r : removed)
     {
       before = std::min(before, this->Quality[r]);
     }
     const double needed = std::max(1e-9, best.gain); // the gain must exceed this
-    double after = 1.0;
+    double after = this->Best;
     for (const Tet& n : added)
     {
       after = std::min(after, this->RR(n));
@@ -252,16 +252,16 @@ private:
 
 }
 
-ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
-  std::vector<TetOrigin>& origins, double threshold, int maximumPasses)
+namespace
+{
+ImprovementStats Flip(FlipMesh& mesh, std::size_t pointCount, double threshold, int maximumPasses)
 {
   ImprovementStats stats;
-  FlipMesh mesh(points, tets, origins);
   stats.minimumRadiusRatioBefore = mesh.Worst();
   // A tet that found no flip finds none again until a flip touches one of its vertices (every
   // tet a flip of it would involve shares an edge with it), so it is not re-tried before that:
   // the same flips, without repeating the failed searches of earlier passes.
-  FlipHistory history(points.size());
+  FlipHistory history(pointCount);
   for (int pass = 0; pass < maximumPasses; ++pass)
   {
     std::vector<std::pair<double, Id>> order;
@@ -290,5 +290,20 @@ ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet
   stats.minimumRadiusRatioAfter = mesh.Worst();
   mesh.Compact();
   return stats;
+}
+}
+
+ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
+  std::vector<TetOrigin>& origins, double threshold, int maximumPasses)
+{
+  FlipMesh mesh(points, tets, origins);
+  return Flip(mesh, points.size(), threshold, maximumPasses);
+}
+
+ImprovementStats ImproveDihedralsByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
+  std::vector<TetOrigin>& origins, double threshold, int maximumPasses)
+{
+  FlipMesh mesh(points, tets, origins, MinDihedralAngle, 180.0);
+  return Flip(mesh, points.size(), threshold, maximumPasses);
 }
 }

@@ -23,4 +23,12 @@ struct ImprovementStats
 // Tets made by a flip get origin TetOrigin::Improved. Every decision uses exact orientation.
 ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
   std::vector<TetOrigin>& origins, double threshold = 0.3, int maximumPasses = 8);
+
+// The same by the smallest dihedral angle (degrees) instead of the radius ratio: the tets under
+// `threshold` degrees, worst first, each takes the flip that raises the smallest dihedral angle
+// of the tets involved the most, so the mesh's smallest angle never goes down. For the quality
+// mode (MesherOptions::targetDihedralAngle), whose goal is stated in dihedral angles. The stats'
+// radius-ratio fields hold angles here.
+ImprovementStats ImproveDihedralsByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
+  std::vector<TetOrigin>& origins, double threshold, int maximumPasses = 8);
 }

@@ -184,12 +184,18 @@ inline void LinkNewTets(const std::vector<Tet>& tets, std::vector<TetNeighbours>
 class EditableTets
 {
 public:
-  EditableTets(const std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins)
+  // `measure` is what Quality holds per tet (the radius ratio unless told otherwise), `best` its
+  // value for the regular tet.
+  using Measure = double (*)(const Vec3&, const Vec3&, const Vec3&, const Vec3&);
+  EditableTets(const std::vector<Vec3>& points, std::vector<Tet>& tets,
+    std::vector<TetOrigin>& origins, Measure measure = RadiusRatio, double best = 1.0)
     : P(points)
     , T(tets)
     , O(origins)
     , Alive(tets.size(), 1)
     , Neighbours(FaceNeighbours(tets))
+    , Measured(measure)
+    , Best(best)
   {
     for (const Tet& t : tets)
     {
@@ -197,11 +203,11 @@ public:
     }
   }
 
-  double RR(const Tet& t) const { return RadiusRatio(P[t[0]], P[t[1]], P[t[2]], P[t[3]]); }
+  double RR(const Tet& t) const { return this->Measured(P[t[0]], P[t[1]], P[t[2]], P[t[3]]); }
 
   double Worst() const
   {
-    double worst = 1.0;
+    double worst = this->Best;
     for (std::size_t t = 0; t < this->Alive.size(); ++t)
     {
       if (this->Alive[t])
@@ -356,6 +362,8 @@ public:
 protected:
   const std::vector<Vec3>& P;
   std::vector<Tet>& T;
+  Measure Measured;
+  double Best;
   std::vector<TetOrigin>& O;
 
 public:

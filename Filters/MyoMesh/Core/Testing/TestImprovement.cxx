@@ -1,6 +1,7 @@
 // Quality improvement by flips (Improvement) on real meshes of the phantom ventricle: the improved
 // mesh is valid with the same boundary, its worst radius ratio does not drop and does rise where
-// the front left slivers, and a mesh with a flat tet inside a convex pair is repaired.
+// the front left slivers (and so does its smallest dihedral angle with the flips by angle), and a
+// mesh with a flat tet inside a convex pair is repaired.
 #include "CoreTestUtilities.h"
 #include "Improvement.h"
 #include "LeftVentricleGeometry.h"
@@ -10,6 +11,7 @@
 #include "ShellPreparation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 using namespace myomesh;
@@ -59,6 +61,26 @@ void CheckPhantom(int around)
   MYOMESH_CHECK(stats.flips23 + stats.flips32 > 0);
   MYOMESH_CHECK(tets.size() == origins.size());
   MYOMESH_CHECK(std::count(origins.begin(), origins.end(), TetOrigin::Improved) > 0);
+
+  // The same flips by dihedral angle: valid, the smallest angle not lower, and raised here.
+  auto smallest = [&](const std::vector<Tet>& ts) {
+    double d = 180.0;
+    for (const Tet& t : ts)
+    {
+      d = std::min(d, MinDihedralAngle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]));
+    }
+    return d;
+  };
+  std::vector<Tet> byAngle = mesh.tets;
+  std::vector<TetOrigin> angleOrigins = mesh.tetOrigins;
+  const ImprovementStats angleStats = ImproveDihedralsByFlips(mesh.points, byAngle, angleOrigins, 20.0);
+  const ValidationReport angleReport = ValidateMesh(mesh.points, byAngle, shell.faces);
+  std::cout << "  by dihedral angle: " << angleStats.flips23 << " 2-3 flips and " << angleStats.flips32
+            << " edge removals, smallest dihedral " << smallest(mesh.tets) << " -> " << smallest(byAngle)
+            << " degrees, valid " << angleReport.valid << "\n";
+  MYOMESH_CHECK(angleReport.valid);
+  MYOMESH_CHECK(smallest(byAngle) > smallest(mesh.tets));
+  MYOMESH_CHECK(std::abs(angleStats.minimumRadiusRatioAfter - smallest(byAngle)) < 1e-12);
 }
 
 // Two tets sharing a face, their union convex and one of them nearly flat: the 2-3 flip is the

@@ -60,9 +60,9 @@ Id Check(const Shell& shell, Method method, const std::string& label)
   MYOMESH_CHECK(report.valid); // the boundary is still exactly the input triangles
   MYOMESH_CHECK(after.worst >= before.worst);
   MYOMESH_CHECK(before.below == 0 || after.below < before.below);
-  // No point, no change (the small LV's Delaunay start: every tet under the target is above 17°,
-  // and a new tet may not go below the worst there was).
-  MYOMESH_CHECK((fine.stats.qualityPoints == 0) == (fine.tets == coarse.tets && fine.points == coarse.points));
+  // Points only with their count (the small LV's Delaunay start gets none: every tet under the
+  // target is above 17°, and a new tet may not go below the worst there was).
+  MYOMESH_CHECK(fine.points.size() == coarse.points.size() + static_cast<std::size_t>(fine.stats.qualityPoints));
   MYOMESH_CHECK(fine.pointLabels.size() == fine.points.size());
   MYOMESH_CHECK(fine.stats.steinerPoints == static_cast<Id>(fine.points.size() - shell.points.size()));
   MYOMESH_CHECK(
