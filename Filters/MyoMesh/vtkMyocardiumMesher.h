@@ -224,7 +224,7 @@ public:
    * circumcentre or another point near the tet, joined to the tets whose circumsphere holds it;
    * never across a surface, and never making a tet worse than the mesh's worst or, where it
    * replaces better ones, than half this angle). The smoothing and flips follow (flips by radius
-   * ratio, then by dihedral angle), and the points and smoothing repeat (up to 6 rounds) while a
+   * ratio, then by dihedral angle over the tets under 1.4 times this angle), and the points and smoothing repeat (up to 6 rounds) while a
    * round raises the smallest angle. 18 meets the
    * benchmark's quality goals on its cases up to ico-4 with fewer tetrahedra than TetGen -q and
    * gmsh (README). Field data QualityRefinementPoints counts the points; their tets have Origin 9.

@@ -1242,6 +1242,8 @@ constexpr std::size_t MaximumSplitTets = 20000000;
 // 5-12), and rounds of it with the smoothing and flips in between.
 constexpr int RefinementPasses = 12;
 constexpr int RefinementRounds = 6;
+// The flips by dihedral angle take the tets under this times the target angle.
+constexpr double AngleFlipFactor = 1.4;
 
 double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>& tets)
 {
@@ -1264,10 +1266,11 @@ double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>&
 void RefineToAngle(const Shell& shell, double target, MeshResult& result, ImprovementStats& improved)
 {
   // Flips by dihedral angle first and in every round (after the smoothing's flips by radius
-  // ratio): the same points, better connected (the shared thin shell: 10.2° -> 18.5°; gmsh HXT
-  // reaches 20.7° there without a point).
+  // ratio): the same points, better connected. They take in the tets up to 1.4 times the target,
+  // whose flips make room for the worst: the shared thin shell ends at 10.2° without them, 12.7°
+  // with the tets under the target, 20.65° with those under 25° (gmsh HXT's, without a point).
   const ImprovementStats first =
-    ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, target);
+    ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, AngleFlipFactor * target);
   improved.flips23 += first.flips23;
   improved.flips32 += first.flips32;
   double worst = SmallestDihedral(result.points, result.tets);
@@ -1298,7 +1301,7 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
       again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
     }
     const ImprovementStats byAngle =
-      ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, target);
+      ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, AngleFlipFactor * target);
     again.flips23 += byAngle.flips23;
     again.flips32 += byAngle.flips32;
     const bool smoothingKept =
