@@ -587,7 +587,7 @@ def run_case(name, case, tools, args, work):
             elif tool == "myomesh-quality":
                 # Quality mode: interior points where a dihedral angle is under 18 degrees (the
                 # Delaunay refinement; with interior edges bisected down to 1.5 x the mean surface
-                # edge as well, ico-3 ended at 13.3 instead of 15.4 degrees, with more tets).
+                # edge as well, ico-3 ended at 13.3 instead of 15.0 degrees, with more tets; one round of points).
                 cmd += ["--method", "delaunay", "--target-dihedral-angle", "18"]
         elif tool == "tetgen-pY":
             cmd = ["tetgen", "-pY", "plc.smesh"]

@@ -1304,15 +1304,15 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
       ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, AngleFlipFactor * target);
     again.flips23 += byAngle.flips23;
     again.flips32 += byAngle.flips32;
-    const bool smoothingKept =
-      !(SmallestDihedral(result.points, result.tets) < SmallestDihedral(refinedPoints, refinedTets));
+    const double smoothedWorst = SmallestDihedral(result.points, result.tets);
+    const bool smoothingKept = !(smoothedWorst < refined.minimumDihedralAfter);
     if (!smoothingKept)
     {
       result.points = refinedPoints;
       result.tets = refinedTets;
       result.tetOrigins = refinedOrigins;
     }
-    const double now = SmallestDihedral(result.points, result.tets);
+    const double now = smoothingKept ? smoothedWorst : refined.minimumDihedralAfter;
     if (round > 0 && !(now > worst))
     {
       result.points = points;

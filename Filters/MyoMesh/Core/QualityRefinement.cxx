@@ -32,20 +32,15 @@ bool Circumcentre(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, Ve
   return std::isfinite(centre[0]) && std::isfinite(centre[1]) && std::isfinite(centre[2]);
 }
 
+// Quality holds each tet's smallest dihedral angle (degrees).
 class RefinementMesh : public EditableTets
 {
 public:
   RefinementMesh(std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins)
-    : EditableTets(points, tets, origins)
+    : EditableTets(points, tets, origins, MinDihedralAngle, 180.0)
     , Points(points)
   {
-    for (const Tet& t : tets)
-    {
-      this->Angle.push_back(this->Dihedral(t));
-    }
   }
-
-  double Dihedral(const Tet& t) const { return MinDihedralAngle(P[t[0]], P[t[1]], P[t[2]], P[t[3]]); }
 
   // One point for tet `bad`; false when none gives a better cavity.
   bool Refine(Id bad)
@@ -112,7 +107,7 @@ public:
       double worstBefore = 180.0;
       for (Id c : cavity)
       {
-        worstBefore = std::min(worstBefore, this->Angle[c]);
+        worstBefore = std::min(worstBefore, this->Quality[c]);
       }
       const double q = this->ConeAngle(faces, p);
       // Better than the worst it replaces, or not below the floor: Delaunay refinement needs the
@@ -131,12 +126,7 @@ public:
     {
       return false;
     }
-    const Id first = static_cast<Id>(this->T.size());
     this->ApplyCone(this->Points, best, TetOrigin::Quality);
-    for (Id k = first; k < static_cast<Id>(this->T.size()); ++k)
-    {
-      this->Angle.push_back(this->Dihedral(this->T[k]));
-    }
     return true;
   }
 
@@ -157,25 +147,38 @@ public:
     return next;
   }
 
-  std::vector<double> Angle; // smallest dihedral angle of each tet, degrees
   double Floor = 0.0; // the smallest dihedral angle a cone may make where it replaces better
 
 private:
-  static bool InCircumsphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& p)
+  // Whether p is inside tet t's circumsphere (floating point, with a margin). The spheres are
+  // kept once computed: every candidate point of every bad tet asks for the same neighbours.
+  bool InCircumsphere(Id t, const Vec3& p)
   {
-    Vec3 centre;
-    if (!Circumcentre(a, b, c, d, centre))
+    if (this->Spheres.size() < this->T.size())
+    {
+      this->Spheres.resize(this->T.size(), Sphere());
+    }
+    Sphere& s = this->Spheres[t];
+    if (!s.known)
+    {
+      const Tet& k = this->T[t];
+      s.known = true;
+      s.valid = Circumcentre(P[k[0]], P[k[1]], P[k[2]], P[k[3]], s.centre);
+      const Vec3 r = Sub(P[k[0]], s.centre);
+      s.squaredRadius = Dot(r, r);
+    }
+    if (!s.valid)
     {
       return false;
     }
-    const Vec3 r = Sub(a, centre), q = Sub(p, centre);
-    return Dot(q, q) < Dot(r, r) * (1.0 - 1e-12);
+    const Vec3 q = Sub(p, s.centre);
+    return Dot(q, q) < s.squaredRadius * (1.0 - 1e-12);
   }
 
   // The Bowyer-Watson cavity of p from tet `bad` (with `delaunay`; floating point: it only
   // proposes the cavity), then the tets behind the faces p does not see (exact), never across the
   // boundary; false when it would cross it or pass MaximumCavity.
-  bool CavityOf(Id bad, const Vec3& p, std::vector<Id>& cavity, bool delaunay) const
+  bool CavityOf(Id bad, const Vec3& p, std::vector<Id>& cavity, bool delaunay)
   {
     cavity = { bad }; // sorted
     std::vector<Id> open{ bad };
@@ -190,8 +193,7 @@ private:
         {
           continue;
         }
-        const Tet& k = this->T[n];
-        if (InCircumsphere(P[k[0]], P[k[1]], P[k[2]], P[k[3]], p))
+        if (this->InCircumsphere(n, p))
         {
           cavity.insert(std::lower_bound(cavity.begin(), cavity.end(), n), n);
           if (cavity.size() > MaximumCavity)
@@ -225,6 +227,13 @@ private:
   // needs 256 (64 refused every one of its 5112 bad tets).
   static constexpr std::size_t MaximumCavity = 256;
   std::vector<Vec3>& Points;
+  struct Sphere
+  {
+    bool known = false, valid = false;
+    Vec3 centre{ 0, 0, 0 };
+    double squaredRadius = 0.0;
+  };
+  std::vector<Sphere> Spheres; // by tet, filled as asked for
 };
 }
 
@@ -233,19 +242,7 @@ QualityRefinementStats RefineBadTets(std::vector<Vec3>& points, std::vector<Tet>
 {
   QualityRefinementStats stats;
   RefinementMesh mesh(points, tets, origins);
-  auto summary = [&](double& worst, Id& below) {
-    worst = 180.0;
-    below = 0;
-    for (std::size_t t = 0; t < mesh.Alive.size(); ++t)
-    {
-      if (mesh.Alive[t])
-      {
-        worst = std::min(worst, mesh.Angle[t]);
-        below += mesh.Angle[t] < targetAngle;
-      }
-    }
-  };
-  summary(stats.minimumDihedralBefore, stats.belowTargetBefore);
+  stats.minimumDihedralBefore = mesh.Worst();
   // Half the target, but never below the worst tet there was: the mesh's worst never gets worse.
   mesh.Floor = std::max(0.5 * targetAngle, stats.minimumDihedralBefore);
   // A tet no point helped is tried again only once its neighbourhood has changed (trying every
@@ -258,9 +255,9 @@ QualityRefinementStats RefineBadTets(std::vector<Vec3>& points, std::vector<Tet>
     refused.resize(mesh.Alive.size(), 0);
     for (Id t = 0; t < static_cast<Id>(mesh.Alive.size()); ++t)
     {
-      if (mesh.Alive[t] && !refused[t] && mesh.Angle[t] < targetAngle)
+      if (mesh.Alive[t] && !refused[t] && mesh.Quality[t] < targetAngle)
       {
-        order.emplace_back(mesh.Angle[t], t);
+        order.emplace_back(mesh.Quality[t], t);
       }
     }
     std::sort(order.begin(), order.end());
@@ -290,7 +287,6 @@ QualityRefinementStats RefineBadTets(std::vector<Vec3>& points, std::vector<Tet>
       else
       {
         refused[entry.second] = 1;
-        ++stats.refused;
       }
     }
     if (inserted == 0)
@@ -298,7 +294,7 @@ QualityRefinementStats RefineBadTets(std::vector<Vec3>& points, std::vector<Tet>
       break;
     }
   }
-  summary(stats.minimumDihedralAfter, stats.belowTargetAfter);
+  stats.minimumDihedralAfter = mesh.Worst();
   mesh.Compact();
   return stats;
 }

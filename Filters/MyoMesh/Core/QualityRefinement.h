@@ -15,12 +15,9 @@ namespace myomesh
 struct QualityRefinementStats
 {
   Id inserted = 0; // new interior points
-  Id refused = 0;  // bad tets for which no point qualified
   Id passes = 0;
   double minimumDihedralBefore = 0.0;
   double minimumDihedralAfter = 0.0;
-  Id belowTargetBefore = 0; // tets with a dihedral angle under the target
-  Id belowTargetAfter = 0;
 };
 
 // Each pass visits the tets with a dihedral angle below `targetAngle` (degrees), smallest first.
@@ -31,9 +28,9 @@ struct QualityRefinementStats
 // is positive (exact test), loses no vertex, and its smallest dihedral angle is larger than the
 // cavity's or than the floor: half the target, but never below the mesh's worst tet before, so
 // that never gets worse. Where the Bowyer-Watson cavity passes 256 tets, the smallest cavity the
-// point sees is tried instead, and its cone must be better than both. Of the points that qualify, the one with the best cone is taken; a
-// bad tet none qualifies for is not tried again. New points are appended to `points`, new tets
-// get TetOrigin::Quality. Passes stop when one inserts nothing, after `maximumPasses`, or at
+// point sees is tried instead, and its cone must be better than both. Of the points that qualify,
+// the one with the best cone is taken; a bad tet none qualifies for is tried again only once a new
+// tet is next to it. New points are appended to `points`, new tets get TetOrigin::Quality. Passes stop when one inserts nothing, after `maximumPasses`, or at
 // `maximumPoints` new points.
 QualityRefinementStats RefineBadTets(std::vector<Vec3>& points, std::vector<Tet>& tets,
   std::vector<TetOrigin>& origins, double targetAngle, std::size_t maximumPoints,
