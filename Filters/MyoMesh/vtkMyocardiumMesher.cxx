@@ -665,6 +665,7 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "SliverSteinerPoints", s.sliverPoints);
   AddFieldValue<vtkIdTypeArray>(fd, "InteriorEdgeSplits", s.interiorEdgeSplits);
   AddFieldValue<vtkIdTypeArray>(fd, "QualityRefinementPoints", s.qualityPoints);
+  AddFieldValue<vtkIdTypeArray>(fd, "WallPoints", s.wallPoints);
   AddFieldValue<vtkIdTypeArray>(fd, "DelaunayCavityTetrahedra", s.delaunayTets);
   AddFieldValue<vtkIdTypeArray>(fd, "RecoveredShellEdges", s.recoveredEdges);
   AddFieldValue<vtkIdTypeArray>(fd, "UnrecoveredShellEdges", s.unrecoveredEdges);

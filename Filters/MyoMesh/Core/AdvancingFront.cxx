@@ -9,6 +9,7 @@
 #include "Smoothing.h"
 #include "TetReplacement.h"
 #include "VectorMath.h"
+#include "WallPoints.h"
 #include "Predicates.h"
 #include "Quality.h"
 
@@ -124,6 +125,16 @@ Id FrontMesher::AddPoint(const Vec3& p)
   this->Labels.push_back(PointLabel::Interior);
   this->Skirt.emplace_back();
   return static_cast<Id>(this->Points.size()) - 1;
+}
+
+void FrontMesher::AddInteriorPoints(const std::vector<Vec3>& points)
+{
+  for (const Vec3& p : points)
+  {
+    this->AddPoint(p);
+  }
+  this->Seeds += static_cast<Id>(points.size());
+  this->PointLimit += static_cast<Id>(points.size());
 }
 
 void FrontMesher::DropLastPoint()
@@ -1200,10 +1211,12 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
     }
   }
   Id next = static_cast<Id>(this->Input.points.size());
+  const Id seedsEnd = next + this->Seeds;
   for (Id i = next; i < static_cast<Id>(this->Points.size()); ++i)
   {
     if (newId[i] == 0)
     {
+      this->Stats.wallPoints += i < seedsEnd ? 1 : 0;
       newId[i] = next++;
       result.points.push_back(this->Points[i]);
     }
@@ -1333,6 +1346,37 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
     result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
     result.stats.points = static_cast<Id>(result.points.size());
   }
+}
+
+// The quality mode's second run: the Delaunay start again, with the points of WallPoints.h
+// inside the wall, which the first run's mesh tells from outside. Its cells are then of the
+// triangles' size throughout, where those of the surface points alone reach across the wall and
+// no later insertion repairs them (the benchmark's ico-l: 2.71 degrees and 20 444 tets under 10
+// without these points, 16.17 degrees and none with them). When the run fails (not seen on any
+// case measured) the first mesh stays. False only when the user aborted.
+bool SeedWall(const Shell& shell, const MesherOptions& options, const MesherCallbacks& callbacks,
+  MeshResult& result)
+{
+  const std::vector<Vec3> wall = WallPoints(shell, result.points, result.tets);
+  if (wall.empty())
+  {
+    return true;
+  }
+  MesherOptions o = options;
+  o.method = Method::DelaunayThenFront;
+  o.recoverBoundary = true;
+  FrontMesher mesher(shell, o, callbacks);
+  mesher.AddInteriorPoints(wall);
+  MeshResult seeded;
+  std::string error;
+  if (mesher.Run(seeded, error) && seeded.complete)
+  {
+    seeded.stats.attempts = result.stats.attempts + 1;
+    seeded.stats.method = Method::DelaunayThenFront;
+    result = std::move(seeded);
+    return true;
+  }
+  return !(error == "aborted" || (callbacks.abort && callbacks.abort()));
 }
 
 // After a successful run: the interior points for maximumEdgeLength, then the quality pass.
@@ -1535,6 +1579,12 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       result.stats.attempts = runs;
       result.stats.method = o.method;
+      if (options.improveQuality && options.targetDihedralAngle > 0.0 &&
+        !SeedWall(shell, o, callbacks, result))
+      {
+        error = "aborted";
+        return false;
+      }
       return FinishMesh(shell, options, result, error);
     }
     if (error == "aborted" || (callbacks.abort && callbacks.abort()))

@@ -26,7 +26,8 @@ add_library(MyoMeshCore STATIC
   SurfaceIntersection.cxx
   SurfaceTopology.cxx
   TetComplex.cxx
-  Types.cxx)
+  Types.cxx
+  WallPoints.cxx)
 set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MyoMeshCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"

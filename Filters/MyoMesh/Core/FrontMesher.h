@@ -38,6 +38,9 @@ public:
   FrontMesher(const Shell& shell, const MesherOptions& options, const MesherCallbacks& callbacks);
 
   bool Run(MeshResult& result, std::string& error);
+  // Before Run: interior points the Delaunay start takes with the shell's (WallPoints.h). One in
+  // no tet of the result is dropped.
+  void AddInteriorPoints(const std::vector<Vec3>& points);
   // After Run: whether it stopped because its budget of candidate tests was spent or it stalled.
   bool WorkLimitReached() const { return this->Exhausted; }
 
@@ -182,5 +185,6 @@ private:
   Id StalledAfter = 0; // > 0: the run stalled, after this many tests without progress
   Id WorkLimit = 0;
   Id PointLimit = 0; // cap on the points the front may place
+  Id Seeds = 0;      // AddInteriorPoints' points, the first after the shell's
 };
 }

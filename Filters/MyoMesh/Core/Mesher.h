@@ -78,9 +78,10 @@ struct MesherOptions
   // 0 (default): the paper's minimal mesh, interior points only where the front, a cavity, the
   // boundary recovery or a sliver needs one.
   double maximumEdgeLength = 0.0;
-  // Above 0 (degrees), with improveQuality: after the sliver points, tets with a smaller dihedral
-  // angle get interior points (Delaunay refinement, QualityRefinement.h) before the smoothing;
-  // the surfaces are not touched. 0 (default): none.
+  // Above 0 (degrees), with improveQuality: the shell is meshed again by the Delaunay start with
+  // lattice points through the wall (WallPoints.h), and after the sliver points, tets with a
+  // smaller dihedral angle get interior points (Delaunay refinement, QualityRefinement.h); the
+  // surfaces are not touched. 0 (default): none.
   double targetDihedralAngle = 0.0;
   // The Delaunay start puts back the shell edges its cells miss (BoundaryRecovery.h) before it
   // keeps the cells inside; false keeps only the Delaunay cells themselves (a retry variant).
@@ -111,6 +112,7 @@ struct MesherStats
   Id smoothingMoves = 0;       // interior points moved to raise the worst tet around them
   Id sliverPoints = 0;         // interior points that replaced a sliver the flips left
   Id qualityPoints = 0;        // interior points of the quality refinement (targetDihedralAngle)
+  Id wallPoints = 0;           // lattice points through the wall the quality mode's start used
   Id candidateTests = 0;       // candidate nodes judged plus intersection tests: the work budget's unit
 };
 

@@ -52,7 +52,7 @@ Id Check(const Shell& shell, Method method, const std::string& label)
   MYOMESH_CHECK(MeshShell(shell, quality, again, error));
   const Angles before = Measure(coarse, 0.5 * target), after = Measure(fine, 0.5 * target);
   std::cout << label << ": " << coarse.tets.size() << " -> " << fine.tets.size() << " tets, "
-            << fine.stats.qualityPoints << " quality points; smallest dihedral " << before.worst
+            << fine.stats.wallPoints << " wall points, " << fine.stats.qualityPoints << " quality points; smallest dihedral " << before.worst
             << " -> " << after.worst << " degrees, tets under " << 0.5 * target << ": " << before.below
             << " -> " << after.below << "\n";
   const ValidationReport report = ValidateMesh(fine.points, fine.tets, shell.faces);
@@ -61,8 +61,12 @@ Id Check(const Shell& shell, Method method, const std::string& label)
   MYOMESH_CHECK(after.worst >= before.worst);
   MYOMESH_CHECK(before.below == 0 || after.below < before.below);
   // Points only with their count (the small LV's Delaunay start gets none: every tet under the
-  // target is above 17°, and a new tet may not go below the worst there was).
-  MYOMESH_CHECK(fine.points.size() == coarse.points.size() + static_cast<std::size_t>(fine.stats.qualityPoints));
+  // target is above 17°, and a new tet may not go below the worst there was). Where the quality
+  // mode's start took lattice points through the wall, its mesh is another one.
+  if (fine.stats.wallPoints == 0)
+  {
+    MYOMESH_CHECK(fine.points.size() == coarse.points.size() + static_cast<std::size_t>(fine.stats.qualityPoints));
+  }
   MYOMESH_CHECK(fine.pointLabels.size() == fine.points.size());
   MYOMESH_CHECK(fine.stats.steinerPoints == static_cast<Id>(fine.points.size() - shell.points.size()));
   MYOMESH_CHECK(
