@@ -1348,6 +1348,8 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
   }
 }
 
+constexpr double MinimumWallFraction = 0.02;
+
 // The quality mode's second run: the Delaunay start again, with the points of WallPoints.h
 // inside the wall, which the first run's mesh tells from outside. Its cells are then of the
 // triangles' size throughout, where those of the surface points alone reach across the wall and
@@ -1358,7 +1360,10 @@ bool SeedWall(const Shell& shell, const MesherOptions& options, const MesherCall
   MeshResult& result)
 {
   const std::vector<Vec3> wall = WallPoints(shell, result.points, result.tets);
-  if (wall.empty())
+  // A few points where the wall is barely thicker than the lattice's cube make no layer and only
+  // disturb the cells around them (ico-s: 5 points, 24.92 -> 22.75 degrees); from 10 points on
+  // paper-phantom (2.8 % of its 354) the mesh with them was as good or better on every case.
+  if (wall.size() < MinimumWallFraction * static_cast<double>(shell.points.size()))
   {
     return true;
   }
@@ -1432,6 +1437,18 @@ bool FinishMesh(
     if (options.targetDihedralAngle > 0.0)
     {
       RefineToAngle(shell, options.targetDihedralAngle, result, improved);
+      // Last, every interior point moved to raise the smallest dihedral angle of its star (the
+      // smoothing above raises radius ratios), then the angle flips its new places allow. Each
+      // move raises its star's worst angle, so the mesh's worst never goes down. Measured on
+      // land-xl: 186 -> 33 tets under 10 degrees, 4.82 -> 6.31 degrees, in 20 s more; every
+      // benchmark case's smallest angle rose or stayed.
+      const SmoothingStats polished = SmoothInteriorPoints(result.points, result.tets,
+        static_cast<Id>(shell.points.size()), 4, MinDihedralAngle);
+      result.stats.smoothingMoves += polished.moved;
+      const ImprovementStats byAngle = ImproveDihedralsByFlips(
+        result.points, result.tets, result.tetOrigins, AngleFlipFactor * options.targetDihedralAngle);
+      improved.flips23 += byAngle.flips23;
+      improved.flips32 += byAngle.flips32;
     }
   }
   result.stats.flips23 = improved.flips23;

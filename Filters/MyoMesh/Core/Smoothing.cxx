@@ -12,8 +12,8 @@ namespace myomesh
 namespace
 {
 // The smallest radius ratio of the star with point v at p, or -1 when a tet would not be positive.
-double StarQuality(
-  std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<Id>& star, Id v, const Vec3& p)
+double StarQuality(std::vector<Vec3>& points, const std::vector<Tet>& tets,
+  const std::vector<Id>& star, Id v, const Vec3& p, TetMeasure measure)
 {
   const Vec3 saved = points[v];
   points[v] = p;
@@ -27,17 +27,21 @@ double StarQuality(
       worst = -1.0;
       break;
     }
-    worst = std::min(worst, RadiusRatio(a, b, c, d));
+    worst = std::min(worst, measure(a, b, c, d));
   }
   points[v] = saved;
   return worst;
 }
 }
 
-SmoothingStats SmoothInteriorPoints(
-  std::vector<Vec3>& points, const std::vector<Tet>& tets, Id firstMovable, int maximumPasses)
+SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector<Tet>& tets,
+  Id firstMovable, int maximumPasses, TetMeasure measure)
 {
   SmoothingStats stats;
+  if (!measure)
+  {
+    measure = RadiusRatio;
+  }
   const Id n = static_cast<Id>(points.size());
   if (firstMovable >= n)
   {
@@ -88,7 +92,7 @@ SmoothingStats SmoothInteriorPoints(
               (points[u][1] - x[1]) * (points[u][1] - x[1]) + (points[u][2] - x[2]) * (points[u][2] - x[2]));
           }
         }
-        const double q = RadiusRatio(points[k[0]], points[k[1]], points[k[2]], points[k[3]]);
+        const double q = measure(points[k[0]], points[k[1]], points[k[2]], points[k[3]]);
         if (q < worstQuality)
         {
           worstQuality = q;
@@ -135,7 +139,7 @@ SmoothingStats SmoothInteriorPoints(
       Vec3 bestPosition = x;
       for (const Vec3& p : tries)
       {
-        const double q = StarQuality(points, tets, star, v, p);
+        const double q = StarQuality(points, tets, star, v, p, measure);
         if (q > best)
         {
           best = q;

@@ -17,6 +17,8 @@ struct SmoothingStats
 // (a Laplacian step, line-searched), and away from the face opposite it in its worst tet. A position is taken only when every tet of the point's
 // star stays positively oriented (exact test) and the star's smallest radius ratio rises, so the
 // mesh stays valid and its worst element never gets worse. Passes stop when one moves nothing.
-SmoothingStats SmoothInteriorPoints(
-  std::vector<Vec3>& points, const std::vector<Tet>& tets, Id firstMovable, int maximumPasses = 4);
+// `measure` is the quality raised (the radius ratio unless told otherwise; larger is better).
+using TetMeasure = double (*)(const Vec3&, const Vec3&, const Vec3&, const Vec3&);
+SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector<Tet>& tets,
+  Id firstMovable, int maximumPasses = 4, TetMeasure measure = nullptr);
 }

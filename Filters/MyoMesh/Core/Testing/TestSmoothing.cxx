@@ -1,6 +1,6 @@
 // Smoothing of interior points (Smoothing): a point pushed towards a corner of a cube moves back
 // inside, raising the worst tet of its star, without moving an input point or inverting a tet; a
-// point already at the best place of its star stays. (Every mesh of the Cases test is smoothed and
+// point already at the best place of its star stays; by the smallest dihedral angle as well. (Every mesh of the Cases test is smoothed and
 // validated there.)
 #include "CoreTestUtilities.h"
 #include "MeshValidation.h"
@@ -69,6 +69,25 @@ int main()
             << points[8][1] << ", " << points[8][2] << ")\n";
   MYOMESH_CHECK(stats.moved > 0);
   MYOMESH_CHECK(worstAfter > 1.5 * worstBefore);
+  MYOMESH_CHECK(AllPositive(points, tets));
+  MYOMESH_CHECK(std::equal(before.begin(), before.begin() + 8, points.begin()));
+
+  // The same by the smallest dihedral angle (the quality mode's last smoothing).
+  Cube({ 0.9, 0.85, 0.8 }, points, tets);
+  auto worstAngle = [&]() {
+    double worst = 180.0;
+    for (const Tet& t : tets)
+    {
+      worst = std::min(worst, MinDihedralAngle(points[t[0]], points[t[1]], points[t[2]], points[t[3]]));
+    }
+    return worst;
+  };
+  const double angleBefore = worstAngle();
+  const SmoothingStats byAngle = SmoothInteriorPoints(points, tets, 8, 4, MinDihedralAngle);
+  const double angleAfter = worstAngle();
+  std::cout << "cube by dihedral angle: " << angleBefore << " -> " << angleAfter << " degrees, "
+            << byAngle.moved << " moves\n";
+  MYOMESH_CHECK(byAngle.moved > 0 && angleAfter > angleBefore + 5.0);
   MYOMESH_CHECK(AllPositive(points, tets));
   MYOMESH_CHECK(std::equal(before.begin(), before.begin() + 8, points.begin()));
 
