@@ -135,6 +135,9 @@ Perfusion options (with --perfusion or --phantom):
                          --variance-threshold) or interpolation-error (an edge misses the image
                          at its midpoint by more than --interpolation-error-threshold)
   --interpolation-error-threshold P  percentage points (default 5)
+  --subdivision-edge NAME  longest (default: Rivara's longest-edge bisection) or largest-error
+                         (with interpolation-error: the edge whose midpoint the mesh misses most;
+                         fewer, flatter tetrahedra for the same L2 error)
   --perfusion-error      add PerfusionL2Error (RMS of mesh field minus image, % points)
   --write-perfusion FILE also write the perfusion image used (.vti)
   --no-perfusion         with --phantom: mesh the phantom without its perfusion image
@@ -199,6 +202,7 @@ struct Options
   std::optional<double> perfusionReference, defectThreshold, varianceThreshold, minimumEdgeLength;
   std::optional<int> subdivisionCriterion;
   std::optional<double> interpolationErrorThreshold;
+  std::optional<int> subdivisionEdge;
   std::optional<int> maximumSubdivisionLevel;
   bool perfusionError = false;
   bool noPerfusion = false;
@@ -392,6 +396,17 @@ Options ParseCommandLine(int argc, char* argv[])
       else
         throw UsageError("invalid value '" + v +
           "' for --subdivision-criterion (expected variance or interpolation-error)");
+    }
+    else if (name == "--subdivision-edge")
+    {
+      const std::string v = value();
+      if (v == "longest")
+        o.subdivisionEdge = vtkMyocardiumMesher::LONGEST_EDGE;
+      else if (v == "largest-error")
+        o.subdivisionEdge = vtkMyocardiumMesher::LARGEST_ERROR_EDGE;
+      else
+        throw UsageError("invalid value '" + v +
+          "' for --subdivision-edge (expected longest or largest-error)");
     }
     else if (name == "--interpolation-error-threshold")
       o.interpolationErrorThreshold = ParsePositive(name, value(), 0.0, 1e300);
@@ -1028,6 +1043,8 @@ int Run(const Options& o)
     mesher->SetSubdivisionCriterion(*o.subdivisionCriterion);
   if (o.interpolationErrorThreshold)
     mesher->SetInterpolationErrorThreshold(*o.interpolationErrorThreshold);
+  if (o.subdivisionEdge)
+    mesher->SetSubdivisionEdge(*o.subdivisionEdge);
   mesher->SetComputePerfusionError(o.perfusionError);
   if (o.method)
     mesher->SetMethod(*o.method);

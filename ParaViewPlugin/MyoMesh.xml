@@ -604,6 +604,22 @@
           mid-wall peak) and reaches a given L2 error with fewer tetrahedra.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SubdivisionEdge"
+                         label="Subdivision Edge"
+                         command="SetSubdivisionEdge"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Longest edge" />
+          <Entry value="1" text="Largest error edge" />
+        </EnumerationDomain>
+        <Documentation>
+          Which edge of a tetrahedron chosen for subdivision is bisected. Longest edge (Rivara's
+          bisection, shapes preserved), or, with the interpolation-error criterion, the edge whose
+          midpoint the mesh misses most: the cuts follow the direction the field bends in, fewer
+          and flatter tetrahedra for the same L2 error.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="InterpolationErrorThreshold"
                             label="Interpolation Error Threshold"
                             command="SetInterpolationErrorThreshold"
@@ -640,6 +656,7 @@
         <Property name="MinimumEdgeLength" />
         <Property name="SubdivisionCriterion" />
         <Property name="InterpolationErrorThreshold" />
+        <Property name="SubdivisionEdge" />
         <Property name="ComputePerfusionError" />
       </PropertyGroup>
 

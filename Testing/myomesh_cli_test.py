@@ -159,7 +159,7 @@ def mode_help(myomesh, workdir):
                  "--phantom-scale", "--phantom-resolution", "--write-surfaces", "--version",
                  "--perfusion-array", "--perfusion-reference", "--defect-threshold",
                  "--variance-threshold", "--max-subdivision-level", "--min-edge-length",
-                 "--subdivision-criterion", "--interpolation-error-threshold", "--max-edge-length",
+                 "--subdivision-criterion", "--interpolation-error-threshold", "--subdivision-edge", "--max-edge-length",
                  "--write-perfusion", "--no-perfusion", "--phantom-fwhm", "--phantom-noise",
                  "--phantom-defect-angle", "--phantom-defect-severity", ".nii.gz", ".nrrd", ".mha"]:
         check(word in result.stdout, "--help does not document " + word)
@@ -203,6 +203,8 @@ def mode_usage(myomesh, workdir):
         (["--phantom", "--max-edge-length", "-2", "-o", out], r"invalid value '-2' for --max-edge-length"),
         (["--phantom", "--subdivision-criterion", "gradient", "-o", out],
          r"invalid value 'gradient' for --subdivision-criterion"),
+        (["--phantom", "--subdivision-edge", "shortest", "-o", out],
+         r"invalid value 'shortest' for --subdivision-edge"),
         (["--phantom", "--interpolation-error-threshold", "-1", "-o", out],
          r"invalid value '-1' for --interpolation-error-threshold"),
         (["--phantom", "--phantom-defect-direction", "1,2", "-o", out], r"--phantom-defect-direction"),
@@ -492,6 +494,19 @@ def mode_phantom_quantification(myomesh, workdir):
     check(summary.get("NumberOfRefinedTetrahedra", 0) > 0, "interpolation error: no refinement happened")
     if check(isinstance(unrefined, float) and isinstance(error, float), "PerfusionL2Error missing"):
         check(error < 0.5 * unrefined, "interpolation error: L2 error %r, unrefined %r" % (error, unrefined))
+    # Cutting the edge it misses most reaches that error with fewer tets (measured 3 430 against
+    # 4 356, L2 0.634 against 0.656).
+    result = run(myomesh, ["--phantom", "--phantom-fwhm", "0", "--subdivision-criterion", "interpolation-error",
+                           "--interpolation-error-threshold", "2.5", "--max-subdivision-level", "8",
+                           "--subdivision-edge", "largest-error", "--perfusion-error", "--json", "-o", output],
+                 workdir)
+    largest = parse_json(result)
+    check_mesh_summary(largest, result, output)
+    if check(isinstance(largest.get("PerfusionL2Error"), float), "largest-error: PerfusionL2Error missing"):
+        check(largest["NumberOfTetrahedra"] < summary["NumberOfTetrahedra"]
+              and largest["PerfusionL2Error"] <= error,
+              "largest-error: %d tets, L2 %r; longest edge: %d tets, L2 %r"
+              % (largest["NumberOfTetrahedra"], largest["PerfusionL2Error"], summary["NumberOfTetrahedra"], error))
     result = run(myomesh, ["--phantom", "--no-perfusion", "--json", "-o", output], workdir)
     summary = parse_json(result)
     check_mesh_summary(summary, result, output)

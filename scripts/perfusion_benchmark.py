@@ -2,7 +2,8 @@
 """Adaptive subdivision against uniform refinement of the same mesh: tetrahedra needed to reach a
 given L2 error of the mesh-interpolated perfusion against the image (PerfusionL2Error, RMS in
 percentage points of the reference, by quadrature in the filter), with either subdivision
-criterion (vertex variance, the paper's; interpolation error at edge midpoints), and the defect
+criterion (vertex variance, the paper's; interpolation error at edge midpoints, cutting the
+longest edge or the edge missed most), and the defect
 extent against the thresholds. Runs the built myomesh CLI on the phantom with its synthetic SPECT.
 
     /usr/bin/python3 scripts/perfusion_benchmark.py [--myomesh build/bin/myomesh]
@@ -50,15 +51,18 @@ def main():
         for level in range(0, args.max_level + 1):
             j = run(args.myomesh, image + ["--variance-threshold", "-1", "--max-subdivision-level", str(level)])
             uniform.append((j["NumberOfTetrahedra"], j["PerfusionL2Error"], j["DefectExtent"]))
-        criteria = [("variance > %g", "variance", "--variance-threshold", (400, 100, 25, 5, 1, 0.2)),
+        errors = (20, 10, 5, 2.5, 1.25, 0.6, 0.3)
+        criteria = [("variance > %g", "variance", "--variance-threshold", (400, 100, 25, 5, 1, 0.2), []),
                     ("interpolation error > %g", "interpolation-error", "--interpolation-error-threshold",
-                     (20, 10, 5, 2.5, 1.25, 0.6, 0.3))]
+                     errors, []),
+                    ("interpolation error, largest-error edge > %g", "interpolation-error",
+                     "--interpolation-error-threshold", errors, ["--subdivision-edge", "largest-error"])]
         adaptive = {}
-        for label, criterion, option, thresholds in criteria:
+        for label, criterion, option, thresholds, extra in criteria:
             adaptive[label] = []
             for threshold in thresholds:
-                j = run(args.myomesh, image + ["--subdivision-criterion", criterion, option, str(threshold),
-                                                "--max-subdivision-level", str(args.max_level + 4)])
+                j = run(args.myomesh, image + extra + ["--subdivision-criterion", criterion, option, str(threshold),
+                                                        "--max-subdivision-level", str(args.max_level + 4)])
                 adaptive[label].append((threshold, j["NumberOfTetrahedra"], j["PerfusionL2Error"],
                                         j["DefectExtent"], j["TrueDefectExtent"]))
         truth = adaptive[criteria[0][0]][0][4]

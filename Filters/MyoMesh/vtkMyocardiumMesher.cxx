@@ -547,6 +547,9 @@ int vtkMyocardiumMesher::RequestData(
         ? myomesh::RefinementCriterion::InterpolationError
         : myomesh::RefinementCriterion::VertexVariance;
       refineOptions.interpolationErrorThreshold = this->InterpolationErrorThreshold;
+      refineOptions.split = this->SubdivisionEdge == LARGEST_ERROR_EDGE
+        ? myomesh::RefinementSplit::LargestError
+        : myomesh::RefinementSplit::LongestEdge;
       refineOptions.maximumLevel = this->MaximumSubdivisionLevel;
       refineOptions.minimumEdgeLength = this->MinimumEdgeLength;
       const std::size_t before = work.points.size();
@@ -772,5 +775,6 @@ void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumEdgeLength: " << this->MinimumEdgeLength << "\n";
   os << indent << "SubdivisionCriterion: " << this->SubdivisionCriterion << "\n";
   os << indent << "InterpolationErrorThreshold: " << this->InterpolationErrorThreshold << "\n";
+  os << indent << "SubdivisionEdge: " << this->SubdivisionEdge << "\n";
   os << indent << "ComputePerfusionError: " << this->ComputePerfusionError << "\n";
 }

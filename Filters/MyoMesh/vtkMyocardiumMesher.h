@@ -314,6 +314,28 @@ public:
   vtkGetMacro(InterpolationErrorThreshold, double);
   ///@}
 
+  enum SubdivisionEdgeType
+  {
+    LONGEST_EDGE = 0, // Rivara's longest-edge bisection: shapes preserved
+    LARGEST_ERROR_EDGE = 1 // the edge whose midpoint the mesh misses most
+  };
+
+  ///@{
+  /**
+   * Which edge of a tetrahedron chosen by adaptive subdivision is bisected. LONGEST_EDGE
+   * (default): its longest, after Rivara's propagation path, which keeps the tetrahedra's
+   * shapes. LARGEST_ERROR_EDGE, with SubdivisionCriterion INTERPOLATION_ERROR: the edge whose
+   * midpoint the mesh misses most (edges shorter than 2 MinimumEdgeLength passed over); every
+   * tetrahedron around it is cut, so the mesh stays conforming, but the cuts follow the
+   * direction the field bends in (across a blurred wall): a given L2 error with fewer tetrahedra
+   * (README, scripts/perfusion_benchmark.py), flatter ones. Ignored with VERTEX_VARIANCE.
+   */
+  vtkSetClampMacro(SubdivisionEdge, int, LONGEST_EDGE, LARGEST_ERROR_EDGE);
+  vtkGetMacro(SubdivisionEdge, int);
+  void SetSubdivisionEdgeToLongest() { this->SetSubdivisionEdge(LONGEST_EDGE); }
+  void SetSubdivisionEdgeToLargestError() { this->SetSubdivisionEdge(LARGEST_ERROR_EDGE); }
+  ///@}
+
   ///@{
   /**
    * When on, field data PerfusionL2Error gets the root-mean-square difference (percentage points)
@@ -354,6 +376,7 @@ protected:
   double MinimumEdgeLength = 0.0;
   int SubdivisionCriterion = VERTEX_VARIANCE;
   double InterpolationErrorThreshold = 5.0;
+  int SubdivisionEdge = LONGEST_EDGE;
   bool ComputePerfusionError = false;
 
 private:

@@ -68,6 +68,7 @@ def main():
           and mesher.GetMaximumTestsPerFace() == 2000
           and mesher.GetSubdivisionCriterion() == mesher.VERTEX_VARIANCE
           and mesher.GetInterpolationErrorThreshold() == 5.0
+          and mesher.GetSubdivisionEdge() == mesher.LONGEST_EDGE
           and mesher.GetMaximumEdgeLength() == 0.0, "unexpected defaults")
 
     progress = []

@@ -17,12 +17,22 @@
 //    Rivara's algorithms); plain edge splitting of arbitrary edges would produce ever flatter
 //    slivers in the neighbours. The price is that refinement spreads along the path, which is
 //    short in practice (a few tetrahedra), so the mesh still grows only around the chosen ones.
+//  - RefinementSplit::LargestError gives up the shape argument on purpose: it cuts the edge whose
+//    midpoint the field misses most, with the same single-edge bisection (so still no hanging
+//    nodes) and no propagation path. Where the field bends mostly in one direction (across a wall
+//    thinner than the image's blur), halving the error needs cuts in that direction only, about
+//    twice the tetrahedra instead of eight times; measured on the phantom
+//    (scripts/perfusion_benchmark.py): 1.07-1.53 times fewer tetrahedra than the longest edge for the
+//    same L2 error on the blurred image, 1.08-1.79 on the ideal one. The tetrahedra get flatter
+//    (smallest radius ratio 2.4e-4 against 1.2e-3 at threshold 0.6, blurred), so it is a choice,
+//    not the default. A cut that would leave a tetrahedron not positive falls back to Rivara's.
 //  - Midpoints of boundary edges are computed from the input (shell) triangle's own vertices with
 //    dyadic weights (a boundary point's weights are exact in binary), so the new point is the
 //    correctly rounded point of the input triangle, whatever the history of the edge, and the same
 //    point whichever of the two faces on the edge is looked at.
 #include "Refinement.h"
 
+#include "Predicates.h"
 #include "Quality.h"
 
 #include <algorithm>
@@ -218,9 +228,54 @@ private:
     return best;
   }
 
-  // Rivara: bisect the longest edge of t once it is the longest edge of every tetrahedron around it.
+  // The edge of t whose midpoint the mesh misses most, of those at least twice minimumEdgeLength
+  // long (t was chosen with its longest edge so, so there is one); ties by the edge order.
+  EdgeOrder LargestErrorEdge(Id t)
+  {
+    const Tet& tet = this->Mesh.tets[t];
+    const double minimum2 = 4.0 * this->Options.minimumEdgeLength * this->Options.minimumEdgeLength;
+    EdgeOrder best{ -1.0, 0, 0 };
+    double largest = -1.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const Vec3& p = this->Mesh.points[tet[i]];
+        const Vec3& q = this->Mesh.points[tet[j]];
+        const double l2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+          (p[2] - q[2]) * (p[2] - q[2]);
+        if (l2 < minimum2)
+        {
+          continue;
+        }
+        const double surplus = this->EdgeSurplus(tet[i], tet[j]);
+        const EdgeOrder e{ l2, std::min(tet[i], tet[j]), std::max(tet[i], tet[j]) };
+        if (surplus > largest || (surplus == largest && e > best))
+        {
+          largest = surplus;
+          best = e;
+        }
+      }
+    }
+    return best;
+  }
+
+  // Rivara: bisect the longest edge of t once it is the longest edge of every tetrahedron around
+  // it; or (RefinementSplit::LargestError) the edge it misses most, at once.
   void RefineTet(Id t)
   {
+    if (this->Options.split == RefinementSplit::LargestError &&
+      this->Options.criterion == RefinementCriterion::InterpolationError &&
+      this->Options.varianceThreshold >= 0.0)
+    {
+      // A cut that would flatten a tet to nothing (exactly) falls back to the longest edge.
+      const EdgeOrder e = this->LargestErrorEdge(t);
+      if (std::get<0>(e) >= 0.0 && this->SplitKeepsOrientation(std::get<1>(e), std::get<2>(e)))
+      {
+        this->SplitEdge(std::get<1>(e), std::get<2>(e));
+        return;
+      }
+    }
     std::vector<Id> path{ t };
     while (!path.empty())
     {
@@ -249,18 +304,12 @@ private:
     }
   }
 
-  void SplitEdge(Id a, Id b)
+  // The point that bisects edge (a, b), with its label and, on the boundary (`faces`: the
+  // boundary faces on the edge), its weights over the shell's points.
+  void NewPoint(Id a, Id b, const std::vector<Id>& faces, Vec3& position, PointLabel& label,
+    Weights& weights)
   {
-    RefinableMesh& mesh = this->Mesh;
-    const EdgeKey key = MakeEdgeKey(a, b);
-    const std::vector<Id> star = this->EdgeTets[key];
-    const auto faceIt = this->EdgeFaces.find(key);
-    const std::vector<Id> faces = faceIt == this->EdgeFaces.end() ? std::vector<Id>() : faceIt->second;
-
-    const Id m = static_cast<Id>(mesh.points.size());
-    Vec3 position;
-    PointLabel label = PointLabel::Interior;
-    Weights weights;
+    const RefinableMesh& mesh = this->Mesh;
     if (!faces.empty())
     {
       // Merge the two endpoints' weights (both on the faces' input triangles) and halve them:
@@ -313,13 +362,62 @@ private:
       {
         label = PointLabel::Epicardium;
       }
-      ++this->Stats.boundarySplits;
     }
     else
     {
       const Vec3& p = mesh.points[a];
       const Vec3& q = mesh.points[b];
       position = { 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]) };
+    }
+  }
+
+  // Whether every tet around edge (a, b) stays positive (exact test) with the edge cut at the
+  // point SplitEdge would make.
+  bool SplitKeepsOrientation(Id a, Id b)
+  {
+    const EdgeKey key = MakeEdgeKey(a, b);
+    const auto faceIt = this->EdgeFaces.find(key);
+    const std::vector<Id> faces = faceIt == this->EdgeFaces.end() ? std::vector<Id>() : faceIt->second;
+    Vec3 m;
+    PointLabel label = PointLabel::Interior;
+    Weights weights;
+    this->NewPoint(a, b, faces, m, label, weights);
+    const auto& p = this->Mesh.points;
+    for (Id t : this->EdgeTets[key])
+    {
+      for (Id moved : { a, b })
+      {
+        std::array<const Vec3*, 4> v;
+        const Tet& tet = this->Mesh.tets[t];
+        for (int k = 0; k < 4; ++k)
+        {
+          v[k] = tet[k] == moved ? &m : &p[tet[k]];
+        }
+        if (exact::Orient3D(*v[0], *v[1], *v[2], *v[3]) <= 0)
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  void SplitEdge(Id a, Id b)
+  {
+    RefinableMesh& mesh = this->Mesh;
+    const EdgeKey key = MakeEdgeKey(a, b);
+    const std::vector<Id> star = this->EdgeTets[key];
+    const auto faceIt = this->EdgeFaces.find(key);
+    const std::vector<Id> faces = faceIt == this->EdgeFaces.end() ? std::vector<Id>() : faceIt->second;
+
+    const Id m = static_cast<Id>(mesh.points.size());
+    Vec3 position;
+    PointLabel label = PointLabel::Interior;
+    Weights weights;
+    this->NewPoint(a, b, faces, position, label, weights);
+    if (!faces.empty())
+    {
+      ++this->Stats.boundarySplits;
     }
     mesh.points.push_back(position);
     mesh.pointLabels.push_back(label);

@@ -26,9 +26,24 @@ enum class RefinementCriterion
   InterpolationError = 1,
 };
 
+// Which edge of a chosen tetrahedron is bisected.
+enum class RefinementSplit
+{
+  // Its longest edge, after Rivara's propagation path (Refinement.cxx): shapes are preserved.
+  LongestEdge = 0,
+  // With RefinementCriterion::InterpolationError: the edge whose midpoint the mesh misses most
+  // (the largest surplus; edges shorter than 2 * minimumEdgeLength are passed over), with no
+  // propagation path. The mesh stays conforming (every tetrahedron around the edge is cut), but
+  // the cuts follow the direction the field bends in, not the tetrahedra's shape: fewer
+  // tetrahedra for an L2 error where the field bends mostly one way (across the wall on a
+  // blurred image), flatter ones. With the variance criterion the longest edge is cut anyway.
+  LargestError = 1,
+};
+
 struct RefinementOptions
 {
   RefinementCriterion criterion = RefinementCriterion::VertexVariance;
+  RefinementSplit split = RefinementSplit::LongestEdge;
   // A tetrahedron is refined while the (population) variance of its four vertex values exceeds
   // this. A negative value refines every tetrahedron (uniform refinement, for comparisons),
   // whatever the criterion.

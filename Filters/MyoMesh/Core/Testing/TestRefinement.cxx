@@ -346,6 +346,30 @@ int main()
     MYOMESH_CHECK(left < above);
     for (std::size_t q = 0; q < bent.points.size(); ++q)
       MYOMESH_CHECK(bent.values[q] == ridge(bent.points[q])); // new points sampled, not interpolated
+
+    // Cutting the edge each tet misses most (the one most along x, where the ridge bends): valid,
+    // conforming, every tet below the threshold or at the maximum level, with fewer tets than the
+    // longest-edge bisection.
+    RefinementOptions alongError = byError;
+    alongError.split = RefinementSplit::LargestError;
+    RefinableMesh cut = ToRefinable(shell, mesh, ridge);
+    const RefinementStats c = RefineInhomogeneous(cut, alongError, ridge);
+    const RefinedValidationReport cr = ValidateRefinedMesh(cut.points, cut.tets, shell.points, shell.faces);
+    Id cutLeft = 0;
+    for (std::size_t t = 0; t < cut.tets.size(); ++t)
+    {
+      if (indicator(cut, cut.tets[t]) > alongError.interpolationErrorThreshold)
+      {
+        ++cutLeft;
+        MYOMESH_CHECK(cut.tetLevels[t] >= alongError.maximumLevel);
+      }
+    }
+    std::cout << "ridge field, largest-error edge: " << c.tetsBefore << " -> " << c.tetsAfter
+              << " tets (longest edge: " << b.tetsAfter << "), " << cutLeft
+              << " above the threshold at the maximum level; valid " << cr.valid << "\n" << cr.message;
+    MYOMESH_CHECK(cr.valid);
+    MYOMESH_CHECK(c.tetsAfter > c.tetsBefore && c.tetsAfter < b.tetsAfter);
+    MYOMESH_CHECK(c.closureSplits == 0);
     MYOMESH_CHECK(MidpointSurplus(10.0, 20.0, 17.0) == 2.0);
   }
   return MYOMESH_TEST_RESULT();
