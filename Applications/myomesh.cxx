@@ -60,6 +60,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -254,6 +255,24 @@ T ParseInteger(const std::string& option, const std::string& text, T minimum, T 
   return value;
 }
 
+// One of a few named values of an option; the error lists them.
+int ParseChoice(const std::string& option, const std::string& text,
+  std::initializer_list<std::pair<const char*, int>> choices)
+{
+  std::string expected;
+  std::size_t k = 0;
+  for (const auto& choice : choices)
+  {
+    if (text == choice.first)
+    {
+      return choice.second;
+    }
+    expected += (k == 0 ? "" : (k + 1 == choices.size() ? " or " : ", ")) + std::string(choice.first);
+    ++k;
+  }
+  throw UsageError("invalid value '" + text + "' for " + option + " (expected " + expected + ")");
+}
+
 double ParsePositive(const std::string& option, const std::string& text, double minimum, double maximum)
 {
   char* end = nullptr;
@@ -322,25 +341,13 @@ Options ParseCommandLine(int argc, char* argv[])
     else if (name == "--write-surfaces")
       o.surfacesDirectory = value();
     else if (name == "--method")
-    {
-      const std::string v = value();
-      if (v == "front")
-        o.method = vtkMyocardiumMesher::ADVANCING_FRONT;
-      else if (v == "delaunay")
-        o.method = vtkMyocardiumMesher::DELAUNAY_THEN_FRONT;
-      else
-        throw UsageError("invalid value '" + v + "' for --method (expected front or delaunay)");
-    }
+      o.method = ParseChoice(name, value(),
+        { { "front", vtkMyocardiumMesher::ADVANCING_FRONT },
+          { "delaunay", vtkMyocardiumMesher::DELAUNAY_THEN_FRONT } });
     else if (name == "--objective")
-    {
-      const std::string v = value();
-      if (v == "paper")
-        o.objective = vtkMyocardiumMesher::DISTANCE_OVER_RADIUS_RATIO_SQUARED;
-      else if (v == "inverse-radius-ratio")
-        o.objective = vtkMyocardiumMesher::INVERSE_RADIUS_RATIO;
-      else
-        throw UsageError("invalid value '" + v + "' for --objective (expected paper or inverse-radius-ratio)");
-    }
+      o.objective = ParseChoice(name, value(),
+        { { "paper", vtkMyocardiumMesher::DISTANCE_OVER_RADIUS_RATIO_SQUARED },
+          { "inverse-radius-ratio", vtkMyocardiumMesher::INVERSE_RADIUS_RATIO } });
     else if (name == "--seed")
       o.seed = ParseInteger<vtkTypeUInt64>(name, value(), 0, std::numeric_limits<vtkTypeUInt64>::max());
     else if (name == "--max-steps")
@@ -361,15 +368,9 @@ Options ParseCommandLine(int argc, char* argv[])
     else if (name == "--front-point-radius-ratio")
       o.frontPointRadiusRatio = ParsePositive(name, value(), 0.0, 1.0);
     else if (name == "--phantom-shape")
-    {
-      const std::string v = value();
-      if (v == "truncated")
-        o.phantomShape = vtkLeftVentricleSource::TRUNCATED_ELLIPSOID;
-      else if (v == "ellipsoid")
-        o.phantomShape = vtkLeftVentricleSource::ELLIPSOID;
-      else
-        throw UsageError("invalid value '" + v + "' for --phantom-shape (expected truncated or ellipsoid)");
-    }
+      o.phantomShape = ParseChoice(name, value(),
+        { { "truncated", vtkLeftVentricleSource::TRUNCATED_ELLIPSOID },
+          { "ellipsoid", vtkLeftVentricleSource::ELLIPSOID } });
     else if (name == "--phantom-scale")
       o.phantomScale = ParsePositive(name, value(), 1e-9, 1e9); // the source's clamp range
     else if (name == "--phantom-resolution")
@@ -387,27 +388,13 @@ Options ParseCommandLine(int argc, char* argv[])
     else if (name == "--min-edge-length")
       o.minimumEdgeLength = ParsePositive(name, value(), 0.0, 1e300);
     else if (name == "--subdivision-criterion")
-    {
-      const std::string v = value();
-      if (v == "variance")
-        o.subdivisionCriterion = vtkMyocardiumMesher::VERTEX_VARIANCE;
-      else if (v == "interpolation-error")
-        o.subdivisionCriterion = vtkMyocardiumMesher::INTERPOLATION_ERROR;
-      else
-        throw UsageError("invalid value '" + v +
-          "' for --subdivision-criterion (expected variance or interpolation-error)");
-    }
+      o.subdivisionCriterion = ParseChoice(name, value(),
+        { { "variance", vtkMyocardiumMesher::VERTEX_VARIANCE },
+          { "interpolation-error", vtkMyocardiumMesher::INTERPOLATION_ERROR } });
     else if (name == "--subdivision-edge")
-    {
-      const std::string v = value();
-      if (v == "longest")
-        o.subdivisionEdge = vtkMyocardiumMesher::LONGEST_EDGE;
-      else if (v == "largest-error")
-        o.subdivisionEdge = vtkMyocardiumMesher::LARGEST_ERROR_EDGE;
-      else
-        throw UsageError("invalid value '" + v +
-          "' for --subdivision-edge (expected longest or largest-error)");
-    }
+      o.subdivisionEdge = ParseChoice(name, value(),
+        { { "longest", vtkMyocardiumMesher::LONGEST_EDGE },
+          { "largest-error", vtkMyocardiumMesher::LARGEST_ERROR_EDGE } });
     else if (name == "--interpolation-error-threshold")
       o.interpolationErrorThreshold = ParsePositive(name, value(), 0.0, 1e300);
     else if (name == "--perfusion-error")

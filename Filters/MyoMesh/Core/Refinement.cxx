@@ -206,6 +206,16 @@ private:
   // (squared length, smaller id, larger id): a total order on edges.
   using EdgeOrder = std::tuple<double, Id, Id>;
 
+  // The edge (tet[i], tet[j]) in the edge order.
+  EdgeOrder Edge(const Tet& tet, int i, int j) const
+  {
+    const Vec3& p = this->Mesh.points[tet[i]];
+    const Vec3& q = this->Mesh.points[tet[j]];
+    const double l2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+      (p[2] - q[2]) * (p[2] - q[2]);
+    return EdgeOrder{ l2, std::min(tet[i], tet[j]), std::max(tet[i], tet[j]) };
+  }
+
   EdgeOrder LongestEdge(Id t) const
   {
     const Tet& tet = this->Mesh.tets[t];
@@ -214,11 +224,7 @@ private:
     {
       for (int j = i + 1; j < 4; ++j)
       {
-        const Vec3& p = this->Mesh.points[tet[i]];
-        const Vec3& q = this->Mesh.points[tet[j]];
-        const double l2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-          (p[2] - q[2]) * (p[2] - q[2]);
-        const EdgeOrder e{ l2, std::min(tet[i], tet[j]), std::max(tet[i], tet[j]) };
+        const EdgeOrder e = this->Edge(tet, i, j);
         if (e > best)
         {
           best = e;
@@ -240,16 +246,12 @@ private:
     {
       for (int j = i + 1; j < 4; ++j)
       {
-        const Vec3& p = this->Mesh.points[tet[i]];
-        const Vec3& q = this->Mesh.points[tet[j]];
-        const double l2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-          (p[2] - q[2]) * (p[2] - q[2]);
-        if (l2 < minimum2)
+        const EdgeOrder e = this->Edge(tet, i, j);
+        if (std::get<0>(e) < minimum2)
         {
           continue;
         }
         const double surplus = this->EdgeSurplus(tet[i], tet[j]);
-        const EdgeOrder e{ l2, std::min(tet[i], tet[j]), std::max(tet[i], tet[j]) };
         if (surplus > largest || (surplus == largest && e > best))
         {
           largest = surplus;
