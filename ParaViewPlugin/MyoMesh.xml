@@ -473,9 +473,11 @@
                             default_values="0.0">
         <DoubleRangeDomain name="range" min="0" max="60" />
         <Documentation>
-          Quality mode: above 0 (degrees), with Improve Quality, tetrahedra with a smaller
-          dihedral angle get interior points, worst first (Delaunay refinement, never across a
-          surface, never making the worst tetrahedron worse). 18 is a good start. 0: none.
+          Quality mode: above 0 (degrees), with Improve Quality, the wall is meshed again with
+          lattice points inside it (where it is thicker than its triangles), tetrahedra with a
+          smaller dihedral angle get interior points, worst first (Delaunay refinement, never
+          across a surface, never making the worst tetrahedron worse), and the interior points are
+          smoothed by dihedral angle. 18 is a good start. 0: none.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -118,6 +118,28 @@ def main():
           "an aborted run still gave %d tetrahedra" % aborting.GetOutput().GetNumberOfCells())
     check(messages.GetOutput() == "", "an aborted run printed: " + messages.GetOutput())
 
+    # The quality mode meshes twice (the second time with lattice points through the wall): its
+    # progress still only goes forwards, and an abort in the second run still gives no mesh.
+    source4, quality = phantom_mesher()
+    quality.SetTargetDihedralAngle(18.0)
+    quality_progress = []
+    quality.AddObserver(vtkCommand.ProgressEvent,
+                        lambda algorithm, event: quality_progress.append(algorithm.GetProgress()))
+    quality.Update()
+    wall = quality.GetOutput().GetFieldData().GetArray("WallPoints")
+    check(wall is not None and wall.GetValue(0) > 0, "the quality mode used no wall points")
+    check(len(quality_progress) >= 3 and quality_progress[-1] == 1.0,
+          "quality mode progress events: %s" % quality_progress[:10])
+    check(all(a <= b for a, b in zip(quality_progress, quality_progress[1:])),
+          "quality mode progress goes backwards")
+    source5, late = phantom_mesher()
+    late.SetTargetDihedralAngle(18.0)
+    late.AddObserver(vtkCommand.ProgressEvent,
+                     lambda algorithm, event: algorithm.GetProgress() > 0.6 and algorithm.SetAbortExecute(1))
+    late.Update()
+    check(late.GetOutput().GetNumberOfCells() == 0,
+          "a quality run aborted in its second half still gave %d tetrahedra" % late.GetOutput().GetNumberOfCells())
+
     # A stopped run: partial mesh and the front with exactly one active face.
     source3, stopped = phantom_mesher()
     stopped.SetMaximumNumberOfSteps(25)

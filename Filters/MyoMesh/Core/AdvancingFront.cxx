@@ -1268,6 +1268,24 @@ double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>&
   return smallest;
 }
 
+// Progress and abort through the steps after a run: in the quality mode they take longer than
+// the runs (the benchmark's land-l: 1.5 s to the end of the second run, 5.3 s after it), so they
+// report their share of the progress, from `from` to `to`, and an abort between them is honoured.
+struct Stages
+{
+  const MesherCallbacks& callbacks;
+  double from = 1.0, to = 1.0;
+  // Reports `fraction` of this share; false when the user aborted.
+  bool Reached(double fraction) const
+  {
+    if (this->callbacks.progress)
+    {
+      this->callbacks.progress(this->from + (this->to - this->from) * fraction);
+    }
+    return !(this->callbacks.abort && this->callbacks.abort());
+  }
+};
+
 // The quality points (after the smoothing, so that the worst tet they may not make worse is the
 // finished mesh's: run before it, the core test's small LV ended at 10.9° instead of 14.4°), in
 // rounds: the points, then the smoothing and flips again. Those raise radius ratios, which can
@@ -1276,7 +1294,9 @@ double SmallestDihedral(const std::vector<Vec3>& points, const std::vector<Tet>&
 // it raises the smallest angle (ico-4: 12.6° after one round, 14.5° after two, 17.4° after three;
 // phantom-24 gains nothing after the first, and kept its rounds' points for nothing: 3732 tets
 // became 5729).
-void RefineToAngle(const Shell& shell, double target, MeshResult& result, ImprovementStats& improved)
+// False when the user aborted (between rounds).
+bool RefineToAngle(const Shell& shell, double target, MeshResult& result, ImprovementStats& improved,
+  const Stages& stages)
 {
   // Flips by dihedral angle first and in every round (after the smoothing's flips by radius
   // ratio): the same points, better connected. They take in the tets up to 1.4 times the target,
@@ -1294,6 +1314,10 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
   std::size_t used = 0;
   for (int round = 0; round < RefinementRounds && used < budget; ++round)
   {
+    if (!stages.Reached(0.2 + 0.1 * round))
+    {
+      return false;
+    }
     const std::vector<Vec3> points = result.points;
     const std::vector<Tet> tets = result.tets;
     const std::vector<TetOrigin> origins = result.tetOrigins;
@@ -1301,7 +1325,7 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
       result.points, result.tets, result.tetOrigins, target, budget - used, RefinementPasses);
     if (refined.inserted == 0)
     {
-      return;
+      return true;
     }
     const std::vector<Vec3> refinedPoints = result.points;
     const std::vector<Tet> refinedTets = result.tets;
@@ -1331,7 +1355,7 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
       result.points = points;
       result.tets = tets;
       result.tetOrigins = origins;
-      return;
+      return true;
     }
     worst = now;
     used += static_cast<std::size_t>(refined.inserted);
@@ -1346,6 +1370,7 @@ void RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
     result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
     result.stats.points = static_cast<Id>(result.points.size());
   }
+  return true;
 }
 
 constexpr double MinimumWallFraction = 0.02;
@@ -1370,7 +1395,13 @@ bool SeedWall(const Shell& shell, const MesherOptions& options, const MesherCall
   MesherOptions o = options;
   o.method = Method::DelaunayThenFront;
   o.recoverBoundary = true;
-  FrontMesher mesher(shell, o, callbacks);
+  // The first run reported 0-0.4 of the progress, the steps after this one report 0.7-1 (MeshShell).
+  MesherCallbacks second = callbacks;
+  if (callbacks.progress)
+  {
+    second.progress = [&callbacks](double f) { callbacks.progress(0.4 + 0.3 * f); };
+  }
+  FrontMesher mesher(shell, o, second);
   mesher.AddInteriorPoints(wall);
   MeshResult seeded;
   std::string error;
@@ -1385,13 +1416,21 @@ bool SeedWall(const Shell& shell, const MesherOptions& options, const MesherCall
 }
 
 // After a successful run: the interior points for maximumEdgeLength, then the quality pass.
-bool FinishMesh(
-  const Shell& shell, const MesherOptions& options, MeshResult& result, std::string& error)
+bool FinishMesh(const Shell& shell, const MesherOptions& options, MeshResult& result,
+  std::string& error, const Stages& stages)
 {
   if (!result.complete)
   {
     return true;
   }
+  const auto aborted = [&](double fraction) {
+    if (stages.Reached(fraction))
+    {
+      return false;
+    }
+    error = "aborted";
+    return true;
+  };
   if (options.maximumEdgeLength > 0.0)
   {
     const EdgeSplittingStats split = SplitLongInteriorEdges(result.points, result.tets,
@@ -1410,6 +1449,10 @@ bool FinishMesh(
     result.stats.points = static_cast<Id>(result.points.size());
     result.stats.tets = static_cast<Id>(result.tets.size());
   }
+  if (aborted(0.0))
+  {
+    return false;
+  }
   // A point for each sliver, the flips first (they add no point). In the paper's output too the
   // tets flatter than flatRadiusRatio are repaired, by flips of those alone where they can be
   // (the Delaunay start on UV spheres: 92 points on paper-phantom without them, none with).
@@ -1422,6 +1465,10 @@ bool FinishMesh(
   result.pointLabels.resize(result.points.size(), PointLabel::Interior);
   result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
   result.stats.points = static_cast<Id>(result.points.size());
+  if (aborted(0.1))
+  {
+    return false;
+  }
   if (options.improveQuality)
   {
     // Then the interior points move, then the flips their new positions allow.
@@ -1436,7 +1483,12 @@ bool FinishMesh(
     }
     if (options.targetDihedralAngle > 0.0)
     {
-      RefineToAngle(shell, options.targetDihedralAngle, result, improved);
+      if (!RefineToAngle(shell, options.targetDihedralAngle, result, improved, stages) ||
+        aborted(0.85))
+      {
+        error = "aborted";
+        return false;
+      }
       // Last, every interior point moved to raise the smallest dihedral angle of its star (the
       // smoothing above raises radius ratios), then the angle flips its new places allow. Each
       // move raises its star's worst angle, so the mesh's worst never goes down. Measured on
@@ -1454,7 +1506,7 @@ bool FinishMesh(
   result.stats.flips23 = improved.flips23;
   result.stats.flips32 = improved.flips32;
   result.stats.tets = static_cast<Id>(result.tets.size());
-  return true;
+  return !aborted(1.0);
 }
 }
 
@@ -1591,7 +1643,15 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       // land-m: with 0 a 0.00 degree tet was left, with this the worst is 0.24 degrees).
       o.flatRadiusRatio = std::numeric_limits<double>::min();
     }
-    FrontMesher mesher(shell, o, callbacks);
+    // In the quality mode the run is the first of three parts of the work: SeedWall runs the
+    // start again with many more points, and the refinement and smoothing follow.
+    const bool quality = options.improveQuality && options.targetDihedralAngle > 0.0;
+    MesherCallbacks run = callbacks;
+    if (callbacks.progress && quality)
+    {
+      run.progress = [&callbacks](double f) { callbacks.progress(0.4 * f); };
+    }
+    FrontMesher mesher(shell, o, run);
     if (mesher.Run(result, error))
     {
       result.stats.attempts = runs;
@@ -1602,7 +1662,8 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
         error = "aborted";
         return false;
       }
-      return FinishMesh(shell, options, result, error);
+      return FinishMesh(shell, options, result, error,
+        quality ? Stages{ callbacks, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 });
     }
     if (error == "aborted" || (callbacks.abort && callbacks.abort()))
     {
