@@ -5,6 +5,7 @@
 #include "VectorMath.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <tuple>
 #include <unordered_map>
@@ -13,33 +14,32 @@ namespace myomesh
 {
 namespace
 {
-// The shell's triangles by grid cell, each in every cell its box grown by its clearance meets:
-// a point's cell lists every triangle it could be too close to.
-class TriangleGrid
+// Ids by grid cell, each in every cell its box meets: a point's cell lists every box that may
+// hold it.
+class BoxGrid
 {
 public:
-  TriangleGrid(const Shell& shell, const std::vector<double>& clearance, double cell, const Vec3& origin)
+  BoxGrid(double cell, const Vec3& origin)
     : Cell(cell)
     , Origin(origin)
   {
-    for (std::size_t f = 0; f < shell.faces.size(); ++f)
+  }
+
+  void Add(Id id, const Vec3& lo, const Vec3& hi, double grow)
+  {
+    std::array<long, 3> a, b;
+    for (int k = 0; k < 3; ++k)
     {
-      Vec3 lo, hi;
-      BoundingBox(shell.points, shell.faces[f], lo, hi);
-      std::array<long, 3> a, b;
-      for (int k = 0; k < 3; ++k)
+      a[k] = this->Index(lo[k] - grow, k);
+      b[k] = this->Index(hi[k] + grow, k);
+    }
+    for (long i = a[0]; i <= b[0]; ++i)
+    {
+      for (long j = a[1]; j <= b[1]; ++j)
       {
-        a[k] = this->Index(lo[k] - clearance[f], k);
-        b[k] = this->Index(hi[k] + clearance[f], k);
-      }
-      for (long i = a[0]; i <= b[0]; ++i)
-      {
-        for (long j = a[1]; j <= b[1]; ++j)
+        for (long k = a[2]; k <= b[2]; ++k)
         {
-          for (long k = a[2]; k <= b[2]; ++k)
-          {
-            this->Cells[Key(i, j, k)].push_back(static_cast<Id>(f));
-          }
+          this->Cells[Key(i, j, k)].push_back(id);
         }
       }
     }
@@ -63,6 +63,41 @@ private:
   Vec3 Origin;
   std::unordered_map<std::uint64_t, std::vector<Id>> Cells;
 };
+
+// The point over the short edge of a needle triangle (longest edge at least `ratio` times the
+// shortest, largest angle at most `angle` degrees), `height` times that edge inside; false for
+// any other triangle.
+bool NeedlePoint(const Vec3& a, const Vec3& b, const Vec3& c, double ratio, double angle,
+  double height, Vec3& point, double& shortest)
+{
+  const std::array<const Vec3*, 3> v{ &a, &b, &c };
+  std::array<double, 3> length; // edge k runs from vertex k to vertex k + 1
+  for (int k = 0; k < 3; ++k)
+  {
+    length[k] = Norm(Sub(*v[(k + 1) % 3], *v[k]));
+  }
+  const int s = static_cast<int>(std::min_element(length.begin(), length.end()) - length.begin());
+  const int l = static_cast<int>(std::max_element(length.begin(), length.end()) - length.begin());
+  shortest = length[s];
+  const double longest = length[l];
+  const double p = length[(l + 1) % 3], q = length[(l + 2) % 3];
+  // The largest angle is opposite the longest edge (law of cosines).
+  const double cosine = (p * p + q * q - longest * longest) / (2.0 * p * q);
+  const Vec3 n = Cross(Sub(b, a), Sub(c, a));
+  const double area = Norm(n);
+  if (!(area > 0.0) || longest < ratio * shortest ||
+    cosine < std::cos(angle * 3.14159265358979323846 / 180.0))
+  {
+    return false;
+  }
+  const Vec3 &u = *v[s], &w = *v[(s + 1) % 3];
+  for (int k = 0; k < 3; ++k)
+  {
+    // The shell's faces are oriented out of the myocardium: inside is against the normal.
+    point[k] = 0.5 * (u[k] + w[k]) - height * shortest * n[k] / area;
+  }
+  return true;
+}
 }
 
 std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points,
@@ -117,7 +152,28 @@ std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points
     }
   }
   const Vec3 origin{ lo[0] - 0.3137 * a, lo[1] - 0.2719 * a, lo[2] - 0.4171 * a };
-  const TriangleGrid grid(shell, clearance, 2.0 * a, origin);
+  BoxGrid grid(2.0 * a, origin);
+  for (std::size_t f = 0; f < shell.faces.size(); ++f)
+  {
+    Vec3 flo, fhi;
+    BoundingBox(shell.points, shell.faces[f], flo, fhi);
+    grid.Add(static_cast<Id>(f), flo, fhi, clearance[f]);
+  }
+  const auto clear = [&](const Vec3& p) {
+    if (const std::vector<Id>* near = grid.Near(p))
+    {
+      for (Id f : *near)
+      {
+        const Tri& tri = shell.faces[f];
+        if (SquaredDistanceToTriangle(p, shell.points[tri[0]], shell.points[tri[1]],
+              shell.points[tri[2]]) < clearance[f] * clearance[f])
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
   // (k, j, i, sublattice): the lattice order, the same on every run.
   using Key = std::tuple<long, long, long, int>;
   std::vector<std::pair<Key, Vec3>> found;
@@ -147,21 +203,7 @@ std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points
             {
               continue;
             }
-            bool clear = true;
-            if (const std::vector<Id>* near = grid.Near(p))
-            {
-              for (Id f : *near)
-              {
-                const Tri& tri = shell.faces[f];
-                if (SquaredDistanceToTriangle(p, shell.points[tri[0]], shell.points[tri[1]],
-                      shell.points[tri[2]]) < clearance[f] * clearance[f])
-                {
-                  clear = false;
-                  break;
-                }
-              }
-            }
-            if (clear)
+            if (clear(p))
             {
               found.emplace_back(Key(k, j, i, s), p);
             }
@@ -172,11 +214,69 @@ std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points
   }
   std::sort(found.begin(), found.end(),
     [](const std::pair<Key, Vec3>& x, const std::pair<Key, Vec3>& y) { return x.first < y.first; });
-  wall.reserve(found.size());
+  // A point over the short edge of each needle triangle (the fans at the apex of a surface made
+  // of rings), inside a tet at the edge's first vertex and clear of every triangle; the lattice
+  // points closer to it than its clearance go.
+  std::vector<Vec3> needles;
+  std::vector<double> reach;
+  if (options.needleRatio > 0.0)
+  {
+    std::vector<std::vector<Id>> around(shell.points.size());
+    for (std::size_t t = 0; t < tets.size(); ++t)
+    {
+      for (Id v : tets[t])
+      {
+        if (v < static_cast<Id>(shell.points.size()))
+        {
+          around[v].push_back(static_cast<Id>(t));
+        }
+      }
+    }
+    for (const Tri& tri : shell.faces)
+    {
+      Vec3 p;
+      double shortest = 0.0;
+      if (!NeedlePoint(shell.points[tri[0]], shell.points[tri[1]], shell.points[tri[2]],
+            options.needleRatio, options.needleAngle, options.needleHeight, p, shortest))
+      {
+        continue;
+      }
+      bool inside = false;
+      for (Id v : tri)
+      {
+        for (Id t : around[v])
+        {
+          const Tet& k = tets[t];
+          inside = inside ||
+            exact::StrictlyInsideTet(points[k[0]], points[k[1]], points[k[2]], points[k[3]], p);
+        }
+      }
+      if (inside && clear(p))
+      {
+        needles.push_back(p);
+        reach.push_back(options.clearance * shortest);
+      }
+    }
+  }
+  BoxGrid crowding(2.0 * a, origin);
+  for (std::size_t i = 0; i < needles.size(); ++i)
+  {
+    crowding.Add(static_cast<Id>(i), needles[i], needles[i], reach[i]);
+  }
+  wall.reserve(found.size() + needles.size());
   for (const auto& entry : found)
   {
-    wall.push_back(entry.second);
+    const std::vector<Id>* near = crowding.Near(entry.second);
+    const bool crowded = near && std::any_of(near->begin(), near->end(), [&](Id i) {
+      const Vec3 d = Sub(entry.second, needles[i]);
+      return Dot(d, d) < reach[i] * reach[i];
+    });
+    if (!crowded)
+    {
+      wall.push_back(entry.second);
+    }
   }
+  wall.insert(wall.end(), needles.begin(), needles.end());
   return wall;
 }
 }

@@ -26,6 +26,16 @@ struct WallPointOptions
   // needles across the wall (the benchmark's land-xl: 3 mm by 0.18 mm), and points kept a mean
   // edge away left a layer there that the refinement filled with poor tets.
   double clearance = 0.6;
+  // A needle triangle (longest edge at least needleRatio times the shortest, no angle above
+  // needleAngle degrees: the fans at the apex of a surface made of rings) gets a point
+  // needleHeight times its short edge inside, over that edge: a tet on a needle has good dihedral
+  // angles only with its apex there (a thin cone whose cross-section is that edge and the apex).
+  // The phantom at resolution 64: 365 -> 131 tets under 10 degrees. Obtuse needles are left out:
+  // with them the shared land-m went from 1 to 14 tets under 10 degrees, land-l from 548 to 680
+  // (their needles' largest angles are 85-106 degrees). 0: none.
+  double needleRatio = 3.0;
+  double needleAngle = 90.0;
+  double needleHeight = 0.87;
   // No points at all where there would be more than this (a wall far finer than its triangles is
   // not what the step is for).
   std::size_t maximumPoints = 4000000;
@@ -34,7 +44,8 @@ struct WallPointOptions
 // The points of a body-centred cubic lattice (whose Delaunay cells are all congruent, with
 // dihedral angles of 60 and 90 degrees) that lie strictly inside a tet of `tets` (any valid mesh
 // of the shell, which tells inside from outside) and keep the clearance from every shell face,
-// in lattice order. Empty when there would be more than maximumPoints.
+// in lattice order, then the needle points (in face order) that do the same. Empty when the
+// lattice would have more than maximumPoints.
 std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points,
   const std::vector<Tet>& tets, const WallPointOptions& options = {});
 }

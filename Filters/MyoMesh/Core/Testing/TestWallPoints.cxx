@@ -1,8 +1,9 @@
 // The quality mode's lattice points through the wall (WallPoints.h), on an LV whose wall (7 mm)
-// is several of its triangles (about 1.5 mm) thick: every point is strictly inside the mesh it
-// was found in, keeps the clearance from every shell triangle, no two are closer than the
-// lattice's nearest-neighbour distance, the same input gives the same points, and the bound on
-// their number holds. Then the quality mode: it uses them (WallPoints), the mesh passes the
+// is several of its triangles (about 1.5 mm) thick: every point, needle points included, is
+// strictly inside the mesh it was found in and keeps the clearance from every shell triangle, no
+// two lattice points are closer than the lattice's nearest-neighbour distance, the staggered
+// rings' needle triangles add points off the lattice, the same input gives the same points, and
+// the bound on their number holds. Then the quality mode: it uses them (WallPoints), the mesh passes the
 // checker against the input triangles, its new points are all interior, and its worst tets are
 // better than those of the mesh of the surface points alone.
 #include "CoreTestUtilities.h"
@@ -46,11 +47,21 @@ int main()
   MeshResult coarse;
   MYOMESH_CHECK(MeshShell(shell, plain, coarse, error));
 
-  const WallPointOptions options;
+  // The lattice alone (no needle points), then with them (the default).
+  WallPointOptions options;
+  options.needleRatio = 0.0;
   const std::vector<Vec3> wall = WallPoints(shell, coarse.points, coarse.tets, options);
-  std::cout << wall.size() << " wall points in " << coarse.tets.size() << " tets\n";
-  MYOMESH_CHECK(wall.size() > 100);
+  const std::vector<Vec3> withNeedles = WallPoints(shell, coarse.points, coarse.tets);
+  std::size_t needles = 0;
+  for (const Vec3& p : withNeedles)
+  {
+    needles += std::find(wall.begin(), wall.end(), p) == wall.end();
+  }
+  std::cout << wall.size() << " lattice points in " << coarse.tets.size() << " tets; with the "
+            << "needle points " << withNeedles.size() << ", " << needles << " of them off the lattice\n";
+  MYOMESH_CHECK(wall.size() > 100 && needles > 0);
   MYOMESH_CHECK(wall == WallPoints(shell, coarse.points, coarse.tets, options)); // deterministic
+  MYOMESH_CHECK(withNeedles == WallPoints(shell, coarse.points, coarse.tets));
 
   std::vector<double> edges;
   for (const Tri& f : shell.faces)
@@ -62,9 +73,9 @@ int main()
   std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
   const double cube = options.spacing * edges[edges.size() / 2];
   std::size_t outside = 0, tooClose = 0, crowded = 0;
-  for (std::size_t i = 0; i < wall.size(); ++i)
+  for (std::size_t i = 0; i < withNeedles.size(); ++i)
   {
-    const Vec3& p = wall[i];
+    const Vec3& p = withNeedles[i];
     outside += std::none_of(coarse.tets.begin(), coarse.tets.end(), [&](const Tet& t) {
       const auto& q = coarse.points;
       return exact::StrictlyInsideTet(q[t[0]], q[t[1]], q[t[2]], q[t[3]], p);
@@ -76,10 +87,13 @@ int main()
       const double clearance = options.clearance * shortest;
       tooClose += SquaredDistanceToTriangle(p, a, b, c) < clearance * clearance;
     }
+  }
+  for (std::size_t i = 0; i < wall.size(); ++i)
+  {
     for (std::size_t j = i + 1; j < wall.size(); ++j)
     {
       // The body-centred lattice's nearest neighbours are sqrt(3)/2 of a cube edge apart.
-      crowded += Norm(Sub(p, wall[j])) < 0.866 * cube;
+      crowded += Norm(Sub(wall[i], wall[j])) < 0.866 * cube;
     }
   }
   std::cout << outside << " outside, " << tooClose << " too close to a triangle, " << crowded
@@ -88,6 +102,8 @@ int main()
 
   WallPointOptions bounded = options;
   bounded.maximumPoints = wall.size() / 4; // the estimate from the volume is larger than the count
+  MYOMESH_CHECK(WallPoints(shell, coarse.points, coarse.tets, bounded).empty());
+  bounded.needleRatio = 3.0;
   MYOMESH_CHECK(WallPoints(shell, coarse.points, coarse.tets, bounded).empty());
 
   // The quality mode with them, against the quality refinement of the surface points' mesh: the
