@@ -1493,9 +1493,11 @@ bool FinishMesh(const Shell& shell, const MesherOptions& options, MeshResult& re
       // smoothing above raises radius ratios), then the angle flips its new places allow. Each
       // move raises its star's worst angle, so the mesh's worst never goes down. Measured on
       // land-xl: 186 -> 33 tets under 10 degrees, 4.82 -> 6.31 degrees, in 20 s more; every
-      // benchmark case's smallest angle rose or stayed.
+      // benchmark case's smallest angle rose or stayed. Only points whose star has an angle
+      // under twice the target are tried: land-xl 72.9 -> 60.8 s, 30 tets under 10 degrees
+      // instead of 33 (at 1.4 times the target land-m lost 17.26 -> 15.47 degrees).
       const SmoothingStats polished = SmoothInteriorPoints(result.points, result.tets,
-        static_cast<Id>(shell.points.size()), 4, MinDihedralAngle);
+        static_cast<Id>(shell.points.size()), 4, MinDihedralAngle, 2.0 * options.targetDihedralAngle);
       result.stats.smoothingMoves += polished.moved;
       const ImprovementStats byAngle = ImproveDihedralsByFlips(
         result.points, result.tets, result.tetOrigins, AngleFlipFactor * options.targetDihedralAngle);

@@ -35,7 +35,7 @@ double StarQuality(std::vector<Vec3>& points, const std::vector<Tet>& tets,
 }
 
 SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector<Tet>& tets,
-  Id firstMovable, int maximumPasses, TetMeasure measure)
+  Id firstMovable, int maximumPasses, TetMeasure measure, double onlyBelow)
 {
   SmoothingStats stats;
   if (!measure)
@@ -98,6 +98,10 @@ SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector
           worstQuality = q;
           worst = t;
         }
+      }
+      if (!(worstQuality < onlyBelow))
+      {
+        continue;
       }
       for (double& m : mean)
       {

@@ -4,6 +4,8 @@
 
 #include "Types.h"
 
+#include <limits>
+
 namespace myomesh
 {
 struct SmoothingStats
@@ -19,6 +21,8 @@ struct SmoothingStats
 // mesh stays valid and its worst element never gets worse. Passes stop when one moves nothing.
 // `measure` is the quality raised (the radius ratio unless told otherwise; larger is better).
 using TetMeasure = double (*)(const Vec3&, const Vec3&, const Vec3&, const Vec3&);
+// Points whose star's worst tet is at `onlyBelow` or better are not tried.
 SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector<Tet>& tets,
-  Id firstMovable, int maximumPasses = 4, TetMeasure measure = nullptr);
+  Id firstMovable, int maximumPasses = 4, TetMeasure measure = nullptr,
+  double onlyBelow = std::numeric_limits<double>::infinity());
 }
