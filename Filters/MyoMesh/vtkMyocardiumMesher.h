@@ -220,18 +220,21 @@ public:
   ///@{
   /**
    * Quality mode: above 0 (degrees), with ImproveQuality, the shell is meshed a second time by
-   * the Delaunay start with the points of a body-centred cubic lattice inside the wall (cube
-   * edge 1.8 times the median surface edge, each point 0.6 times the shortest edge of every
-   * surface triangle away from it; field data WallPoints counts those used), so that no tet
-   * reaches across a wall thicker than its triangles. Then tetrahedra with a smaller dihedral
-   * angle get interior points after the sliver points, worst first (Delaunay refinement: the
-   * circumcentre or another point near the tet, joined to the tets whose circumsphere holds it;
-   * never across a surface, and never making a tet worse than the mesh's worst or, where it
-   * replaces better ones, than half this angle). The smoothing and flips follow (flips by radius
-   * ratio, then by dihedral angle over the tets under 1.4 times this angle), and the points and smoothing repeat (up to 6 rounds) while a
-   * round raises the smallest angle. 18 meets the
-   * benchmark's quality goals (README). Field data QualityRefinementPoints counts the points; their tets have Origin 9.
-   * Default 0: none.
+   * the Delaunay start with interior points (field data WallPoints counts those used): a
+   * body-centred cubic lattice inside the wall (cube edge 1.8 times the median surface edge, each
+   * point 0.6 times the shortest edge of every surface triangle away from it), so that no tet
+   * reaches across a wall thicker than its triangles, and a point over the short edge of every
+   * acute needle triangle (the fans at the apex of a surface made of rings). Then tetrahedra
+   * with a smaller dihedral angle get interior points after the sliver points, worst first
+   * (Delaunay refinement: the circumcentre or another point near the tet, joined to the tets
+   * whose circumsphere holds it; never across a surface, and never making a tet worse than the
+   * mesh's worst or, where it replaces better ones, than half this angle). The smoothing and
+   * flips follow (flips by radius ratio, then by dihedral angle over the tets under 1.4 times
+   * this angle), and the points and smoothing repeat (up to 6 rounds) while a round raises the
+   * smallest angle. Last, the interior points whose star has an angle under twice this one are
+   * smoothed by dihedral angle and the angle flips run once more. 18 meets the benchmark's
+   * quality goals (README). Field data QualityRefinementPoints counts the refinement's points;
+   * their tets have Origin 9. Default 0: none.
    */
   vtkSetClampMacro(TargetDihedralAngle, double, 0.0, 60.0);
   vtkGetMacro(TargetDihedralAngle, double);
