@@ -1614,6 +1614,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     }
   }
   const int attempts = options.retryFailedRuns ? static_cast<int>(variants.size()) : 1;
+  const bool quality = options.improveQuality && options.targetDihedralAngle > 0.0;
   std::string first;
   // A run that spends its whole work budget is thrashing, not unlucky: on land-m, before this
   // rule, all five front runs spent theirs (12 million candidate tests each). So after one, the
@@ -1647,7 +1648,6 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     }
     // In the quality mode the run is the first of three parts of the work: SeedWall runs the
     // start again with many more points, and the refinement and smoothing follow.
-    const bool quality = options.improveQuality && options.targetDihedralAngle > 0.0;
     MesherCallbacks run = callbacks;
     if (callbacks.progress && quality)
     {
@@ -1658,8 +1658,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       result.stats.attempts = runs;
       result.stats.method = o.method;
-      if (options.improveQuality && options.targetDihedralAngle > 0.0 &&
-        !SeedWall(shell, o, callbacks, result))
+      if (quality && !SeedWall(shell, o, callbacks, result))
       {
         error = "aborted";
         return false;

@@ -11,6 +11,10 @@ double RadiusRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 // Smallest of the six dihedral angles, in degrees.
 double MinDihedralAngle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
+// A tet's quality by one of the measures above (larger is better), for the steps that can
+// optimise either.
+using TetMeasure = double (*)(const Vec3&, const Vec3&, const Vec3&, const Vec3&);
+
 // Distance of d from the plane of (a,b,c).
 double DistanceToPlane(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

@@ -11,7 +11,7 @@ namespace myomesh
 {
 namespace
 {
-// The smallest radius ratio of the star with point v at p, or -1 when a tet would not be positive.
+// The worst measure of the star with point v at p, or -1 when a tet would not be positive.
 double StarQuality(std::vector<Vec3>& points, const std::vector<Tet>& tets,
   const std::vector<Id>& star, Id v, const Vec3& p, TetMeasure measure)
 {
@@ -38,10 +38,6 @@ SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector
   Id firstMovable, int maximumPasses, TetMeasure measure, double onlyBelow)
 {
   SmoothingStats stats;
-  if (!measure)
-  {
-    measure = RadiusRatio;
-  }
   const Id n = static_cast<Id>(points.size());
   if (firstMovable >= n)
   {

@@ -186,9 +186,8 @@ class EditableTets
 public:
   // `measure` is what Quality holds per tet (the radius ratio unless told otherwise), `best` its
   // value for the regular tet.
-  using Measure = double (*)(const Vec3&, const Vec3&, const Vec3&, const Vec3&);
   EditableTets(const std::vector<Vec3>& points, std::vector<Tet>& tets,
-    std::vector<TetOrigin>& origins, Measure measure = RadiusRatio, double best = 1.0)
+    std::vector<TetOrigin>& origins, TetMeasure measure = RadiusRatio, double best = 1.0)
     : P(points)
     , T(tets)
     , O(origins)
@@ -362,7 +361,7 @@ public:
 protected:
   const std::vector<Vec3>& P;
   std::vector<Tet>& T;
-  Measure Measured;
+  TetMeasure Measured;
   double Best;
   std::vector<TetOrigin>& O;
 

@@ -215,8 +215,8 @@ std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points
   std::sort(found.begin(), found.end(),
     [](const std::pair<Key, Vec3>& x, const std::pair<Key, Vec3>& y) { return x.first < y.first; });
   // A point over the short edge of each needle triangle (the fans at the apex of a surface made
-  // of rings), inside a tet at the edge's first vertex and clear of every triangle; the lattice
-  // points closer to it than its clearance go.
+  // of rings), strictly inside a tet at one of the triangle's vertices and clear of every
+  // triangle; the lattice points closer to it than its clearance go.
   std::vector<Vec3> needles;
   std::vector<double> reach;
   if (options.needleRatio > 0.0)
@@ -241,16 +241,12 @@ std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points
       {
         continue;
       }
-      bool inside = false;
-      for (Id v : tri)
-      {
-        for (Id t : around[v])
-        {
-          const Tet& k = tets[t];
-          inside = inside ||
-            exact::StrictlyInsideTet(points[k[0]], points[k[1]], points[k[2]], points[k[3]], p);
-        }
-      }
+      const auto holds = [&](Id t) {
+        const Tet& k = tets[t];
+        return exact::StrictlyInsideTet(points[k[0]], points[k[1]], points[k[2]], points[k[3]], p);
+      };
+      const bool inside = std::any_of(tri.begin(), tri.end(),
+        [&](Id v) { return std::any_of(around[v].begin(), around[v].end(), holds); });
       if (inside && clear(p))
       {
         needles.push_back(p);
