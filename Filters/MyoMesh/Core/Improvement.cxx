@@ -13,6 +13,8 @@
 #include "TetReplacement.h"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 
 namespace myomesh
 {
@@ -29,7 +31,23 @@ struct FlipHistory
   long flips = 0;
   std::vector<long> touchedAt;
   std::vector<long> failedAt; // -1: not tried since it was made
+  // Per tet and edge (in the order of Edges), when the ring around that edge last offered no
+  // flip at all: -1 unknown, Boundary for an edge on the boundary (flips never reach it). Every
+  // tet of a ring tried that ring again before (land-xl: a fifth of the Delaunay start went to
+  // these walks, most of it waiting for memory); a ring changes only when a flip removes one of
+  // its tets, and that touches both of the edge's vertices.
+  static constexpr int Boundary = std::numeric_limits<int>::max();
+  std::vector<std::array<int, 6>> ringFailedAt;
 };
+
+constexpr int Edges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
+// The index in Edges of the edge between local vertices i and j.
+int EdgeIndex(int i, int j)
+{
+  static const int index[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 }, { 2, 4, 5, -1 } };
+  return index[i][j];
+}
 
 class FlipMesh : public EditableTets
 {
@@ -39,10 +57,40 @@ public:
   // The tet across face i of t, or -1 (boundary).
   Id Across(Id t, int i) const { return this->Neighbours[t][i]; }
 
+  // Asks the memory for what Improve(t) reads first: t's own records (`neighbourhood` false), or
+  // (true, once those have arrived) its neighbours' and its vertices'. The tets go worst first,
+  // in no order in memory, and the searches spent most of their time waiting for these loads.
+  void Prefetch(Id t, const FlipHistory& history, bool neighbourhood) const
+  {
+    const auto ask = [](const void* p) { __builtin_prefetch(p); };
+    if (!neighbourhood)
+    {
+      ask(&this->T[t]);
+      ask(&this->Neighbours[t]);
+      if (static_cast<std::size_t>(t) < history.ringFailedAt.size())
+      {
+        ask(&history.ringFailedAt[t]);
+        ask(&history.failedAt[t]);
+      }
+      return;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      ask(&history.touchedAt[this->T[t][i]]);
+      const Id n = this->Neighbours[t][i];
+      if (n >= 0)
+      {
+        ask(&this->T[n]);
+        ask(&this->Neighbours[n]);
+      }
+    }
+  }
+
   // Tries every flip that involves t; applies the best if it raises the worst radius ratio.
   bool Improve(Id t, ImprovementStats& stats, FlipHistory& history)
   {
     history.failedAt.resize(this->T.size(), -1);
+    history.ringFailedAt.resize(this->T.size(), { -1, -1, -1, -1, -1, -1 });
     const long failed = history.failedAt[t];
     if (failed >= 0)
     {
@@ -61,10 +109,29 @@ public:
     {
       this->Try23(t, i, best);
     }
-    static const int edges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
-    for (const auto& e : edges)
+    for (int e = 0; e < 6; ++e)
     {
-      this->Try32(t, this->T[t][e[0]], this->T[t][e[1]], best);
+      const Id a = this->T[t][Edges[e][0]], b = this->T[t][Edges[e][1]];
+      const int failedRing = history.ringFailedAt[t][e];
+      if (failedRing >= 0 && std::min(history.touchedAt[a], history.touchedAt[b]) <= failedRing)
+      {
+        continue;
+      }
+      // Only a search that had nothing to beat shows that the ring offers no flip at all.
+      const bool open = best.removed.empty();
+      const RingOutcome outcome = this->Try32(t, a, b, best);
+      if (outcome == RingOutcome::Boundary || (open && best.removed.empty()))
+      {
+        const int mark =
+          outcome == RingOutcome::Boundary ? FlipHistory::Boundary : static_cast<int>(history.flips);
+        for (Id r : this->Ring)
+        {
+          const Tet& rt = this->T[r];
+          const int i = static_cast<int>(std::find(rt.begin(), rt.end(), a) - rt.begin());
+          const int j = static_cast<int>(std::find(rt.begin(), rt.end(), b) - rt.begin());
+          history.ringFailedAt[r][EdgeIndex(i, j)] = mark;
+        }
+      }
     }
     if (best.removed.empty())
     {
@@ -164,7 +231,13 @@ private:
   // Edge removal: the n tets around an interior edge a-b (a closed ring, n = 3..7) are replaced by
   // 2(n-2) tets, a triangulation of the ring's polygon joined to a and to b. n = 3 is the 3-2
   // flip, n = 4 the 4-4 flip; for larger rings every fan of the polygon is tried.
-  void Try32(Id t, Id a, Id b, Candidate& best) const
+  enum class RingOutcome
+  {
+    Boundary, // the edge is on the boundary: no ring
+    Tried
+  };
+
+  RingOutcome Try32(Id t, Id a, Id b, Candidate& best) const
   {
     std::vector<Id>& ring = this->Ring;
     std::vector<Id>& polygon = this->Polygon; // the third vertex of each face crossed, in ring order
@@ -184,7 +257,7 @@ private:
         const Id across = this->Across(current, i);
         if (across < 0)
         {
-          return; // the edge is on the boundary
+          return RingOutcome::Boundary;
         }
         if (ring.size() == 1 || across != ring[ring.size() - 2])
         {
@@ -200,7 +273,7 @@ private:
       }
       if (next < 0)
       {
-        return;
+        return RingOutcome::Tried;
       }
       if (next == t)
       {
@@ -212,7 +285,7 @@ private:
     const std::size_t n = ring.size();
     if (n < 3 || n > static_cast<std::size_t>(MaximumRing) || polygon.size() != n)
     {
-      return;
+      return RingOutcome::Tried;
     }
     // Every fan of the polygon (for n = 3 there is one triangle).
     for (std::size_t k = 0; k < (n == 3 ? 1 : n); ++k)
@@ -242,6 +315,7 @@ private:
         this->Consider(ring, added, best);
       }
     }
+    return RingOutcome::Tried;
   }
 
   static constexpr int MaximumRing = 7;
@@ -274,9 +348,19 @@ ImprovementStats Flip(FlipMesh& mesh, std::size_t pointCount, double threshold, 
     }
     std::sort(order.begin(), order.end());
     bool changed = false;
-    for (const auto& entry : order)
+    constexpr std::size_t Ahead = 8;
+    for (std::size_t k = 0; k < order.size(); ++k)
     {
-      if (mesh.Alive[entry.second] && mesh.Improve(entry.second, stats, history))
+      if (k + 2 * Ahead < order.size())
+      {
+        mesh.Prefetch(order[k + 2 * Ahead].second, history, false);
+      }
+      if (k + Ahead < order.size())
+      {
+        mesh.Prefetch(order[k + Ahead].second, history, true);
+      }
+      const Id t = order[k].second;
+      if (mesh.Alive[t] && mesh.Improve(t, stats, history))
       {
         changed = true;
       }
