@@ -87,6 +87,7 @@ FrontMesher::FrontMesher(
   this->Front = std::make_unique<Frontier>(this->Points, 1.5 * this->MeanEdge);
 
   const Vec3& o = this->Points.empty() ? Vec3{ 0, 0, 0 } : this->Points[0];
+  this->BoundaryFaces.reserve(shell.faces.size());
   for (std::size_t i = 0; i < shell.faces.size(); ++i)
   {
     const Tri& f = shell.faces[i];
@@ -740,7 +741,8 @@ Id FrontMesher::InsertTet(const Tet& tet, TetOrigin origin)
   return id;
 }
 
-void FrontMesher::InsertTets(const std::vector<Tet>& tets, TetOrigin origin)
+void FrontMesher::InsertTets(
+  const std::vector<Tet>& tets, const std::vector<std::array<Id, 4>>& shared, TetOrigin origin)
 {
   // One at a time, every face two of them share would be put in the frontier's grid by the
   // first and taken out by the second: a tenth of the Delaunay start on the shared ico-xl.
@@ -750,7 +752,6 @@ void FrontMesher::InsertTets(const std::vector<Tet>& tets, TetOrigin origin)
     this->Tets.Add(tet, origin);
     this->Register(tet);
   }
-  const std::vector<TetNeighbours> shared = FaceNeighbours(tets);
   this->NewSlots.clear();
   for (Id k = 0; k < static_cast<Id>(tets.size()); ++k)
   {
@@ -1059,6 +1060,10 @@ bool FrontMesher::StartFromDelaunay()
   {
     return false; // nothing to start from: the ordinary initial tetrahedron
   }
+  if (!this->Recovered.empty())
+  {
+    return true; // the whole mesh: no front
+  }
   // Every face the cells leave open is a front face, taken in order of distance from the centre
   // of the shell's box: the open faces left near the surfaces go last.
   Vec3 lo = this->Points[0], hi = lo;
@@ -1152,6 +1157,11 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
   {
     return false;
   }
+  if (!this->Recovered.empty())
+  {
+    this->Result(result);
+    return true;
+  }
   bool finished = this->Advance(TetOrigin::Front);
   while (finished && this->Front->Count() > 0 && this->RetryAuxiliaryFaces())
   {
@@ -1184,11 +1194,36 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
     error = "aborted";
     return false;
   }
-  result.complete = this->Front->Count() == 0;
+  this->Result(result);
+  return true;
+}
+
+void FrontMesher::Result(MeshResult& result)
+{
+  result.complete = !this->Recovered.empty() || this->Front->Count() == 0;
   if (!result.complete && this->Options.recordFront)
   {
     this->Snapshot(result);
   }
+  // The tets of the mesh, in the order they were made: the recovery's whole mesh, or the live
+  // tets built.
+  const auto forEachTet = [this](const auto& visit) {
+    if (!this->Recovered.empty())
+    {
+      for (const Tet& tet : this->Recovered)
+      {
+        visit(tet, TetOrigin::Delaunay);
+      }
+      return;
+    }
+    for (Id t = 0; t < this->Tets.Size(); ++t)
+    {
+      if (this->Tets.IsAlive(t))
+      {
+        visit(this->Tets.Vertices(t), this->Tets.Origin(t));
+      }
+    }
+  };
 
   // Compact: alive tets only, and only the points they use: a Steiner point whose tets were
   // absorbed by a grown cavity does not stay behind. Input points keep their ids.
@@ -1197,19 +1232,15 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
   {
     newId[i] = i;
   }
-  for (Id t = 0; t < this->Tets.Size(); ++t)
-  {
-    if (this->Tets.IsAlive(t))
+  forEachTet([&](const Tet& tet, TetOrigin) {
+    for (Id v : tet)
     {
-      for (Id v : this->Tets.Vertices(t))
+      if (v >= static_cast<Id>(this->Input.points.size()))
       {
-        if (v >= static_cast<Id>(this->Input.points.size()))
-        {
-          newId[v] = 0; // in use; numbered below
-        }
+        newId[v] = 0; // in use; numbered below
       }
     }
-  }
+  });
   Id next = static_cast<Id>(this->Input.points.size());
   const Id seedsEnd = next + this->Seeds;
   for (Id i = next; i < static_cast<Id>(this->Points.size()); ++i)
@@ -1226,24 +1257,19 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
   result.pointLabels.assign(this->Labels.begin(),
     this->Labels.begin() + static_cast<std::ptrdiff_t>(this->Input.points.size()));
   result.pointLabels.resize(result.points.size(), PointLabel::Interior);
-  for (Id t = 0; t < this->Tets.Size(); ++t)
-  {
-    if (this->Tets.IsAlive(t))
+  forEachTet([&](const Tet& made, TetOrigin origin) {
+    Tet tet = made;
+    for (Id& v : tet)
     {
-      Tet tet = this->Tets.Vertices(t);
-      for (Id& v : tet)
-      {
-        v = newId[v];
-      }
-      result.tets.push_back(tet);
-      result.tetOrigins.push_back(this->Tets.Origin(t));
+      v = newId[v];
     }
-  }
+    result.tets.push_back(tet);
+    result.tetOrigins.push_back(origin);
+  });
   this->Stats.tets = static_cast<Id>(result.tets.size());
   this->Stats.points = static_cast<Id>(result.points.size());
   this->Stats.steinerPoints = static_cast<Id>(result.points.size() - this->Input.points.size());
   result.stats = this->Stats;
-  return true;
 }
 
 namespace

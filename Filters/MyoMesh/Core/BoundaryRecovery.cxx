@@ -722,7 +722,7 @@ public:
     return found;
   }
 
-  bool Inside(std::vector<Tet>& tets, bool aroundMissing);
+  bool Inside(std::vector<Tet>& tets, bool aroundMissing, std::vector<std::array<Id, 4>>* neighbours);
 
   bool Corner(Id v) const { return v >= this->ShellPoints && v < this->ShellPoints + 8; }
   // Cells' ids outside: a box corner is -1, the new points follow the shell's; and back.
@@ -734,8 +734,18 @@ public:
   const Id ShellPoints;
   RecoveryMesh Mesh;
   RecoveryStats Stats;
-  std::unordered_set<FaceKey, FaceKeyHash> ShellFaces;
-  std::unordered_set<EdgeKey> ShellEdges;
+  // Sorted, searched only where an edge or face is missing: hash sets of them were a twentieth
+  // of the Delaunay start on land-xl, nearly all of it in filling them.
+  std::vector<FaceKey> ShellFaces;
+  std::vector<EdgeKey> ShellEdges;
+  bool IsShellFace(const FaceKey& key) const
+  {
+    return std::binary_search(this->ShellFaces.begin(), this->ShellFaces.end(), key);
+  }
+  bool IsShellEdge(EdgeKey key) const
+  {
+    return std::binary_search(this->ShellEdges.begin(), this->ShellEdges.end(), key);
+  }
   bool Ok = false;
   static constexpr int GrowthLevels = 2;
   static constexpr double FlatCone = 1e-6;
@@ -801,7 +811,7 @@ private:
           const Id n = this->Mesh.N[r][i];
           if (this->Usable(n) && std::find(grown.begin(), grown.end(), n) == grown.end() &&
             std::find(ring.begin(), ring.end(), n) == ring.end() &&
-            !this->ShellFaces.count(FaceKey(OutwardFace(this->Mesh.T[r], i))))
+            !this->IsShellFace(FaceKey(OutwardFace(this->Mesh.T[r], i))))
           {
             grown.push_back(n);
           }
@@ -1080,23 +1090,43 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
 {
   // Each shell edge with its two faces, in key order (the order of recovery, so the result does
   // not depend on the faces' order).
-  std::map<EdgeKey, std::vector<Id>> edgeFaces;
+  std::vector<std::pair<EdgeKey, Id>> edgeUses; // (edge, face), sorted
+  edgeUses.reserve(3 * this->Faces.size());
+  this->ShellFaces.reserve(this->Faces.size());
   for (Id i = 0; i < static_cast<Id>(this->Faces.size()); ++i)
   {
     const Tri& f = this->Faces[i];
     for (int k = 0; k < 3; ++k)
     {
-      edgeFaces[MakeEdgeKey(f[k], f[(k + 1) % 3])].push_back(i);
-      this->ShellEdges.insert(MakeEdgeKey(f[k], f[(k + 1) % 3]));
+      edgeUses.emplace_back(MakeEdgeKey(f[k], f[(k + 1) % 3]), i);
     }
-    this->ShellFaces.insert(FaceKey(f));
+    this->ShellFaces.push_back(FaceKey(f));
+  }
+  std::sort(edgeUses.begin(), edgeUses.end());
+  std::sort(this->ShellFaces.begin(), this->ShellFaces.end());
+  struct EdgeFaces
+  {
+    EdgeKey edge;
+    std::size_t first, count; // its faces in edgeUses
+  };
+  std::vector<EdgeFaces> edgeFaces;
+  for (std::size_t k = 0; k < edgeUses.size();)
+  {
+    std::size_t end = k;
+    while (end < edgeUses.size() && edgeUses[end].first == edgeUses[k].first)
+    {
+      ++end;
+    }
+    edgeFaces.push_back({ edgeUses[k].first, k, end - k });
+    this->ShellEdges.push_back(edgeUses[k].first);
+    k = end;
   }
   auto missing = [&]() {
     Id count = 0;
-    for (const auto& entry : edgeFaces)
+    for (const EdgeFaces& entry : edgeFaces)
     {
-      count += this->Mesh.Find(static_cast<Id>(entry.first >> 32),
-                 static_cast<Id>(entry.first & 0xffffffffu)) < 0;
+      count += this->Mesh.Find(static_cast<Id>(entry.edge >> 32),
+                 static_cast<Id>(entry.edge & 0xffffffffu)) < 0;
     }
     return count;
   };
@@ -1106,16 +1136,19 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
   for (int pass = 0; progress && pass < MaximumPasses; ++pass)
   {
     progress = false;
-    for (const auto& entry : edgeFaces)
+    for (const EdgeFaces& entry : edgeFaces)
     {
       if (abort && abort())
       {
         return false;
       }
-      if (entry.second.size() == 2 &&
-        (this->RecoverEdge(entry.first, entry.second[0], entry.second[1]) ||
-          this->RecoverByLinkEdge(entry.first, entry.second[0], entry.second[1]) ||
-          this->RecoverIntoHole(entry.first, entry.second[0], entry.second[1])))
+      if (entry.count != 2)
+      {
+        continue;
+      }
+      const Id face0 = edgeUses[entry.first].second, face1 = edgeUses[entry.first + 1].second;
+      if (this->RecoverEdge(entry.edge, face0, face1) || this->RecoverByLinkEdge(entry.edge, face0, face1) ||
+        this->RecoverIntoHole(entry.edge, face0, face1))
       {
         progress = true;
       }
@@ -1154,7 +1187,7 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
     return false;
   }
   const Tri& face = this->Faces[face0];
-  const Id t = this->ShellEdges.count(MakeEdgeKey(b, d)) ? -1 : this->Mesh.Find(b, d); // a shell edge stays
+  const Id t = this->IsShellEdge(MakeEdgeKey(b, d)) ? -1 : this->Mesh.Find(b, d); // a shell edge stays
   std::vector<Id> tets, ring;
   const RecoveryMesh::RingShape shape =
     t < 0 ? RecoveryMesh::RingShape::None : this->Mesh.Ring(t, b, d, tets, ring);
@@ -1245,7 +1278,7 @@ bool RecoveredTriangulation::Impl::RecoverIntoHole(EdgeKey edge, Id face0, Id fa
     return false;
   }
   const Tri& face = this->Faces[face0];
-  if (this->ShellEdges.count(MakeEdgeKey(b, d)) || this->Mesh.Find(b, d) < 0)
+  if (this->IsShellEdge(MakeEdgeKey(b, d)) || this->Mesh.Find(b, d) < 0)
   {
     return false;
   }
@@ -1331,7 +1364,7 @@ bool RecoveredTriangulation::Impl::RecoverByLinkEdge(EdgeKey edge, Id face0, Id 
       for (int j = i + 1; j < 4; ++j)
       {
         const Id p = k[i], q = k[j];
-        if (p != a && q != a && p != c && q != c && !this->ShellEdges.count(MakeEdgeKey(p, q)) &&
+        if (p != a && q != a && p != c && q != c && !this->IsShellEdge(MakeEdgeKey(p, q)) &&
           this->Mesh.Find(c, p, q) >= 0)
         {
           candidates.insert(MakeEdgeKey(p, q));
@@ -1508,7 +1541,7 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
       {
         faces.push_back({ f[0], f[2], f[1] });
       }
-      else if (this->ShellFaces.count(FaceKey(f)) && !(FaceKey(f) == FaceKey(quad[0])) &&
+      else if (this->IsShellFace(FaceKey(f)) && !(FaceKey(f) == FaceKey(quad[0])) &&
         !(FaceKey(f) == FaceKey(quad[1])))
       {
         return false;
@@ -1685,7 +1718,7 @@ bool RecoveredTriangulation::Impl::GrowPart(
   std::vector<Id> layer;
   for (const Tri& f : faces)
   {
-    if (this->ShellFaces.count(FaceKey(f)))
+    if (this->IsShellFace(FaceKey(f)))
     {
       continue;
     }
@@ -1720,7 +1753,7 @@ bool RecoveredTriangulation::Impl::GrowPart(
                   for (int i = 0; i < 4; ++i)
                   {
                     const FaceKey key(OutwardFace(this->Mesh.T[g], i));
-                    if (this->ShellFaces.count(key) &&
+                    if (this->IsShellFace(key) &&
                       std::any_of(faces.begin(), faces.end(), [&key](const Tri& h) { return FaceKey(h) == key; }))
                     {
                       return true;
@@ -1754,7 +1787,8 @@ bool RecoveredTriangulation::Impl::GrowPart(
   return true;
 }
 
-bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets, bool aroundMissing)
+bool RecoveredTriangulation::Impl::Inside(
+  std::vector<Tet>& tets, bool aroundMissing, std::vector<std::array<Id, 4>>* neighbours)
 {
   // The cells on the inner side of the shell faces and what they reach without crossing one.
   // Reaching the outer side of a shell face or a box corner means the faces do not bound the
@@ -1783,6 +1817,9 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets, bool aroundMis
     }
   }
   std::deque<Id> queue;
+  // Which faces of each cell are shell faces (bit i: the face opposite vertex i), found here once:
+  // a hash lookup per face of every inside cell was a twentieth of the Delaunay start on land-xl.
+  std::vector<unsigned char> shellFace(this->Mesh.T.size(), 0);
   for (const Tri& f : this->Faces)
   {
     const Id t = this->Mesh.Find(f[0], f[1], f[2]);
@@ -1792,6 +1829,12 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets, bool aroundMis
     }
     const int i = FaceIndexOf(this->Mesh.T[t], FaceKey(f));
     const Id other = this->Mesh.N[t][i];
+    shellFace[t] |= static_cast<unsigned char>(1 << i);
+    const int j = other >= 0 ? FaceIndexOf(this->Mesh.T[other], FaceKey(f)) : -1;
+    if (j >= 0)
+    {
+      shellFace[other] |= static_cast<unsigned char>(1 << j);
+    }
     const bool inner =
       exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], this->All[this->Mesh.T[t][i]]) < 0;
     const Id in = inner ? t : other, out = inner ? other : t;
@@ -1821,7 +1864,7 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets, bool aroundMis
     inside.push_back(t);
     for (int i = 0; i < 4; ++i)
     {
-      if (this->ShellFaces.count(FaceKey(OutwardFace(this->Mesh.T[t], i))))
+      if (shellFace[t] & (1 << i))
       {
         continue;
       }
@@ -1856,6 +1899,23 @@ bool RecoveredTriangulation::Impl::Inside(std::vector<Tet>& tets, bool aroundMis
   {
     tets.clear();
     return false;
+  }
+  if (neighbours)
+  {
+    std::vector<Id> index(this->Mesh.T.size(), -1);
+    for (std::size_t k = 0; k < inside.size(); ++k)
+    {
+      index[inside[k]] = static_cast<Id>(k);
+    }
+    neighbours->assign(inside.size(), { -1, -1, -1, -1 });
+    for (std::size_t k = 0; k < inside.size(); ++k)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const Id n = this->Mesh.N[inside[k]][i];
+        (*neighbours)[k][i] = n >= 0 ? index[n] : -1;
+      }
+    }
   }
   for (Tet& t : tets)
   {
@@ -1917,11 +1977,12 @@ std::array<Id, 2> RecoveredTriangulation::CellsOf(const Tri& f)
 
 bool RecoveredTriangulation::Inside(std::vector<Tet>& tets)
 {
-  return this->P->Inside(tets, false);
+  return this->P->Inside(tets, false, nullptr);
 }
 
-bool RecoveredTriangulation::InsideAroundMissing(std::vector<Tet>& tets)
+bool RecoveredTriangulation::InsideAroundMissing(
+  std::vector<Tet>& tets, std::vector<std::array<Id, 4>>& neighbours)
 {
-  return this->P->Inside(tets, true);
+  return this->P->Inside(tets, true, &neighbours);
 }
 }

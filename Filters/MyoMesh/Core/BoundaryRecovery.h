@@ -52,7 +52,9 @@ public:
   bool Inside(std::vector<Tet>& tets);
   // With faces still missing: the inside cells but those that meet a missing face, and true when
   // nothing reaches the outside through what is left (the gap left is around the missing faces).
-  bool InsideAroundMissing(std::vector<Tet>& tets);
+  // `neighbours` gets their face adjacency among themselves (across the face opposite vertex i,
+  // an index into `tets`, -1 where the cell beyond is not one of them).
+  bool InsideAroundMissing(std::vector<Tet>& tets, std::vector<std::array<Id, 4>>& neighbours);
 
 private:
   class Impl;

@@ -84,8 +84,10 @@ private:
   // frontier are closed, the others join it (NewSlots).
   Id InsertTet(const Tet& tet, TetOrigin origin);
   // The same for tets that fill a region together (the recovered start): the faces they share
-  // are matched among themselves and never enter the frontier.
-  void InsertTets(const std::vector<Tet>& tets, TetOrigin origin);
+  // (`shared`: across face i of each, an index into `tets` or -1) are linked and never enter the
+  // frontier.
+  void InsertTets(
+    const std::vector<Tet>& tets, const std::vector<std::array<Id, 4>>& shared, TetOrigin origin);
   // Face i of the new tet `id`: closes the frontier face it matches, or joins the frontier.
   void JoinFace(Id id, int i);
   // Skirts and filled volume of a new tet.
@@ -97,6 +99,8 @@ private:
   Id AddPoint(const Vec3& p);
   void DropLastPoint();
   void Snapshot(MeshResult& result);
+  // The mesh made so far, compacted, with the front when it is recorded and incomplete.
+  void Result(MeshResult& result);
   bool StepLimitReached() const;
   // True once the user aborted or the run used up its budget of candidate tests.
   bool Aborted();
@@ -124,6 +128,10 @@ private:
   std::vector<int> PointSurface; // 1 endocardium, 2 epicardium, 0 interior
   std::vector<PointLabel> Labels;
   TetComplex Tets;
+  // The whole mesh when the Delaunay start's recovery is complete and its independent check
+  // passed: no front is left to advance, so its tets go to the result as they are instead of
+  // through Tets and the frontier (a tenth of the start on land-xl, and their memory).
+  std::vector<Tet> Recovered;
   std::unique_ptr<Frontier> Front;
   std::vector<std::vector<Id>> Skirt; // sorted neighbours of each point
   // Frontier faces to advance from, nearest to the initial tetrahedron first (ties: older first):

@@ -21,6 +21,10 @@ struct FaceKey
     std::sort(v, v + 3);
   }
   bool operator==(const FaceKey& o) const { return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2]; }
+  bool operator<(const FaceKey& o) const
+  {
+    return v[0] != o.v[0] ? v[0] < o.v[0] : (v[1] != o.v[1] ? v[1] < o.v[1] : v[2] < o.v[2]);
+  }
 };
 
 struct FaceKeyHash

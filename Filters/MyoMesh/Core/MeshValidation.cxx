@@ -57,6 +57,7 @@ public:
   explicit FaceTable(const std::vector<Tet>& tets)
     : Tets(tets)
   {
+    this->Uses.reserve(4 * tets.size());
   }
   void Add(Id tet, int index) { this->Uses.push_back({ Key(this->Face(tet, index)), tet, index }); }
   void Sort() { std::sort(this->Uses.begin(), this->Uses.end()); }

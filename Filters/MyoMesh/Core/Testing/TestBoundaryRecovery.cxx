@@ -16,6 +16,7 @@
 #include "ShellPreparation.h"
 #include "TestShells.h"
 #include "TetComplex.h"
+#include "TetReplacement.h"
 
 #include <algorithm>
 #include <cmath>
@@ -225,7 +226,10 @@ void CheckPartial()
   // The cells inside but those at the gap: positive, and fewer than a complete mesh would have
   // (the volume they fill is below the shell's).
   std::vector<Tet> around;
-  MYOMESH_CHECK(recovered.InsideAroundMissing(around));
+  std::vector<std::array<Id, 4>> shared;
+  MYOMESH_CHECK(recovered.InsideAroundMissing(around, shared));
+  // Their adjacency is the recovery's own; it must be what matching their faces gives.
+  MYOMESH_CHECK(shared == FaceNeighbours(around));
   std::vector<Vec3> all = shell.points;
   const std::vector<Vec3> added = recovered.NewPoints();
   all.insert(all.end(), added.begin(), added.end());
