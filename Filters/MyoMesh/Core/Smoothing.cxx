@@ -11,23 +11,35 @@ namespace myomesh
 {
 namespace
 {
-// The worst measure of the star with point v at p, or -1 when a tet would not be positive.
+// The worst measure of the star with point v at p when it exceeds `toBeat`; otherwise some value
+// at most `toBeat` (-1 when a tet would not be positive). The tet `first` (the worst where v is
+// now) is looked at first: most positions that do not raise it are known after one tet.
 double StarQuality(std::vector<Vec3>& points, const std::vector<Tet>& tets,
-  const std::vector<Id>& star, Id v, const Vec3& p, TetMeasure measure)
+  const std::vector<Id>& star, Id first, Id v, const Vec3& p, TetMeasure measure, double toBeat)
 {
   const Vec3 saved = points[v];
   points[v] = p;
   double worst = std::numeric_limits<double>::max();
-  for (Id t : star)
-  {
+  const auto look = [&](Id t) {
     const Tet& k = tets[t];
     const Vec3 &a = points[k[0]], &b = points[k[1]], &c = points[k[2]], &d = points[k[3]];
     if (exact::Orient3D(a, b, c, d) <= 0)
     {
       worst = -1.0;
-      break;
+      return false;
     }
     worst = std::min(worst, measure(a, b, c, d));
+    return worst > toBeat;
+  };
+  if (look(first))
+  {
+    for (Id t : star)
+    {
+      if (t != first && !look(t))
+      {
+        break;
+      }
+    }
   }
   points[v] = saved;
   return worst;
@@ -54,6 +66,15 @@ SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector
       }
     }
   }
+  // When each point last moved and when each movable point last stayed, counted in moves: a
+  // point that stayed stays again until a vertex of its star moves (everything it looks at is
+  // in its star), so it is not looked at again before that.
+  std::vector<Id> movedAt(static_cast<std::size_t>(n), -1);
+  // Each tet's measure where its vertices are now, NaN until needed again after one of them
+  // moved: every tet was measured again for each of its interior vertices, every pass.
+  std::vector<double> measured(tets.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<Id> stayedAt(static_cast<std::size_t>(n - firstMovable), -1);
+  Id moves = 0;
   for (int pass = 0; pass < maximumPasses; ++pass)
   {
     ++stats.passes;
@@ -65,6 +86,23 @@ SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector
       {
         continue;
       }
+      Id& stayed = stayedAt[v - firstMovable];
+      if (stayed >= 0)
+      {
+        bool changed = false;
+        for (std::size_t s = 0; s < star.size() && !changed; ++s)
+        {
+          for (Id u : tets[star[s]])
+          {
+            changed = changed || movedAt[u] >= stayed;
+          }
+        }
+        if (!changed)
+        {
+          continue;
+        }
+      }
+      stayed = moves;
       const Vec3 x = points[v];
       // The neighbours' mean, the worst tet (its quality is the star's), and the star's mean edge
       // to scale the steps. The mesh is valid, so every tet of the star is positive here.
@@ -88,7 +126,11 @@ SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector
               (points[u][1] - x[1]) * (points[u][1] - x[1]) + (points[u][2] - x[2]) * (points[u][2] - x[2]));
           }
         }
-        const double q = measure(points[k[0]], points[k[1]], points[k[2]], points[k[3]]);
+        if (std::isnan(measured[t]))
+        {
+          measured[t] = measure(points[k[0]], points[k[1]], points[k[2]], points[k[3]]);
+        }
+        const double q = measured[t];
         if (q < worstQuality)
         {
           worstQuality = q;
@@ -139,7 +181,7 @@ SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector
       Vec3 bestPosition = x;
       for (const Vec3& p : tries)
       {
-        const double q = StarQuality(points, tets, star, v, p, measure);
+        const double q = StarQuality(points, tets, star, worst, v, p, measure, best);
         if (q > best)
         {
           best = q;
@@ -149,6 +191,12 @@ SmoothingStats SmoothInteriorPoints(std::vector<Vec3>& points, const std::vector
       if (best > current)
       {
         points[v] = bestPosition;
+        for (Id t : star)
+        {
+          measured[t] = std::numeric_limits<double>::quiet_NaN();
+        }
+        movedAt[v] = moves++;
+        stayed = -1;
         ++moved;
       }
     }

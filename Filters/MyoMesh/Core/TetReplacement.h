@@ -86,13 +86,12 @@ inline std::vector<TetNeighbours> FaceNeighbours(const std::vector<Tet>& tets)
           v = w;
         }
       }
-      for (Id k = start[v]; k < start[v + 1]; ++k)
+      // The other tet comes later (an earlier one would have set this face already).
+      const Id from = static_cast<Id>(
+        std::upper_bound(incident.begin() + start[v], incident.begin() + start[v + 1], t) - incident.begin());
+      for (Id k = from; k < start[v + 1]; ++k)
       {
         const Id u = incident[k];
-        if (u <= t)
-        {
-          continue;
-        }
         const int j = FaceIndexOf(tets[u], key);
         if (j >= 0 && neighbours[u][j] < 0)
         {
