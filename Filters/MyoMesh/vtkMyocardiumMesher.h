@@ -219,8 +219,8 @@ public:
 
   ///@{
   /**
-   * Quality mode: above 0 (degrees), with ImproveQuality, the shell is meshed a second time by
-   * the Delaunay start with interior points (field data WallPoints counts those used): a
+   * Quality mode: above 0 (degrees), with ImproveQuality, the shell is meshed by the Delaunay
+   * start with interior points (field data WallPoints counts those used): a
    * body-centred cubic lattice inside the wall (cube edge 1.8 times the median surface edge, each
    * point 0.6 times the shortest edge of every surface triangle away from it), so that no tet
    * reaches across a wall thicker than its triangles, and a point over the short edge of every

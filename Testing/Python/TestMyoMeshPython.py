@@ -118,8 +118,8 @@ def main():
           "an aborted run still gave %d tetrahedra" % aborting.GetOutput().GetNumberOfCells())
     check(messages.GetOutput() == "", "an aborted run printed: " + messages.GetOutput())
 
-    # The quality mode meshes twice (the second time with lattice points through the wall): its
-    # progress still only goes forwards, and an abort in the second run still gives no mesh.
+    # The quality mode meshes with lattice points through the wall, then refines and smooths: its
+    # progress only goes forwards, and an abort late in it still gives no mesh.
     source4, quality = phantom_mesher()
     quality.SetTargetDihedralAngle(18.0)
     quality_progress = []

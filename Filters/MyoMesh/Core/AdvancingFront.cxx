@@ -1401,44 +1401,50 @@ bool RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
 
 constexpr double MinimumWallFraction = 0.02;
 
-// The quality mode's second run: the Delaunay start again, with the points of WallPoints.h
-// inside the wall, which the first run's mesh tells from outside. Its cells are then of the
-// triangles' size throughout, where those of the surface points alone reach across the wall and
-// no later insertion repairs them (the benchmark's ico-l: 2.71 degrees and 20 444 tets under 10
-// without these points, 16.17 degrees and none with them). When the run fails (not seen on any
-// case measured) the first mesh stays. False only when the user aborted.
-bool SeedWall(const Shell& shell, const MesherOptions& options, const MesherCallbacks& callbacks,
-  MeshResult& result)
+enum class Seeded
 {
-  const std::vector<Vec3> wall = WallPoints(shell, result.points, result.tets);
+  Meshed,
+  TooFewPoints,
+  Failed,
+  Aborted
+};
+
+// The quality mode's run: the Delaunay start with the points of WallPoints.h inside the wall
+// (found without a mesh). Its cells are then of the triangles' size throughout, where those of
+// the surface points alone reach across the wall and no later insertion repairs them (the
+// benchmark's ico-l: 2.71 degrees and 20 444 tets under 10 without these points, 16.17 degrees
+// and none with them). Where there are too few points or the run fails (not seen on any case
+// measured), the ordinary runs follow.
+Seeded SeedWall(const Shell& shell, const MesherOptions& options,
+  const std::function<void(double)>& progress, const MesherCallbacks& callbacks, MeshResult& result)
+{
+  const std::vector<Vec3> wall = WallPoints(shell);
   // A few points where the wall is barely thicker than the lattice's cube make no layer and only
   // disturb the cells around them (ico-s: 5 points, 24.92 -> 22.75 degrees); from 10 points on
   // paper-phantom (2.8 % of its 354) the mesh with them was as good or better on every case.
   if (wall.size() < MinimumWallFraction * static_cast<double>(shell.points.size()))
   {
-    return true;
+    return Seeded::TooFewPoints;
   }
   MesherOptions o = options;
   o.method = Method::DelaunayThenFront;
   o.recoverBoundary = true;
-  // The first run reported 0-0.4 of the progress, the steps after this one report 0.7-1 (MeshShell).
-  MesherCallbacks second = callbacks;
+  MesherCallbacks run = callbacks;
   if (callbacks.progress)
   {
-    second.progress = [&callbacks](double f) { callbacks.progress(0.4 + 0.3 * f); };
+    run.progress = progress;
   }
-  FrontMesher mesher(shell, o, second);
+  FrontMesher mesher(shell, o, run);
   mesher.AddInteriorPoints(wall);
-  MeshResult seeded;
   std::string error;
-  if (mesher.Run(seeded, error) && seeded.complete)
+  if (mesher.Run(result, error) && result.complete)
   {
-    seeded.stats.attempts = result.stats.attempts + 1;
-    seeded.stats.method = Method::DelaunayThenFront;
-    result = std::move(seeded);
-    return true;
+    result.stats.attempts = 1;
+    result.stats.method = Method::DelaunayThenFront;
+    return Seeded::Meshed;
   }
-  return !(error == "aborted" || (callbacks.abort && callbacks.abort()));
+  result = MeshResult();
+  return error == "aborted" || (callbacks.abort && callbacks.abort()) ? Seeded::Aborted : Seeded::Failed;
 }
 
 // After a successful run: the interior points for maximumEdgeLength, then the quality pass.
@@ -1641,13 +1647,38 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   }
   const int attempts = options.retryFailedRuns ? static_cast<int>(variants.size()) : 1;
   const bool quality = options.improveQuality && options.targetDihedralAngle > 0.0;
+  // In the quality mode the runs are the first part of the work (0-0.7 of the progress), the
+  // refinement and smoothing the rest; a failed seeded run is followed by the ordinary ones,
+  // whose progress must not go back.
+  double shown = 0.0;
+  const std::function<void(double)> meshing = [&](double f) {
+    if (0.7 * f > shown)
+    {
+      shown = 0.7 * f;
+      callbacks.progress(shown);
+    }
+  };
+  int runs = 0;
+  if (quality)
+  {
+    const Seeded seeded = SeedWall(shell, options, meshing, callbacks, result);
+    if (seeded == Seeded::Aborted)
+    {
+      error = "aborted";
+      return false;
+    }
+    if (seeded == Seeded::Meshed)
+    {
+      return FinishMesh(shell, options, result, error, Stages{ callbacks, 0.7, 1.0 });
+    }
+    runs += seeded == Seeded::Failed ? 1 : 0;
+  }
   std::string first;
   // A run that spends its whole work budget is thrashing, not unlucky: on land-m, before this
   // rule, all five front runs spent theirs (12 million candidate tests each). So after one, the
   // remaining variants of that kind (method and flat-tet acceptance) are skipped (land-m: 127 s
   // -> 47 s, the same mesh).
   std::vector<std::tuple<Method, bool, bool>> exhausted;
-  int runs = 0;
   for (int k = 0; k < attempts; ++k)
   {
     const std::tuple<Method, bool, bool> kind{ variants[k].method, variants[k].anyPositive,
@@ -1672,23 +1703,16 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       // land-m: with 0 a 0.00 degree tet was left, with this the worst is 0.24 degrees).
       o.flatRadiusRatio = std::numeric_limits<double>::min();
     }
-    // In the quality mode the run is the first of three parts of the work: SeedWall runs the
-    // start again with many more points, and the refinement and smoothing follow.
     MesherCallbacks run = callbacks;
     if (callbacks.progress && quality)
     {
-      run.progress = [&callbacks](double f) { callbacks.progress(0.4 * f); };
+      run.progress = meshing;
     }
     FrontMesher mesher(shell, o, run);
     if (mesher.Run(result, error))
     {
       result.stats.attempts = runs;
       result.stats.method = o.method;
-      if (quality && !SeedWall(shell, o, callbacks, result))
-      {
-        error = "aborted";
-        return false;
-      }
       return FinishMesh(shell, options, result, error,
         quality ? Stages{ callbacks, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 });
     }

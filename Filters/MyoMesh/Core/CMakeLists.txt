@@ -19,6 +19,7 @@ add_library(MyoMeshCore STATIC
   Refinement.cxx
   ShellDiagnostics.cxx
   ShellPreparation.cxx
+  ShellRows.cxx
   Smoothing.cxx
   SliverRemoval.cxx
   SurfaceCleaning.cxx

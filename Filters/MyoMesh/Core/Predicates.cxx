@@ -67,6 +67,11 @@ bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c)
   return CGAL::collinear(ToCGAL(a), ToCGAL(b), ToCGAL(c));
 }
 
+int Orient2D(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)
+{
+  return Sign(CGAL::orientation(K::Point_2(a[0], a[1]), K::Point_2(b[0], b[1]), K::Point_2(c[0], c[1])));
+}
+
 int CoplanarOrientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
   return Sign(CGAL::coplanar_orientation(ToCGAL(a), ToCGAL(b), ToCGAL(c), ToCGAL(d)));

@@ -14,6 +14,9 @@ int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c);
 
+// Sign of the orientation of (a, b, c) in the plane: +1 counter-clockwise.
+int Orient2D(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c);
+
 // For four coplanar points: +1 when c and d lie on the same side of the line (a,b), -1 opposite, 0 on it.
 int CoplanarOrientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

@@ -2,6 +2,7 @@
 
 #include "Predicates.h"
 #include "Quality.h"
+#include "ShellRows.h"
 #include "VectorMath.h"
 
 #include <algorithm>
@@ -100,11 +101,10 @@ bool NeedlePoint(const Vec3& a, const Vec3& b, const Vec3& c, double ratio, doub
 }
 }
 
-std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points,
-  const std::vector<Tet>& tets, const WallPointOptions& options)
+std::vector<Vec3> WallPoints(const Shell& shell, const WallPointOptions& options)
 {
   std::vector<Vec3> wall;
-  if (shell.faces.empty() || tets.empty() || !(options.spacing > 0.0))
+  if (shell.faces.empty() || !(options.spacing > 0.0))
   {
     return wall;
   }
@@ -129,10 +129,11 @@ std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points
   {
     return wall;
   }
+  // The shell's volume, as cones from one of its points over its (outward) faces.
   double volume = 0.0;
-  for (const Tet& t : tets)
+  for (const Tri& f : shell.faces)
   {
-    volume += SignedVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]);
+    volume += SignedVolume(shell.points[0], shell.points[f[0]], shell.points[f[1]], shell.points[f[2]]);
   }
   // Two lattice points per cube.
   if (!(2.0 * volume / (a * a * a) <= static_cast<double>(options.maximumPoints)))
@@ -174,39 +175,35 @@ std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points
     }
     return true;
   };
-  // (k, j, i, sublattice): the lattice order, the same on every run.
+  // (k, j, i, sublattice): the lattice order, the same on every run. Row by row along x: the
+  // faces a row crosses are found once, and only its points between the first and the last
+  // crossing can be inside.
+  const ShellRows rows(shell.points, shell.faces, 2.0 * a);
   using Key = std::tuple<long, long, long, int>;
   std::vector<std::pair<Key, Vec3>> found;
-  for (const Tet& t : tets)
+  for (int s = 0; s < 2; ++s)
   {
-    Vec3 tlo, thi;
-    BoundingBox(points, t, tlo, thi);
-    for (int s = 0; s < 2; ++s)
+    const double shift = 0.5 * s * a;
+    const auto first = [&](int axis) { return static_cast<long>(std::ceil((lo[axis] - origin[axis] - shift) / a)); };
+    const auto last = [&](int axis) { return static_cast<long>(std::floor((hi[axis] - origin[axis] - shift) / a)); };
+    for (long k = first(2); k <= last(2); ++k)
     {
-      const double shift = 0.5 * s * a;
-      std::array<long, 3> from, to;
-      for (int k = 0; k < 3; ++k)
+      for (long j = first(1); j <= last(1); ++j)
       {
-        from[k] = static_cast<long>(std::ceil((tlo[k] - origin[k] - shift) / a));
-        to[k] = static_cast<long>(std::floor((thi[k] - origin[k] - shift) / a));
-      }
-      for (long k = from[2]; k <= to[2]; ++k)
-      {
-        for (long j = from[1]; j <= to[1]; ++j)
+        const double y = origin[1] + shift + j * a, z = origin[2] + shift + k * a;
+        const ShellRows::Row row = rows.At(y, z);
+        double from = 0.0, to = 0.0;
+        if (!rows.Span(row, from, to))
         {
-          for (long i = from[0]; i <= to[0]; ++i)
+          continue;
+        }
+        for (long i = static_cast<long>(std::ceil((from - origin[0] - shift) / a));
+             i <= static_cast<long>(std::floor((to - origin[0] - shift) / a)); ++i)
+        {
+          const Vec3 p{ origin[0] + shift + i * a, y, z };
+          if (rows.Side(row, p) > 0 && clear(p))
           {
-            const Vec3 p{ origin[0] + shift + i * a, origin[1] + shift + j * a, origin[2] + shift + k * a };
-            // Strictly inside: a point on a face is inside two tets or none, and a lattice point
-            // so placed is dropped rather than found twice.
-            if (!exact::StrictlyInsideTet(points[t[0]], points[t[1]], points[t[2]], points[t[3]], p))
-            {
-              continue;
-            }
-            if (clear(p))
-            {
-              found.emplace_back(Key(k, j, i, s), p);
-            }
+            found.emplace_back(Key(k, j, i, s), p);
           }
         }
       }
@@ -221,33 +218,13 @@ std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points
   std::vector<double> reach;
   if (options.needleRatio > 0.0)
   {
-    std::vector<std::vector<Id>> around(shell.points.size());
-    for (std::size_t t = 0; t < tets.size(); ++t)
-    {
-      for (Id v : tets[t])
-      {
-        if (v < static_cast<Id>(shell.points.size()))
-        {
-          around[v].push_back(static_cast<Id>(t));
-        }
-      }
-    }
     for (const Tri& tri : shell.faces)
     {
       Vec3 p;
       double shortest = 0.0;
-      if (!NeedlePoint(shell.points[tri[0]], shell.points[tri[1]], shell.points[tri[2]],
-            options.needleRatio, options.needleAngle, options.needleHeight, p, shortest))
-      {
-        continue;
-      }
-      const auto holds = [&](Id t) {
-        const Tet& k = tets[t];
-        return exact::StrictlyInsideTet(points[k[0]], points[k[1]], points[k[2]], points[k[3]], p);
-      };
-      const bool inside = std::any_of(tri.begin(), tri.end(),
-        [&](Id v) { return std::any_of(around[v].begin(), around[v].end(), holds); });
-      if (inside && clear(p))
+      if (NeedlePoint(shell.points[tri[0]], shell.points[tri[1]], shell.points[tri[2]],
+            options.needleRatio, options.needleAngle, options.needleHeight, p, shortest) &&
+        rows.Side(p) > 0 && clear(p))
       {
         needles.push_back(p);
         reach.push_back(options.clearance * shortest);

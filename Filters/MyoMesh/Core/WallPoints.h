@@ -42,10 +42,9 @@ struct WallPointOptions
 };
 
 // The points of a body-centred cubic lattice (whose Delaunay cells are all congruent, with
-// dihedral angles of 60 and 90 degrees) that lie strictly inside a tet of `tets` (any valid mesh
-// of the shell, which tells inside from outside) and keep the clearance from every shell face,
-// in lattice order, then the needle points (in face order) that do the same. Empty when the
-// lattice would have more than maximumPoints.
-std::vector<Vec3> WallPoints(const Shell& shell, const std::vector<Vec3>& points,
-  const std::vector<Tet>& tets, const WallPointOptions& options = {});
+// dihedral angles of 60 and 90 degrees) that lie inside the shell (exactly, ShellRows.h) and
+// keep the clearance from every shell face, in lattice order, then the needle points (in face
+// order) that do the same. Empty when the lattice would have more than maximumPoints. No mesh is
+// needed: the quality mode meshes the shell once, with these points.
+std::vector<Vec3> WallPoints(const Shell& shell, const WallPointOptions& options = {});
 }

@@ -1,6 +1,6 @@
 // The quality mode's lattice points through the wall (WallPoints.h), on an LV whose wall (7 mm)
 // is several of its triangles (about 1.5 mm) thick: every point, needle points included, is
-// strictly inside the mesh it was found in and keeps the clearance from every shell triangle, no
+// strictly inside a mesh of the shell (found without one) and keeps the clearance from every shell triangle, no
 // two lattice points are closer than the lattice's nearest-neighbour distance, the staggered
 // rings' needle triangles add points off the lattice, the same input gives the same points, and
 // the bound on their number holds. Then the quality mode: it uses them (WallPoints), the mesh passes the
@@ -50,8 +50,8 @@ int main()
   // The lattice alone (no needle points), then with them (the default).
   WallPointOptions options;
   options.needleRatio = 0.0;
-  const std::vector<Vec3> wall = WallPoints(shell, coarse.points, coarse.tets, options);
-  const std::vector<Vec3> withNeedles = WallPoints(shell, coarse.points, coarse.tets);
+  const std::vector<Vec3> wall = WallPoints(shell, options);
+  const std::vector<Vec3> withNeedles = WallPoints(shell);
   std::size_t needles = 0;
   for (const Vec3& p : withNeedles)
   {
@@ -60,8 +60,8 @@ int main()
   std::cout << wall.size() << " lattice points in " << coarse.tets.size() << " tets; with the "
             << "needle points " << withNeedles.size() << ", " << needles << " of them off the lattice\n";
   MYOMESH_CHECK(wall.size() > 100 && needles > 0);
-  MYOMESH_CHECK(wall == WallPoints(shell, coarse.points, coarse.tets, options)); // deterministic
-  MYOMESH_CHECK(withNeedles == WallPoints(shell, coarse.points, coarse.tets));
+  MYOMESH_CHECK(wall == WallPoints(shell, options)); // deterministic
+  MYOMESH_CHECK(withNeedles == WallPoints(shell));
 
   std::vector<double> edges;
   for (const Tri& f : shell.faces)
@@ -102,9 +102,9 @@ int main()
 
   WallPointOptions bounded = options;
   bounded.maximumPoints = wall.size() / 4; // the estimate from the volume is larger than the count
-  MYOMESH_CHECK(WallPoints(shell, coarse.points, coarse.tets, bounded).empty());
+  MYOMESH_CHECK(WallPoints(shell, bounded).empty());
   bounded.needleRatio = 3.0;
-  MYOMESH_CHECK(WallPoints(shell, coarse.points, coarse.tets, bounded).empty());
+  MYOMESH_CHECK(WallPoints(shell, bounded).empty());
 
   // The quality mode with them, against the quality refinement of the surface points' mesh: the
   // refinement alone (the same target) cannot reach across the wall.
