@@ -1322,14 +1322,14 @@ struct Stages
 // became 5729).
 // False when the user aborted (between rounds).
 bool RefineToAngle(const Shell& shell, double target, MeshResult& result, ImprovementStats& improved,
-  const Stages& stages)
+  const Stages& stages, std::vector<TetNeighbours>& adjacency)
 {
   // Flips by dihedral angle first and in every round (after the smoothing's flips by radius
   // ratio): the same points, better connected. They take in the tets up to 1.4 times the target,
   // whose flips make room for the worst: the shared thin shell ends at 10.2° without them, 12.7°
   // with the tets under the target, 20.65° with those under 25° (gmsh HXT's, without a point).
-  const ImprovementStats first =
-    ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, AngleFlipFactor * target);
+  const ImprovementStats first = ImproveDihedralsByFlips(
+    result.points, result.tets, result.tetOrigins, AngleFlipFactor * target, FlipPasses, &adjacency);
   improved.flips23 += first.flips23;
   improved.flips32 += first.flips32;
   double worst = SmallestDihedral(result.points, result.tets);
@@ -1347,8 +1347,8 @@ bool RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
     const std::vector<Vec3> points = result.points;
     const std::vector<Tet> tets = result.tets;
     const std::vector<TetOrigin> origins = result.tetOrigins;
-    const QualityRefinementStats refined = RefineBadTets(
-      result.points, result.tets, result.tetOrigins, target, budget - used, RefinementPasses);
+    const QualityRefinementStats refined = RefineBadTets(result.points, result.tets,
+      result.tetOrigins, target, budget - used, RefinementPasses, &adjacency);
     if (refined.inserted == 0)
     {
       return true;
@@ -1361,10 +1361,11 @@ bool RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
     ImprovementStats again;
     if (smoothed.moved > 0)
     {
-      again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
+      again = ImproveByFlips(
+        result.points, result.tets, result.tetOrigins, FlipThreshold, FlipPasses, &adjacency);
     }
-    const ImprovementStats byAngle =
-      ImproveDihedralsByFlips(result.points, result.tets, result.tetOrigins, AngleFlipFactor * target);
+    const ImprovementStats byAngle = ImproveDihedralsByFlips(
+      result.points, result.tets, result.tetOrigins, AngleFlipFactor * target, FlipPasses, &adjacency);
     again.flips23 += byAngle.flips23;
     again.flips32 += byAngle.flips32;
     const double smoothedWorst = SmallestDihedral(result.points, result.tets);
@@ -1374,6 +1375,7 @@ bool RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
       result.points = refinedPoints;
       result.tets = refinedTets;
       result.tetOrigins = refinedOrigins;
+      adjacency.clear();
     }
     const double now = smoothingKept ? smoothedWorst : refined.minimumDihedralAfter;
     if (round > 0 && !(now > worst))
@@ -1381,6 +1383,7 @@ bool RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
       result.points = points;
       result.tets = tets;
       result.tetOrigins = origins;
+      adjacency.clear();
       return true;
     }
     worst = now;
@@ -1488,11 +1491,13 @@ bool FinishMesh(const Shell& shell, const MesherOptions& options, MeshResult& re
   // A point for each sliver, the flips first (they add no point). In the paper's output too the
   // tets flatter than flatRadiusRatio are repaired, by flips of those alone where they can be
   // (the Delaunay start on UV spheres: 92 points on paper-phantom without them, none with).
-  ImprovementStats improved = options.improveQuality
-    ? ImproveByFlips(result.points, result.tets, result.tetOrigins)
-    : ImproveByFlips(result.points, result.tets, result.tetOrigins, options.flatRadiusRatio);
+  // The face adjacency goes from step to step with the tets (each keeps it up to date).
+  std::vector<TetNeighbours> adjacency;
+  ImprovementStats improved = ImproveByFlips(result.points, result.tets, result.tetOrigins,
+    options.improveQuality ? FlipThreshold : options.flatRadiusRatio, FlipPasses, &adjacency);
   const SliverRemovalStats slivers = RemoveSlivers(result.points, result.tets, result.tetOrigins,
-    std::max(options.flatRadiusRatio, options.improveQuality ? options.sliverRadiusRatio : 0.0));
+    std::max(options.flatRadiusRatio, options.improveQuality ? options.sliverRadiusRatio : 0.0),
+    SliverLayers, &adjacency);
   result.stats.sliverPoints = slivers.removed;
   result.pointLabels.resize(result.points.size(), PointLabel::Interior);
   result.stats.steinerPoints = static_cast<Id>(result.points.size() - shell.points.size());
@@ -1509,13 +1514,14 @@ bool FinishMesh(const Shell& shell, const MesherOptions& options, MeshResult& re
     result.stats.smoothingMoves = smoothed.moved;
     if (smoothed.moved > 0)
     {
-      const ImprovementStats again = ImproveByFlips(result.points, result.tets, result.tetOrigins);
+      const ImprovementStats again = ImproveByFlips(
+        result.points, result.tets, result.tetOrigins, FlipThreshold, FlipPasses, &adjacency);
       improved.flips23 += again.flips23;
       improved.flips32 += again.flips32;
     }
     if (options.targetDihedralAngle > 0.0)
     {
-      if (!RefineToAngle(shell, options.targetDihedralAngle, result, improved, stages) ||
+      if (!RefineToAngle(shell, options.targetDihedralAngle, result, improved, stages, adjacency) ||
         aborted(0.85))
       {
         error = "aborted";
@@ -1531,8 +1537,8 @@ bool FinishMesh(const Shell& shell, const MesherOptions& options, MeshResult& re
       const SmoothingStats polished = SmoothInteriorPoints(result.points, result.tets,
         static_cast<Id>(shell.points.size()), 4, MinDihedralAngle, 2.0 * options.targetDihedralAngle);
       result.stats.smoothingMoves += polished.moved;
-      const ImprovementStats byAngle = ImproveDihedralsByFlips(
-        result.points, result.tets, result.tetOrigins, AngleFlipFactor * options.targetDihedralAngle);
+      const ImprovementStats byAngle = ImproveDihedralsByFlips(result.points, result.tets,
+        result.tetOrigins, AngleFlipFactor * options.targetDihedralAngle, FlipPasses, &adjacency);
       improved.flips23 += byAngle.flips23;
       improved.flips32 += byAngle.flips32;
     }

@@ -328,7 +328,8 @@ private:
 
 namespace
 {
-ImprovementStats Flip(FlipMesh& mesh, std::size_t pointCount, double threshold, int maximumPasses)
+ImprovementStats Flip(FlipMesh& mesh, std::size_t pointCount, double threshold, int maximumPasses,
+  std::vector<TetNeighbours>* adjacency)
 {
   ImprovementStats stats;
   stats.minimumRadiusRatioBefore = mesh.Worst();
@@ -372,22 +373,24 @@ ImprovementStats Flip(FlipMesh& mesh, std::size_t pointCount, double threshold, 
     }
   }
   stats.minimumRadiusRatioAfter = mesh.Worst();
-  mesh.Compact();
+  mesh.Compact(adjacency);
   return stats;
 }
 }
 
 ImprovementStats ImproveByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
-  std::vector<TetOrigin>& origins, double threshold, int maximumPasses)
+  std::vector<TetOrigin>& origins, double threshold, int maximumPasses,
+  std::vector<TetNeighbours>* adjacency)
 {
-  FlipMesh mesh(points, tets, origins);
-  return Flip(mesh, points.size(), threshold, maximumPasses);
+  FlipMesh mesh(points, tets, origins, RadiusRatio, 1.0, adjacency);
+  return Flip(mesh, points.size(), threshold, maximumPasses, adjacency);
 }
 
 ImprovementStats ImproveDihedralsByFlips(const std::vector<Vec3>& points, std::vector<Tet>& tets,
-  std::vector<TetOrigin>& origins, double threshold, int maximumPasses)
+  std::vector<TetOrigin>& origins, double threshold, int maximumPasses,
+  std::vector<TetNeighbours>* adjacency)
 {
-  FlipMesh mesh(points, tets, origins, MinDihedralAngle, 180.0);
-  return Flip(mesh, points.size(), threshold, maximumPasses);
+  FlipMesh mesh(points, tets, origins, MinDihedralAngle, 180.0, adjacency);
+  return Flip(mesh, points.size(), threshold, maximumPasses, adjacency);
 }
 }

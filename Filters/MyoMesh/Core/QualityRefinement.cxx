@@ -36,8 +36,9 @@ bool Circumcentre(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, Ve
 class RefinementMesh : public EditableTets
 {
 public:
-  RefinementMesh(std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins)
-    : EditableTets(points, tets, origins, MinDihedralAngle, 180.0)
+  RefinementMesh(std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins,
+    std::vector<TetNeighbours>* adjacency)
+    : EditableTets(points, tets, origins, MinDihedralAngle, 180.0, adjacency)
     , Points(points)
   {
   }
@@ -238,10 +239,11 @@ private:
 }
 
 QualityRefinementStats RefineBadTets(std::vector<Vec3>& points, std::vector<Tet>& tets,
-  std::vector<TetOrigin>& origins, double targetAngle, std::size_t maximumPoints, int maximumPasses)
+  std::vector<TetOrigin>& origins, double targetAngle, std::size_t maximumPoints, int maximumPasses,
+  std::vector<TetNeighbours>* adjacency)
 {
   QualityRefinementStats stats;
-  RefinementMesh mesh(points, tets, origins);
+  RefinementMesh mesh(points, tets, origins, adjacency);
   stats.minimumDihedralBefore = mesh.Worst();
   // Half the target, but never below the worst tet there was: the mesh's worst never gets worse.
   mesh.Floor = std::max(0.5 * targetAngle, stats.minimumDihedralBefore);
@@ -295,7 +297,7 @@ QualityRefinementStats RefineBadTets(std::vector<Vec3>& points, std::vector<Tet>
     }
   }
   stats.minimumDihedralAfter = mesh.Worst();
-  mesh.Compact();
+  mesh.Compact(adjacency);
   return stats;
 }
 }

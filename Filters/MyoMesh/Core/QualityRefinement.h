@@ -32,7 +32,8 @@ struct QualityRefinementStats
 // the one with the best cone is taken; a bad tet none qualifies for is tried again only once a new
 // tet is next to it. New points are appended to `points`, new tets get TetOrigin::Quality. Passes stop when one inserts nothing, after `maximumPasses`, or at
 // `maximumPoints` new points.
+// `adjacency` as for ImproveByFlips (Improvement.h).
 QualityRefinementStats RefineBadTets(std::vector<Vec3>& points, std::vector<Tet>& tets,
   std::vector<TetOrigin>& origins, double targetAngle, std::size_t maximumPoints,
-  int maximumPasses = 6);
+  int maximumPasses = 6, std::vector<TetNeighbours>* adjacency = nullptr);
 }

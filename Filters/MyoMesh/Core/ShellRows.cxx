@@ -100,17 +100,21 @@ ShellRows::Row ShellRows::At(double y, double z) const
   {
     return row;
   }
-  const double ci = std::floor((y - this->Lo[0]) / this->Cell), cj = std::floor((z - this->Lo[1]) / this->Cell);
+  const double ci = std::floor((y - this->Lo[0]) / this->Cell);
+  const double cj = std::floor((z - this->Lo[1]) / this->Cell);
   if (!(ci >= 0.0 && cj >= 0.0 && ci < static_cast<double>(this->Dims[0]) &&
         cj < static_cast<double>(this->Dims[1])))
   {
     return row; // outside the surface's (y, z) box: the row crosses nothing
   }
   const Vec2 p{ y, z };
-  for (Id f : this->Grid[static_cast<std::size_t>(static_cast<long>(ci) * this->Dims[1] + static_cast<long>(cj))])
+  const long cell = static_cast<long>(ci) * this->Dims[1] + static_cast<long>(cj);
+  for (Id f : this->Grid[static_cast<std::size_t>(cell)])
   {
     const Tri& t = this->Faces[f];
-    const Vec2 a = Project(this->Points[t[0]]), b = Project(this->Points[t[1]]), c = Project(this->Points[t[2]]);
+    const Vec2 a = Project(this->Points[t[0]]);
+    const Vec2 b = Project(this->Points[t[1]]);
+    const Vec2 c = Project(this->Points[t[2]]);
     // The face's normal has x component orient(a, b, c) (in y, z); a face along x is never
     // crossed by the moved row.
     const int o = exact::Orient2D(a, b, c);

@@ -20,8 +20,9 @@ namespace
 class SliverMesh : public EditableTets
 {
 public:
-  SliverMesh(std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins)
-    : EditableTets(points, tets, origins)
+  SliverMesh(std::vector<Vec3>& points, std::vector<Tet>& tets, std::vector<TetOrigin>& origins,
+    std::vector<TetNeighbours>* adjacency)
+    : EditableTets(points, tets, origins, RadiusRatio, 1.0, adjacency)
     , Points(points)
   {
   }
@@ -177,10 +178,11 @@ private:
 }
 
 SliverRemovalStats RemoveSlivers(std::vector<Vec3>& points, std::vector<Tet>& tets,
-  std::vector<TetOrigin>& origins, double threshold, int maximumLayers)
+  std::vector<TetOrigin>& origins, double threshold, int maximumLayers,
+  std::vector<TetNeighbours>* adjacency)
 {
   SliverRemovalStats stats;
-  SliverMesh mesh(points, tets, origins);
+  SliverMesh mesh(points, tets, origins, adjacency);
   stats.minimumRadiusRatioBefore = mesh.Worst();
   std::vector<std::pair<double, Id>> order;
   for (Id t = 0; t < static_cast<Id>(tets.size()); ++t)
@@ -201,7 +203,7 @@ SliverRemovalStats RemoveSlivers(std::vector<Vec3>& points, std::vector<Tet>& te
     }
   }
   stats.minimumRadiusRatioAfter = mesh.Worst();
-  mesh.Compact();
+  mesh.Compact(adjacency);
   return stats;
 }
 }

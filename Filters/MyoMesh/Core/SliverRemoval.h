@@ -18,6 +18,8 @@ struct SliverRemovalStats
   double minimumRadiusRatioAfter = 1.0;
 };
 
+constexpr int SliverLayers = 3;
+
 // Worst first, each tet with a radius ratio below `threshold` is taken out with its neighbours
 // across interior faces (then one more layer, up to `maximumLayers`), and the cavity is filled by
 // a cone from the centre of its kernel (KernelCentre) when that raises the cavity's smallest
@@ -25,6 +27,8 @@ struct SliverRemovalStats
 // the smallest cavity it sees whole. Faces on the boundary stay faces of the cone, so the
 // surfaces keep every triangle; a cavity that would swallow a vertex is not used. The new points are appended to
 // `points`, the new tets get origin TetOrigin::Sliver. Every decision is exact.
+// `adjacency` as for ImproveByFlips (Improvement.h).
 SliverRemovalStats RemoveSlivers(std::vector<Vec3>& points, std::vector<Tet>& tets,
-  std::vector<TetOrigin>& origins, double threshold, int maximumLayers = 3);
+  std::vector<TetOrigin>& origins, double threshold, int maximumLayers = SliverLayers,
+  std::vector<TetNeighbours>* adjacency = nullptr);
 }

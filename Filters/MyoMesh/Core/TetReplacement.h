@@ -15,7 +15,6 @@
 
 namespace myomesh
 {
-using TetNeighbours = std::array<Id, 4>;
 
 // Which face of `tet` has the vertices of `key`, or -1: the one opposite its vertex off the key.
 inline int FaceIndexOf(const Tet& tet, const FaceKey& key)
@@ -185,16 +184,23 @@ class EditableTets
 public:
   // `measure` is what Quality holds per tet (the radius ratio unless told otherwise), `best` its
   // value for the regular tet.
+  // `adjacency`, when it holds one per tet, is the tets' face adjacency (taken over instead of
+  // found again); Compact can hand it back.
   EditableTets(const std::vector<Vec3>& points, std::vector<Tet>& tets,
-    std::vector<TetOrigin>& origins, TetMeasure measure = RadiusRatio, double best = 1.0)
+    std::vector<TetOrigin>& origins, TetMeasure measure = RadiusRatio, double best = 1.0,
+    std::vector<TetNeighbours>* adjacency = nullptr)
     : P(points)
     , T(tets)
     , O(origins)
     , Alive(tets.size(), 1)
-    , Neighbours(FaceNeighbours(tets))
+    , Neighbours(adjacency && adjacency->size() == tets.size() ? std::move(*adjacency) : FaceNeighbours(tets))
     , Measured(measure)
     , Best(best)
   {
+    if (adjacency)
+    {
+      adjacency->clear(); // taken over, or not the tets' any more: stale until Compact
+    }
     for (const Tet& t : tets)
     {
       this->Quality.push_back(this->RR(t));
@@ -216,13 +222,20 @@ public:
     return worst;
   }
 
-  void Compact()
+  // Keeps the live tets, in order; `adjacency` (when given) gets their face adjacency, the edits'
+  // own: finding it again from scratch was a sixth of the quality mode on land-xl, once per step.
+  void Compact(std::vector<TetNeighbours>* adjacency = nullptr)
   {
+    std::vector<Id> index(adjacency ? this->T.size() : 0, -1);
     std::size_t kept = 0;
     for (std::size_t t = 0; t < this->T.size(); ++t)
     {
       if (this->Alive[t])
       {
+        if (adjacency)
+        {
+          index[t] = static_cast<Id>(kept);
+        }
         this->T[kept] = this->T[t];
         this->O[kept] = this->O[t];
         ++kept;
@@ -230,6 +243,21 @@ public:
     }
     this->T.resize(kept);
     this->O.resize(kept);
+    if (adjacency)
+    {
+      adjacency->assign(kept, { -1, -1, -1, -1 });
+      for (std::size_t t = 0; t < index.size(); ++t)
+      {
+        if (index[t] >= 0)
+        {
+          for (int i = 0; i < 4; ++i)
+          {
+            const Id n = this->Neighbours[t][i];
+            (*adjacency)[index[t]][i] = n >= 0 ? index[n] : -1;
+          }
+        }
+      }
+    }
   }
 
   // The removed tets' outer faces are exactly the added tets' faces that no two added tets share.

@@ -12,6 +12,8 @@ using Vec3 = std::array<double, 3>;
 using Id = std::int64_t;
 using Tri = std::array<Id, 3>;
 using Tet = std::array<Id, 4>;
+// The tets across the faces of a tet (across the face opposite vertex i; -1 on the boundary).
+using TetNeighbours = std::array<Id, 4>;
 
 // An undirected edge as one hashable number (point ids below 2^32).
 using EdgeKey = std::uint64_t;

@@ -184,8 +184,12 @@ std::vector<Vec3> WallPoints(const Shell& shell, const WallPointOptions& options
   for (int s = 0; s < 2; ++s)
   {
     const double shift = 0.5 * s * a;
-    const auto first = [&](int axis) { return static_cast<long>(std::ceil((lo[axis] - origin[axis] - shift) / a)); };
-    const auto last = [&](int axis) { return static_cast<long>(std::floor((hi[axis] - origin[axis] - shift) / a)); };
+    const auto first = [&](int axis) {
+      return static_cast<long>(std::ceil((lo[axis] - origin[axis] - shift) / a));
+    };
+    const auto last = [&](int axis) {
+      return static_cast<long>(std::floor((hi[axis] - origin[axis] - shift) / a));
+    };
     for (long k = first(2); k <= last(2); ++k)
     {
       for (long j = first(1); j <= last(1); ++j)

@@ -4,6 +4,9 @@
 // mesh with a flat tet inside a convex pair is repaired.
 #include "CoreTestUtilities.h"
 #include "Improvement.h"
+#include "QualityRefinement.h"
+#include "SliverRemoval.h"
+#include "TetReplacement.h"
 #include "LeftVentricleGeometry.h"
 #include "MeshValidation.h"
 #include "Mesher.h"
@@ -61,6 +64,28 @@ void CheckPhantom(int around)
   MYOMESH_CHECK(stats.flips23 + stats.flips32 > 0);
   MYOMESH_CHECK(tets.size() == origins.size());
   MYOMESH_CHECK(std::count(origins.begin(), origins.end(), TetOrigin::Improved) > 0);
+
+  // The steps after meshing hand the face adjacency on (each keeps it up to date through its
+  // edits): after each it must be what matching the faces again gives, and the tets the same as
+  // without it.
+  {
+    std::vector<Vec3> points = mesh.points;
+    std::vector<Tet> chained = mesh.tets;
+    std::vector<TetOrigin> chainedOrigins = mesh.tetOrigins;
+    std::vector<TetNeighbours> adjacency;
+    ImproveByFlips(points, chained, chainedOrigins, FlipThreshold, FlipPasses, &adjacency);
+    MYOMESH_CHECK(chained == tets && adjacency == FaceNeighbours(chained));
+    RemoveSlivers(points, chained, chainedOrigins, 0.05, SliverLayers, &adjacency);
+    MYOMESH_CHECK(adjacency == FaceNeighbours(chained));
+    const QualityRefinementStats refined =
+      RefineBadTets(points, chained, chainedOrigins, 25.0, chained.size(), 6, &adjacency);
+    MYOMESH_CHECK(refined.inserted > 0 && adjacency == FaceNeighbours(chained));
+    ImproveDihedralsByFlips(points, chained, chainedOrigins, 20.0, FlipPasses, &adjacency);
+    MYOMESH_CHECK(adjacency == FaceNeighbours(chained));
+    MYOMESH_CHECK(ValidateMesh(points, chained, shell.faces).valid);
+    std::cout << "  the steps with the adjacency handed on: " << refined.inserted
+              << " refinement points, " << chained.size() << " tets, adjacency as found again\n";
+  }
 
   // The same flips by dihedral angle: valid, the smallest angle not lower, and raised here.
   auto smallest = [&](const std::vector<Tet>& ts) {
