@@ -1266,6 +1266,10 @@ void FrontMesher::Result(MeshResult& result)
     result.tets.push_back(tet);
     result.tetOrigins.push_back(origin);
   });
+  if (!this->Recovered.empty())
+  {
+    result.adjacency = std::move(this->RecoveredNeighbours); // every tet kept, in order
+  }
   this->Stats.tets = static_cast<Id>(result.tets.size());
   this->Stats.points = static_cast<Id>(result.points.size());
   this->Stats.steinerPoints = static_cast<Id>(result.points.size() - this->Input.points.size());
@@ -1492,7 +1496,12 @@ bool FinishMesh(const Shell& shell, const MesherOptions& options, MeshResult& re
   // tets flatter than flatRadiusRatio are repaired, by flips of those alone where they can be
   // (the Delaunay start on UV spheres: 92 points on paper-phantom without them, none with).
   // The face adjacency goes from step to step with the tets (each keeps it up to date).
-  std::vector<TetNeighbours> adjacency;
+  std::vector<TetNeighbours> adjacency = std::move(result.adjacency);
+  result.adjacency.clear();
+  if (options.maximumEdgeLength > 0.0)
+  {
+    adjacency.clear(); // the tets were split above
+  }
   ImprovementStats improved = ImproveByFlips(result.points, result.tets, result.tetOrigins,
     options.improveQuality ? FlipThreshold : options.flatRadiusRatio, FlipPasses, &adjacency);
   const SliverRemovalStats slivers = RemoveSlivers(result.points, result.tets, result.tetOrigins,

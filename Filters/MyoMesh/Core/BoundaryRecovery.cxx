@@ -1975,9 +1975,9 @@ std::array<Id, 2> RecoveredTriangulation::CellsOf(const Tri& f)
   return this->P->CellsOf(f);
 }
 
-bool RecoveredTriangulation::Inside(std::vector<Tet>& tets)
+bool RecoveredTriangulation::Inside(std::vector<Tet>& tets, std::vector<std::array<Id, 4>>& neighbours)
 {
-  return this->P->Inside(tets, false, nullptr);
+  return this->P->Inside(tets, false, &neighbours);
 }
 
 bool RecoveredTriangulation::InsideAroundMissing(

@@ -96,14 +96,15 @@ Id FrontMesher::FillByDelaunay(
     // front closes: the rules below refuse many cells a complete recovery keeps, and the front
     // spent its whole budget on what they left there.
     std::vector<Tet> inside;
-    if (recovered->Inside(inside))
+    std::vector<std::array<Id, 4>> shared;
+    if (recovered->Inside(inside, shared))
     {
       this->Stats.delaunayTets += static_cast<Id>(inside.size());
       this->Recovered = std::move(inside);
+      this->RecoveredNeighbours = std::move(shared);
       this->FilledVolume = this->ShellVolume;
       return static_cast<Id>(this->Recovered.size());
     }
-    std::vector<std::array<Id, 4>> shared;
     if (recovered->InsideAroundMissing(inside, shared))
     {
       this->InsertTets(inside, shared, TetOrigin::Delaunay);

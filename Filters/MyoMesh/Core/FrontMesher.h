@@ -132,6 +132,7 @@ private:
   // passed: no front is left to advance, so its tets go to the result as they are instead of
   // through Tets and the frontier (a tenth of the start on land-xl, and their memory).
   std::vector<Tet> Recovered;
+  std::vector<TetNeighbours> RecoveredNeighbours;
   std::unique_ptr<Frontier> Front;
   std::vector<std::vector<Id>> Skirt; // sorted neighbours of each point
   // Frontier faces to advance from, nearest to the initial tetrahedron first (ties: older first):

@@ -131,6 +131,9 @@ struct MeshResult
   std::vector<PointLabel> pointLabels;
   std::vector<Tet> tets; // positively oriented (VTK_TETRA order)
   std::vector<TetOrigin> tetOrigins;
+  // The tets' face adjacency where the mesher has it at hand (the Delaunay start's complete
+  // recovery), else empty; the steps after meshing take it over.
+  std::vector<TetNeighbours> adjacency;
   MesherStats stats;
   bool complete = false; // false when stopped by maximumNumberOfSteps or abort
   FrontSnapshot front;

@@ -145,7 +145,9 @@ std::vector<Tet> CheckRecovered(const Shell& shell, RecoveredTriangulation& reco
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
   std::vector<Tet> tets;
-  const bool complete = recovered.Inside(tets);
+  std::vector<std::array<Id, 4>> neighbours;
+  const bool complete = recovered.Inside(tets, neighbours);
+  MYOMESH_CHECK(!complete || neighbours == FaceNeighbours(tets)); // the recovery's own adjacency
   std::cout << label << ": " << stats.missingEdges
             << " shell edges missing from the Delaunay cells, " << stats.recoveredEdges
             << " recovered, " << stats.missingFaces << " faces missing, " << tets.size()
@@ -222,7 +224,8 @@ void CheckPartial()
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
   MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
   std::vector<Tet> tets;
-  MYOMESH_CHECK(!recovered.Inside(tets) && tets.empty());
+  std::vector<std::array<Id, 4>> none;
+  MYOMESH_CHECK(!recovered.Inside(tets, none) && tets.empty());
   // The cells inside but those at the gap: positive, and fewer than a complete mesh would have
   // (the volume they fill is below the shell's).
   std::vector<Tet> around;
@@ -296,7 +299,8 @@ void CheckPhantom()
   MYOMESH_CHECK(stats.missingEdges == 0 && stats.missingFaces == 0);
   CheckTriangulation(shell, recovered);
   std::vector<Tet> tets;
-  MYOMESH_CHECK(recovered.Inside(tets));
+  std::vector<std::array<Id, 4>> neighbours;
+  MYOMESH_CHECK(recovered.Inside(tets, neighbours) && neighbours == FaceNeighbours(tets));
   MYOMESH_CHECK(ValidateMesh(shell.points, tets, shell.faces).valid);
 }
 }
