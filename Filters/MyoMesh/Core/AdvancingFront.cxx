@@ -742,7 +742,7 @@ Id FrontMesher::InsertTet(const Tet& tet, TetOrigin origin)
 }
 
 void FrontMesher::InsertTets(
-  const std::vector<Tet>& tets, const std::vector<std::array<Id, 4>>& shared, TetOrigin origin)
+  const std::vector<Tet>& tets, const std::vector<TetNeighbours>& shared, TetOrigin origin)
 {
   // One at a time, every face two of them share would be put in the frontier's grid by the
   // first and taken out by the second: a tenth of the Delaunay start on the shared ico-xl.

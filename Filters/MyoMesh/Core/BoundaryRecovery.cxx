@@ -722,7 +722,7 @@ public:
     return found;
   }
 
-  bool Inside(std::vector<Tet>& tets, bool aroundMissing, std::vector<std::array<Id, 4>>* neighbours);
+  bool Inside(std::vector<Tet>& tets, bool aroundMissing, std::vector<TetNeighbours>* neighbours);
 
   bool Corner(Id v) const { return v >= this->ShellPoints && v < this->ShellPoints + 8; }
   // Cells' ids outside: a box corner is -1, the new points follow the shell's; and back.
@@ -1788,7 +1788,7 @@ bool RecoveredTriangulation::Impl::GrowPart(
 }
 
 bool RecoveredTriangulation::Impl::Inside(
-  std::vector<Tet>& tets, bool aroundMissing, std::vector<std::array<Id, 4>>* neighbours)
+  std::vector<Tet>& tets, bool aroundMissing, std::vector<TetNeighbours>* neighbours)
 {
   // The cells on the inner side of the shell faces and what they reach without crossing one.
   // Reaching the outer side of a shell face or a box corner means the faces do not bound the
@@ -1975,13 +1975,13 @@ std::array<Id, 2> RecoveredTriangulation::CellsOf(const Tri& f)
   return this->P->CellsOf(f);
 }
 
-bool RecoveredTriangulation::Inside(std::vector<Tet>& tets, std::vector<std::array<Id, 4>>& neighbours)
+bool RecoveredTriangulation::Inside(std::vector<Tet>& tets, std::vector<TetNeighbours>& neighbours)
 {
   return this->P->Inside(tets, false, &neighbours);
 }
 
 bool RecoveredTriangulation::InsideAroundMissing(
-  std::vector<Tet>& tets, std::vector<std::array<Id, 4>>& neighbours)
+  std::vector<Tet>& tets, std::vector<TetNeighbours>& neighbours)
 {
   return this->P->Inside(tets, true, &neighbours);
 }

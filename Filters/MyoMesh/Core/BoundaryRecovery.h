@@ -49,12 +49,12 @@ public:
 
   // When every shell face is a face of the triangulation and the faces split the cells cleanly
   // into inside and outside: the inside cells (in id order) and true. Otherwise false.
-  bool Inside(std::vector<Tet>& tets, std::vector<std::array<Id, 4>>& neighbours);
+  bool Inside(std::vector<Tet>& tets, std::vector<TetNeighbours>& neighbours);
   // With faces still missing: the inside cells but those that meet a missing face, and true when
   // nothing reaches the outside through what is left (the gap left is around the missing faces).
   // `neighbours` gets their face adjacency among themselves (across the face opposite vertex i,
   // an index into `tets`, -1 where the cell beyond is not one of them).
-  bool InsideAroundMissing(std::vector<Tet>& tets, std::vector<std::array<Id, 4>>& neighbours);
+  bool InsideAroundMissing(std::vector<Tet>& tets, std::vector<TetNeighbours>& neighbours);
 
 private:
   class Impl;

@@ -96,7 +96,7 @@ Id FrontMesher::FillByDelaunay(
     // front closes: the rules below refuse many cells a complete recovery keeps, and the front
     // spent its whole budget on what they left there.
     std::vector<Tet> inside;
-    std::vector<std::array<Id, 4>> shared;
+    std::vector<TetNeighbours> shared;
     if (recovered->Inside(inside, shared))
     {
       this->Stats.delaunayTets += static_cast<Id>(inside.size());

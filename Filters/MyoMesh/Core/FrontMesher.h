@@ -87,7 +87,7 @@ private:
   // (`shared`: across face i of each, an index into `tets` or -1) are linked and never enter the
   // frontier.
   void InsertTets(
-    const std::vector<Tet>& tets, const std::vector<std::array<Id, 4>>& shared, TetOrigin origin);
+    const std::vector<Tet>& tets, const std::vector<TetNeighbours>& shared, TetOrigin origin);
   // Face i of the new tet `id`: closes the frontier face it matches, or joins the frontier.
   void JoinFace(Id id, int i);
   // Skirts and filled volume of a new tet.
@@ -129,8 +129,9 @@ private:
   std::vector<PointLabel> Labels;
   TetComplex Tets;
   // The whole mesh when the Delaunay start's recovery is complete and its independent check
-  // passed: no front is left to advance, so its tets go to the result as they are instead of
-  // through Tets and the frontier (a tenth of the start on land-xl, and their memory).
+  // passed: no front is left to advance, so its tets go to the result as they are, with the
+  // recovery's adjacency, instead of through Tets and the frontier (inserting them was 7 % of the
+  // start, and their memory).
   std::vector<Tet> Recovered;
   std::vector<TetNeighbours> RecoveredNeighbours;
   std::unique_ptr<Frontier> Front;

@@ -145,7 +145,7 @@ std::vector<Tet> CheckRecovered(const Shell& shell, RecoveredTriangulation& reco
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
   std::vector<Tet> tets;
-  std::vector<std::array<Id, 4>> neighbours;
+  std::vector<TetNeighbours> neighbours;
   const bool complete = recovered.Inside(tets, neighbours);
   MYOMESH_CHECK(!complete || neighbours == FaceNeighbours(tets)); // the recovery's own adjacency
   std::cout << label << ": " << stats.missingEdges
@@ -224,12 +224,12 @@ void CheckPartial()
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
   MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
   std::vector<Tet> tets;
-  std::vector<std::array<Id, 4>> none;
+  std::vector<TetNeighbours> none;
   MYOMESH_CHECK(!recovered.Inside(tets, none) && tets.empty());
   // The cells inside but those at the gap: positive, and fewer than a complete mesh would have
   // (the volume they fill is below the shell's).
   std::vector<Tet> around;
-  std::vector<std::array<Id, 4>> shared;
+  std::vector<TetNeighbours> shared;
   MYOMESH_CHECK(recovered.InsideAroundMissing(around, shared));
   // Their adjacency is the recovery's own; it must be what matching their faces gives.
   MYOMESH_CHECK(shared == FaceNeighbours(around));
@@ -299,7 +299,7 @@ void CheckPhantom()
   MYOMESH_CHECK(stats.missingEdges == 0 && stats.missingFaces == 0);
   CheckTriangulation(shell, recovered);
   std::vector<Tet> tets;
-  std::vector<std::array<Id, 4>> neighbours;
+  std::vector<TetNeighbours> neighbours;
   MYOMESH_CHECK(recovered.Inside(tets, neighbours) && neighbours == FaceNeighbours(tets));
   MYOMESH_CHECK(ValidateMesh(shell.points, tets, shell.faces).valid);
 }
