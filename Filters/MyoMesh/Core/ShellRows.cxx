@@ -146,19 +146,29 @@ int ShellRows::Side(const Row& row, const Vec3& p) const
   return inside ? 1 : -1;
 }
 
-bool ShellRows::Span(const Row& row, double& lo, double& hi) const
+std::vector<std::pair<double, double>> ShellRows::InsideSpans(const Row& row) const
 {
-  // Every crossing is a point of its face, so within the face's x range.
-  lo = std::numeric_limits<double>::infinity();
-  hi = -lo;
+  std::vector<double> xs;
   for (Id f : row.faces)
   {
-    for (Id v : this->Faces[f])
-    {
-      lo = std::min(lo, this->Points[v][0]);
-      hi = std::max(hi, this->Points[v][0]);
-    }
+    const Tri& t = this->Faces[f];
+    const Vec3 &a = this->Points[t[0]], &b = this->Points[t[1]], &c = this->Points[t[2]];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double ny = u[2] * v[0] - u[0] * v[2], nz = u[0] * v[1] - u[1] * v[0];
+    const double nx = u[1] * v[2] - u[2] * v[1];
+    // On the face's plane; a face nearly along x rounds badly, but the crossing is a point of
+    // the face, so within its x range.
+    const double lo = std::min({ a[0], b[0], c[0] }), hi = std::max({ a[0], b[0], c[0] });
+    const double x = a[0] - ((row.y - a[1]) * ny + (row.z - a[2]) * nz) / nx;
+    xs.push_back(std::isfinite(x) ? std::clamp(x, lo, hi) : lo);
   }
-  return !row.faces.empty();
+  std::sort(xs.begin(), xs.end());
+  std::vector<std::pair<double, double>> spans;
+  for (std::size_t k = 0; k + 1 < xs.size(); k += 2)
+  {
+    spans.emplace_back(xs[k], xs[k + 1]);
+  }
+  return spans;
 }
 }

@@ -10,6 +10,7 @@
 
 #include "Types.h"
 
+#include <utility>
 #include <vector>
 
 namespace myomesh
@@ -34,9 +35,11 @@ public:
   int Side(const Row& row, const Vec3& p) const;
   // The same for any point.
   int Side(const Vec3& p) const { return this->Side(this->At(p[1], p[2]), p); }
-  // The x range that holds every crossing of the row (false when it crosses nothing): points
-  // on the row outside it are outside the surface.
-  bool Span(const Row& row, double& lo, double& hi) const;
+  // Where along x the row is inside, from the crossings' positions rounded (each kept within
+  // its face's x range): the pairs (x0, x1), (x2, x3), ... of the sorted positions. Rounding can
+  // misplace an end by a few ulps, so they bound which points are worth a Side() with a margin;
+  // they decide nothing.
+  std::vector<std::pair<double, double>> InsideSpans(const Row& row) const;
 
 private:
   const std::vector<Vec3>& Points;

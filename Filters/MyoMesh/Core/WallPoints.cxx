@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <tuple>
 #include <unordered_map>
 
@@ -176,8 +177,8 @@ std::vector<Vec3> WallPoints(const Shell& shell, const WallPointOptions& options
     return true;
   };
   // (k, j, i, sublattice): the lattice order, the same on every run. Row by row along x: the
-  // faces a row crosses are found once, and only its points between the first and the last
-  // crossing can be inside.
+  // faces a row crosses are found once, and only its points near where it is inside are tried
+  // (a thin wall in a large box would otherwise test the whole box).
   const ShellRows rows(shell.points, shell.faces, 2.0 * a);
   using Key = std::tuple<long, long, long, int>;
   std::vector<std::pair<Key, Vec3>> found;
@@ -196,19 +197,22 @@ std::vector<Vec3> WallPoints(const Shell& shell, const WallPointOptions& options
       {
         const double y = origin[1] + shift + j * a, z = origin[2] + shift + k * a;
         const ShellRows::Row row = rows.At(y, z);
-        double from = 0.0, to = 0.0;
-        if (!rows.Span(row, from, to))
+        // The points within a step of where the row is inside (ascending, each tried once).
+        long next = std::numeric_limits<long>::min();
+        for (const auto& span : rows.InsideSpans(row))
         {
-          continue;
-        }
-        for (long i = static_cast<long>(std::ceil((from - origin[0] - shift) / a));
-             i <= static_cast<long>(std::floor((to - origin[0] - shift) / a)); ++i)
-        {
-          const Vec3 p{ origin[0] + shift + i * a, y, z };
-          if (rows.Side(row, p) > 0 && clear(p))
+          const long from = std::max(next,
+            static_cast<long>(std::floor((span.first - origin[0] - shift) / a)) - 1);
+          const long to = static_cast<long>(std::ceil((span.second - origin[0] - shift) / a)) + 1;
+          for (long i = from; i <= to; ++i)
           {
-            found.emplace_back(Key(k, j, i, s), p);
+            const Vec3 p{ origin[0] + shift + i * a, y, z };
+            if (rows.Side(row, p) > 0 && clear(p))
+            {
+              found.emplace_back(Key(k, j, i, s), p);
+            }
           }
+          next = std::max(next, to + 1);
         }
       }
     }
@@ -216,8 +220,8 @@ std::vector<Vec3> WallPoints(const Shell& shell, const WallPointOptions& options
   std::sort(found.begin(), found.end(),
     [](const std::pair<Key, Vec3>& x, const std::pair<Key, Vec3>& y) { return x.first < y.first; });
   // A point over the short edge of each needle triangle (the fans at the apex of a surface made
-  // of rings), strictly inside a tet at one of the triangle's vertices and clear of every
-  // triangle; the lattice points closer to it than its clearance go.
+  // of rings), inside the shell and clear of every triangle; the lattice points closer to it
+  // than its clearance go.
   std::vector<Vec3> needles;
   std::vector<double> reach;
   if (options.needleRatio > 0.0)

@@ -7,6 +7,7 @@
 #include "SurfaceEnclosure.h"
 #include "TestShells.h"
 
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 
@@ -69,8 +70,20 @@ void Check(const std::vector<Vec3>& points, const std::vector<Tri>& faces, const
   }
   // Points along one row, placed against the row's crossings found once.
   const ShellRows::Row row = rows.At(points[0][1], points[0][2]);
-  double from = 0.0, to = 0.0;
-  MYOMESH_CHECK(rows.Span(row, from, to) && from < to);
+  const std::vector<std::pair<double, double>> spans = rows.InsideSpans(row);
+  MYOMESH_CHECK(!spans.empty() && spans.size() * 2 == row.faces.size());
+  const auto inSpan = [&](double x) {
+    for (const auto& span : spans)
+    {
+      // A few ulps of rounding at the ends.
+      const double slack = 1e-9 * (std::abs(span.first) + std::abs(span.second) + 1.0);
+      if (x >= span.first - slack && x <= span.second + slack)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   std::size_t onRow = 0;
   for (int i = 0; i <= 200; ++i)
   {
@@ -80,7 +93,7 @@ void Check(const std::vector<Vec3>& points, const std::vector<Tri>& faces, const
     {
       ++onRow;
       wrong += rows.Side(row, p) != expected;
-      wrong += (p[0] < from || p[0] > to) && expected > 0; // nothing inside outside the span
+      wrong += (expected > 0) != inSpan(p[0]); // inside exactly where the spans say
     }
   }
   std::cout << what << ": " << compared << " points (" << inside << " inside) and " << onRow
