@@ -1198,6 +1198,52 @@ bool FrontMesher::Run(MeshResult& result, std::string& error)
   return true;
 }
 
+void FrontMesher::LinkedAdjacency(MeshResult& result) const
+{
+  // The live tets in result order, and each one's links remapped to it; handed on only when it
+  // is provably the mesh's face adjacency: every link to a live tet that has that face and links
+  // back, and exactly the shell's faces left unlinked (then no interior face is missing one).
+  std::vector<Id> index(static_cast<std::size_t>(this->Tets.Size()), -1);
+  Id kept = 0;
+  for (Id t = 0; t < this->Tets.Size(); ++t)
+  {
+    if (this->Tets.IsAlive(t))
+    {
+      index[t] = kept++;
+    }
+  }
+  std::vector<TetNeighbours> adjacency(static_cast<std::size_t>(kept), { -1, -1, -1, -1 });
+  std::size_t open = 0;
+  for (Id t = 0; t < this->Tets.Size(); ++t)
+  {
+    if (index[t] < 0)
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const Id n = this->Tets.Neighbor(t, i);
+      if (n < 0)
+      {
+        ++open;
+        continue;
+      }
+      const int j = index[n] < 0
+        ? -1
+        : FaceIndexOf(this->Tets.Vertices(n), FaceKey(OutwardFace(this->Tets.Vertices(t), i)));
+      if (j < 0 || this->Tets.Neighbor(n, j) != t)
+      {
+        return;
+      }
+      adjacency[index[t]][i] = index[n];
+    }
+  }
+  if (open == this->Input.faces.size())
+  {
+    result.adjacency = std::move(adjacency);
+  }
+}
+
 void FrontMesher::Result(MeshResult& result)
 {
   result.complete = !this->Recovered.empty() || this->Front->Count() == 0;
@@ -1269,6 +1315,10 @@ void FrontMesher::Result(MeshResult& result)
   if (!this->Recovered.empty())
   {
     result.adjacency = std::move(this->RecoveredNeighbours); // every tet kept, in order
+  }
+  else if (result.complete)
+  {
+    this->LinkedAdjacency(result);
   }
   this->Stats.tets = static_cast<Id>(result.tets.size());
   this->Stats.points = static_cast<Id>(result.points.size());

@@ -101,6 +101,8 @@ private:
   void Snapshot(MeshResult& result);
   // The mesh made so far, compacted, with the front when it is recorded and incomplete.
   void Result(MeshResult& result);
+  // The tet complex's links as the result's adjacency, when they are complete and consistent.
+  void LinkedAdjacency(MeshResult& result) const;
   bool StepLimitReached() const;
   // True once the user aborted or the run used up its budget of candidate tests.
   bool Aborted();
