@@ -87,12 +87,9 @@ FrontMesher::FrontMesher(
   this->Front = std::make_unique<Frontier>(this->Points, 1.5 * this->MeanEdge);
 
   const Vec3& o = this->Points.empty() ? Vec3{ 0, 0, 0 } : this->Points[0];
-  this->BoundaryFaces.reserve(shell.faces.size());
   for (std::size_t i = 0; i < shell.faces.size(); ++i)
   {
     const Tri& f = shell.faces[i];
-    this->BoundaryFaces[FaceKey(f)] = static_cast<Id>(i);
-    this->AddBoundaryToFrontier(static_cast<Id>(i));
     // Volume relative to a shell point: exact enough for progress and the final check.
     const Vec3 &a = this->Points[f[0]], &b = this->Points[f[1]], &c = this->Points[f[2]];
     this->ShellVolume += SignedVolume(o, a, b, c);
@@ -223,6 +220,21 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
     this->DropLastPoint();
   }
   return -1;
+}
+
+void FrontMesher::AddBoundaryFrontier()
+{
+  if (this->BoundaryAdded)
+  {
+    return;
+  }
+  this->BoundaryAdded = true;
+  this->BoundaryFaces.reserve(this->Input.faces.size());
+  for (std::size_t i = 0; i < this->Input.faces.size(); ++i)
+  {
+    this->BoundaryFaces[FaceKey(this->Input.faces[i])] = static_cast<Id>(i);
+    this->AddBoundaryToFrontier(static_cast<Id>(i));
+  }
 }
 
 void FrontMesher::AddBoundaryToFrontier(Id shellFace)
@@ -1045,6 +1057,11 @@ bool FrontMesher::StartFromDelaunay()
   {
     return false;
   }
+  if (this->Options.recoverBoundary && this->Tets.Size() == 0 && this->RecoverShell())
+  {
+    return true; // the whole mesh: no front
+  }
+  this->AddBoundaryFrontier();
   std::vector<Id> all;
   for (Id s = 0; s < this->Front->Slots(); ++s)
   {
@@ -1059,10 +1076,6 @@ bool FrontMesher::StartFromDelaunay()
   if (this->FillByDelaunay(all, this->Options.flatRadiusRatio, 0.99999961923064) == 0)
   {
     return false; // nothing to start from: the ordinary initial tetrahedron
-  }
-  if (!this->Recovered.empty())
-  {
-    return true; // the whole mesh: no front
   }
   // Every face the cells leave open is a front face, taken in order of distance from the centre
   // of the shell's box: the open faces left near the surfaces go last.
@@ -1153,9 +1166,17 @@ std::string FrontMesher::ExhaustedMessage() const
 bool FrontMesher::Run(MeshResult& result, std::string& error)
 {
   result = MeshResult();
-  if (!this->StartFromDelaunay() && !this->PlaceInitialTet(error))
+  if (!(this->Options.method == Method::DelaunayThenFront && this->Options.recoverBoundary))
   {
-    return false;
+    this->AddBoundaryFrontier();
+  }
+  if (!this->StartFromDelaunay())
+  {
+    this->AddBoundaryFrontier();
+    if (!this->PlaceInitialTet(error))
+    {
+      return false;
+    }
   }
   if (!this->Recovered.empty())
   {

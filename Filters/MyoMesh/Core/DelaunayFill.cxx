@@ -40,6 +40,38 @@ using Kernel = delaunay::Kernel;
 using Delaunay = delaunay::Triangulation;
 }
 
+bool FrontMesher::RecoverShell()
+{
+  this->Recovery = std::make_unique<RecoveredTriangulation>(
+    this->Points, this->Input.faces, [this]() { return this->Aborted(); });
+  if (!this->Recovery->Valid())
+  {
+    this->Recovery.reset();
+    return false;
+  }
+  this->Stats.recoveredEdges = this->Recovery->Stats().recoveredEdges;
+  this->Stats.unrecoveredEdges =
+    this->Recovery->Stats().missingEdges - this->Recovery->Stats().recoveredEdges;
+  // The recovery's interior points; one no tet ends up using is dropped with the others when
+  // the run compacts its result.
+  for (const Vec3& p : this->Recovery->NewPoints())
+  {
+    this->AddPoint(p);
+  }
+  std::vector<Tet> inside;
+  std::vector<TetNeighbours> shared;
+  if (!this->Recovery->Inside(inside, shared))
+  {
+    return false;
+  }
+  this->Stats.delaunayTets += static_cast<Id>(inside.size());
+  this->Recovered = std::move(inside);
+  this->RecoveredNeighbours = std::move(shared);
+  this->FilledVolume = this->ShellVolume;
+  this->Recovery.reset();
+  return true;
+}
+
 Id FrontMesher::FillByDelaunay(
   const std::vector<Id>& region, double minimumRadiusRatio, double foldCosine)
 {
@@ -77,34 +109,18 @@ Id FrontMesher::FillByDelaunay(
   std::vector<Delaunay::Vertex_handle> handle;
   if (recover)
   {
-    recovered = std::make_unique<RecoveredTriangulation>(
-      this->Points, this->Input.faces, [this]() { return this->Aborted(); });
-    if (!recovered->Valid())
+    // Made by RecoverShell (StartFromDelaunay), which found it incomplete; null when it failed.
+    if (!this->Recovery)
     {
       return 0;
     }
-    this->Stats.recoveredEdges = recovered->Stats().recoveredEdges;
-    this->Stats.unrecoveredEdges = recovered->Stats().missingEdges - recovered->Stats().recoveredEdges;
-    // The recovery's interior points; one no tet ends up using is dropped with the others when
-    // the run compacts its result.
-    for (const Vec3& p : recovered->NewPoints())
-    {
-      this->AddPoint(p);
-    }
+    recovered = std::move(this->Recovery);
     // With a few faces missing (the shared land-xl, before the recovery's search took parts of
     // 64 faces: 2 of 159000), the cells inside all but those at the gap they leave, which the
     // front closes: the rules below refuse many cells a complete recovery keeps, and the front
     // spent its whole budget on what they left there.
     std::vector<Tet> inside;
     std::vector<TetNeighbours> shared;
-    if (recovered->Inside(inside, shared))
-    {
-      this->Stats.delaunayTets += static_cast<Id>(inside.size());
-      this->Recovered = std::move(inside);
-      this->RecoveredNeighbours = std::move(shared);
-      this->FilledVolume = this->ShellVolume;
-      return static_cast<Id>(this->Recovered.size());
-    }
     if (recovered->InsideAroundMissing(inside, shared))
     {
       this->InsertTets(inside, shared, TetOrigin::Delaunay);

@@ -2,6 +2,7 @@
 // (AdvancingFront.cxx) and the cavity closing that follows it (Cavity.cxx).
 #pragma once
 
+#include "BoundaryRecovery.h"
 #include "Frontier.h"
 #include "Mesher.h"
 #include "TetComplex.h"
@@ -52,6 +53,12 @@ private:
   // Method::DelaunayThenFront: the Delaunay cells in the shell, their open faces activated;
   // false when the method is the front's own or no cell was taken.
   bool StartFromDelaunay();
+  // The Delaunay start's boundary recovery, before any frontier exists: true when it is the whole
+  // mesh (Recovered); otherwise FillByDelaunay takes it over (Recovery, null when it failed).
+  bool RecoverShell();
+  // The shell's faces into the frontier and BoundaryFaces, once, when a run first needs them: a
+  // Delaunay start whose recovery is complete never does (6 % of the start on ico-7).
+  void AddBoundaryFrontier();
   // Advances while the active queue has faces; returns false when stopped (steps or abort).
   bool Advance(TetOrigin origin);
   // Best valid candidate for the frontier face, or -1. `candidates` are point ids.
@@ -136,6 +143,8 @@ private:
   // start, and their memory).
   std::vector<Tet> Recovered;
   std::vector<TetNeighbours> RecoveredNeighbours;
+  std::unique_ptr<RecoveredTriangulation> Recovery;
+  bool BoundaryAdded = false;
   std::unique_ptr<Frontier> Front;
   std::vector<std::vector<Id>> Skirt; // sorted neighbours of each point
   // Frontier faces to advance from, nearest to the initial tetrahedron first (ties: older first):
