@@ -1166,10 +1166,6 @@ std::string FrontMesher::ExhaustedMessage() const
 bool FrontMesher::Run(MeshResult& result, std::string& error)
 {
   result = MeshResult();
-  if (!(this->Options.method == Method::DelaunayThenFront && this->Options.recoverBoundary))
-  {
-    this->AddBoundaryFrontier();
-  }
   if (!this->StartFromDelaunay())
   {
     this->AddBoundaryFrontier();

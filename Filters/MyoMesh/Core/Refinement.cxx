@@ -373,13 +373,19 @@ private:
     }
   }
 
+  // The boundary faces on an edge (none for an interior edge).
+  std::vector<Id> FacesOn(EdgeKey key) const
+  {
+    const auto found = this->EdgeFaces.find(key);
+    return found == this->EdgeFaces.end() ? std::vector<Id>() : found->second;
+  }
+
   // Whether every tet around edge (a, b) stays positive (exact test) with the edge cut at the
   // point SplitEdge would make.
   bool SplitKeepsOrientation(Id a, Id b)
   {
     const EdgeKey key = MakeEdgeKey(a, b);
-    const auto faceIt = this->EdgeFaces.find(key);
-    const std::vector<Id> faces = faceIt == this->EdgeFaces.end() ? std::vector<Id>() : faceIt->second;
+    const std::vector<Id> faces = this->FacesOn(key);
     Vec3 m;
     PointLabel label = PointLabel::Interior;
     Weights weights;
@@ -409,8 +415,7 @@ private:
     RefinableMesh& mesh = this->Mesh;
     const EdgeKey key = MakeEdgeKey(a, b);
     const std::vector<Id> star = this->EdgeTets[key];
-    const auto faceIt = this->EdgeFaces.find(key);
-    const std::vector<Id> faces = faceIt == this->EdgeFaces.end() ? std::vector<Id>() : faceIt->second;
+    const std::vector<Id> faces = this->FacesOn(key);
 
     const Id m = static_cast<Id>(mesh.points.size());
     Vec3 position;

@@ -3,6 +3,7 @@
 #include "Predicates.h"
 #include "Quality.h"
 #include "ShellRows.h"
+#include "SurfaceEnclosure.h"
 #include "VectorMath.h"
 
 #include <algorithm>
@@ -130,12 +131,7 @@ std::vector<Vec3> WallPoints(const Shell& shell, const WallPointOptions& options
   {
     return wall;
   }
-  // The shell's volume, as cones from one of its points over its (outward) faces.
-  double volume = 0.0;
-  for (const Tri& f : shell.faces)
-  {
-    volume += SignedVolume(shell.points[0], shell.points[f[0]], shell.points[f[1]], shell.points[f[2]]);
-  }
+  const double volume = SignedVolume(shell.points, shell.faces, {}).volume;
   // Two lattice points per cube.
   if (!(2.0 * volume / (a * a * a) <= static_cast<double>(options.maximumPoints)))
   {
