@@ -139,6 +139,10 @@ Perfusion options (with --perfusion or --phantom):
   --subdivision-edge NAME  longest (default: Rivara's longest-edge bisection) or largest-error
                          (with interpolation-error: the edge whose midpoint the mesh misses most;
                          fewer, flatter tetrahedra for the same L2 error)
+  --relocate-points      after subdivision, move interior points to where the mesh interpolates
+                         the image best (no tetrahedron added; surfaces untouched)
+  --relocation-quality-floor R  a move keeps every radius ratio around the point at least
+                         min(R, what it was) (0..1, default 0.3)
   --perfusion-error      add PerfusionL2Error (RMS of mesh field minus image, % points)
   --write-perfusion FILE also write the perfusion image used (.vti)
   --no-perfusion         with --phantom: mesh the phantom without its perfusion image
@@ -205,6 +209,8 @@ struct Options
   std::optional<double> interpolationErrorThreshold;
   std::optional<int> subdivisionEdge;
   std::optional<int> maximumSubdivisionLevel;
+  bool relocatePoints = false;
+  std::optional<double> relocationQualityFloor;
   bool perfusionError = false;
   bool noPerfusion = false;
   std::string writePerfusion;
@@ -399,6 +405,10 @@ Options ParseCommandLine(int argc, char* argv[])
       o.interpolationErrorThreshold = ParsePositive(name, value(), 0.0, 1e300);
     else if (name == "--perfusion-error")
       o.perfusionError = flag();
+    else if (name == "--relocate-points")
+      o.relocatePoints = flag();
+    else if (name == "--relocation-quality-floor")
+      o.relocationQualityFloor = ParsePositive(name, value(), 0.0, 1.0);
     else if (name == "--no-perfusion")
       o.noPerfusion = flag();
     else if (name == "--write-perfusion")
@@ -1033,6 +1043,9 @@ int Run(const Options& o)
   if (o.subdivisionEdge)
     mesher->SetSubdivisionEdge(*o.subdivisionEdge);
   mesher->SetComputePerfusionError(o.perfusionError);
+  mesher->SetRelocateInteriorPoints(o.relocatePoints);
+  if (o.relocationQualityFloor)
+    mesher->SetRelocationQualityFloor(*o.relocationQualityFloor);
   if (o.method)
     mesher->SetMethod(*o.method);
   if (o.objective)

@@ -635,6 +635,31 @@
           smaller one tolerates more, by the square root of the volume ratio).
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RelocateInteriorPoints"
+                         label="Relocate Interior Points"
+                         command="SetRelocateInteriorPoints"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          After subdivision, move the interior points (never a point of either surface or the
+          base ring) to where the mesh interpolates the image best, one at a time, each sampled
+          again where it lands. No tetrahedron is added. Reaches a given L2 error with several
+          times fewer tetrahedra. Field data RelocatedPoints counts the points moved.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RelocationQualityFloor"
+                            label="Relocation Quality Floor"
+                            command="SetRelocationQualityFloor"
+                            number_of_elements="1"
+                            default_values="0.3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          A move is kept only when every tetrahedron around the point stays positive and keeps
+          a radius ratio of at least the smaller of this and its own before the move.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ComputePerfusionError"
                          label="Compute Perfusion Error"
                          command="SetComputePerfusionError"
@@ -659,6 +684,8 @@
         <Property name="SubdivisionCriterion" />
         <Property name="InterpolationErrorThreshold" />
         <Property name="SubdivisionEdge" />
+        <Property name="RelocateInteriorPoints" />
+        <Property name="RelocationQualityFloor" />
         <Property name="ComputePerfusionError" />
       </PropertyGroup>
 

@@ -160,6 +160,7 @@ def mode_help(myomesh, workdir):
                  "--perfusion-array", "--perfusion-reference", "--defect-threshold",
                  "--variance-threshold", "--max-subdivision-level", "--min-edge-length",
                  "--subdivision-criterion", "--interpolation-error-threshold", "--subdivision-edge", "--max-edge-length",
+                 "--relocate-points", "--relocation-quality-floor",
                  "--write-perfusion", "--no-perfusion", "--phantom-fwhm", "--phantom-noise",
                  "--phantom-defect-angle", "--phantom-defect-severity", ".nii.gz", ".nrrd", ".mha"]:
         check(word in result.stdout, "--help does not document " + word)
@@ -205,6 +206,8 @@ def mode_usage(myomesh, workdir):
          r"invalid value 'gradient' for --subdivision-criterion"),
         (["--phantom", "--subdivision-edge", "shortest", "-o", out],
          r"invalid value 'shortest' for --subdivision-edge"),
+        (["--phantom", "--relocation-quality-floor", "1.5", "-o", out],
+         r"invalid value '1.5' for --relocation-quality-floor"),
         (["--phantom", "--interpolation-error-threshold", "-1", "-o", out],
          r"invalid value '-1' for --interpolation-error-threshold"),
         (["--phantom", "--phantom-defect-direction", "1,2", "-o", out], r"--phantom-defect-direction"),
@@ -507,6 +510,20 @@ def mode_phantom_quantification(myomesh, workdir):
               and largest["PerfusionL2Error"] <= error,
               "largest-error: %d tets, L2 %r; longest edge: %d tets, L2 %r"
               % (largest["NumberOfTetrahedra"], largest["PerfusionL2Error"], summary["NumberOfTetrahedra"], error))
+    # Relocating the interior points of that mesh: the same tets, a lower error.
+    result = run(myomesh, ["--phantom", "--phantom-fwhm", "0", "--subdivision-criterion", "interpolation-error",
+                           "--interpolation-error-threshold", "2.5", "--max-subdivision-level", "8",
+                           "--subdivision-edge", "largest-error", "--relocate-points", "--perfusion-error",
+                           "--json", "-o", output], workdir)
+    moved = parse_json(result)
+    check_mesh_summary(moved, result, output)
+    if check(isinstance(moved.get("PerfusionL2Error"), float) and isinstance(largest.get("PerfusionL2Error"), float),
+             "relocated: PerfusionL2Error missing"):
+        check(moved["NumberOfTetrahedra"] == largest["NumberOfTetrahedra"] and moved.get("RelocatedPoints", 0) > 0
+              and moved["PerfusionL2Error"] < largest["PerfusionL2Error"],
+              "relocated: %d tets, %r moved, L2 %r; not relocated: %d tets, L2 %r"
+              % (moved["NumberOfTetrahedra"], moved.get("RelocatedPoints"), moved["PerfusionL2Error"],
+                 largest["NumberOfTetrahedra"], largest["PerfusionL2Error"]))
     result = run(myomesh, ["--phantom", "--no-perfusion", "--json", "-o", output], workdir)
     summary = parse_json(result)
     check_mesh_summary(summary, result, output)

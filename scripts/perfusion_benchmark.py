@@ -3,7 +3,9 @@
 given L2 error of the mesh-interpolated perfusion against the image (PerfusionL2Error, RMS in
 percentage points of the reference, by quadrature in the filter), with either subdivision
 criterion (vertex variance, the paper's; interpolation error at edge midpoints, cutting the
-longest edge or the edge missed most), and the defect
+longest edge or the edge missed most; both also with the interior points relocated,
+--relocate-points, at the default quality floor and the first at 0.2, and uniform refinement
+relocated as well, to show the relocation's own share), the quality of every mesh, and the defect
 extent against the thresholds. Runs the built myomesh CLI on the phantom with its synthetic SPECT.
 
     /usr/bin/python3 scripts/perfusion_benchmark.py [--myomesh build/bin/myomesh]
@@ -23,6 +25,11 @@ def run(myomesh, args):
                               os.path.join(tmp, "m.vtu")] + args,
                              capture_output=True, text=True, check=True)
     return json.loads(out.stdout)
+
+
+def quality(j):
+    """Mean radius ratio, smallest dihedral angle and tets under 10 degrees of a run."""
+    return (j["RadiusRatioMean"], j["MinDihedralAngleMinimum"], j["TetrahedraWithDihedralBelow10"])
 
 
 def tets_for(curve, target):
@@ -47,16 +54,29 @@ def main():
     images = [("clinical blur (FWHM 12 mm at human size)", []),
               ("ideal (no blur, no noise)", ["--phantom-fwhm", "0"])]
     for title, image in images:
-        uniform = []
+        uniform, relocated = [], []
         for level in range(0, args.max_level + 1):
             j = run(args.myomesh, image + ["--variance-threshold", "-1", "--max-subdivision-level", str(level)])
-            uniform.append((j["NumberOfTetrahedra"], j["PerfusionL2Error"], j["DefectExtent"]))
+            uniform.append((j["NumberOfTetrahedra"], j["PerfusionL2Error"], j["DefectExtent"], quality(j)))
+            # The same uniform meshes with their interior points moved: how much of the gain is
+            # the relocation's alone.
+            j = run(args.myomesh, image + ["--variance-threshold", "-1", "--max-subdivision-level", str(level),
+                                           "--relocate-points"])
+            relocated.append((j["NumberOfTetrahedra"], j["PerfusionL2Error"], j["DefectExtent"], quality(j)))
         errors = (20, 10, 5, 2.5, 1.25, 0.6, 0.3)
         criteria = [("variance > %g", "variance", "--variance-threshold", (400, 100, 25, 5, 1, 0.2), []),
                     ("interpolation error > %g", "interpolation-error", "--interpolation-error-threshold",
                      errors, []),
                     ("interpolation error, largest-error edge > %g", "interpolation-error",
-                     "--interpolation-error-threshold", errors, ["--subdivision-edge", "largest-error"])]
+                     "--interpolation-error-threshold", errors, ["--subdivision-edge", "largest-error"]),
+                    ("interpolation error, relocated > %g", "interpolation-error",
+                     "--interpolation-error-threshold", errors, ["--relocate-points"]),
+                    ("interpolation error, largest-error edge, relocated > %g", "interpolation-error",
+                     "--interpolation-error-threshold", errors,
+                     ["--subdivision-edge", "largest-error", "--relocate-points"]),
+                    ("interpolation error, relocated, floor 0.2 > %g", "interpolation-error",
+                     "--interpolation-error-threshold", errors,
+                     ["--relocate-points", "--relocation-quality-floor", "0.2"])]
         adaptive = {}
         for label, criterion, option, thresholds, extra in criteria:
             adaptive[label] = []
@@ -64,19 +84,23 @@ def main():
                 j = run(args.myomesh, image + extra + ["--subdivision-criterion", criterion, option, str(threshold),
                                                         "--max-subdivision-level", str(args.max_level + 4)])
                 adaptive[label].append((threshold, j["NumberOfTetrahedra"], j["PerfusionL2Error"],
-                                        j["DefectExtent"], j["TrueDefectExtent"]))
+                                        j["DefectExtent"], j["TrueDefectExtent"], quality(j)))
         truth = adaptive[criteria[0][0]][0][4]
         print("### %s; true defect extent %.3f %%\n" % (title, truth))
-        print("| refinement | tets | L2 error (% points) | defect extent % | error (pp) |")
-        print("|---|---:|---:|---:|---:|")
-        for level, (n, e, x) in enumerate(uniform):
-            print("| uniform, level %d | %d | %.3f | %.3f | %+.3f |" % (level, n, e, x, x - truth))
+        print("| refinement | tets | L2 error (% points) | defect extent % | error (pp) "
+              "| mean radius ratio | min dihedral ° | tets under 10° |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|")
+        row = "| %s | %d | %.3f | %.3f | %+.3f | %.3f | %.2f | %d |"
+        for level, (n, e, x, q) in enumerate(uniform):
+            print(row % (("uniform, level %d" % level, n, e, x, x - truth) + q))
+        for level, (n, e, x, q) in enumerate(relocated):
+            print(row % (("uniform, level %d, relocated" % level, n, e, x, x - truth) + q))
         for label, series in adaptive.items():
-            for threshold, n, e, x, _ in series:
-                print("| adaptive, %s | %d | %.3f | %.3f | %+.3f |" % (label % threshold, n, e, x, x - truth))
+            for threshold, n, e, x, _, q in series:
+                print(row % (("adaptive, " + label % threshold, n, e, x, x - truth) + q))
         print()
-        ucurve = [(n, e) for n, e, _ in uniform]
-        acurves = {label: [(n, e) for _, n, e, _, _ in series] + [(uniform[0][0], uniform[0][1])]
+        ucurve = [(n, e) for n, e, _, _ in uniform]
+        acurves = {label: [(n, e) for _, n, e, _, _, _ in series] + [(uniform[0][0], uniform[0][1])]
                    for label, series in adaptive.items()}
         names = [label.split(" >")[0] for label in acurves]
         print("| target L2 error | uniform tets | " + " | ".join("%s tets | ratio" % n for n in names) + " |")
@@ -89,6 +113,22 @@ def main():
             cells = ["%.3f" % target, "%.0f" % u if u else "not reached"]
             for curve in acurves.values():
                 a = tets_for(curve, target)
+                cells += ["%.0f" % a if a else "not reached", "%.1f" % (u / a) if u and a else "-"]
+            print("| " + " | ".join(cells) + " |")
+        print()
+        # The relocated series against uniform refinement relocated the same way: the share of
+        # the gain that is the subdivision's own.
+        rcurve = [(n, e) for n, e, _, _ in relocated]
+        moved = [label for label in acurves if "relocated" in label]
+        print("| target L2 error | uniform, relocated tets | " +
+              " | ".join("%s tets | ratio" % label.split(" >")[0] for label in moved) + " |")
+        print("|---:|---:|" + "---:|---:|" * len(moved))
+        for k in range(1, 5):
+            target = hi * (lo / hi) ** (k / 4.0)
+            u = tets_for(rcurve, target)
+            cells = ["%.3f" % target, "%.0f" % u if u else "not reached"]
+            for label in moved:
+                a = tets_for(acurves[label], target)
                 cells += ["%.0f" % a if a else "not reached", "%.1f" % (u / a) if u and a else "-"]
             print("| " + " | ".join(cells) + " |")
         print()

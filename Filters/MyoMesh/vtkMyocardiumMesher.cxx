@@ -5,6 +5,7 @@
 #include "PerfusionQuantification.h"
 #include "Quality.h"
 #include "Refinement.h"
+#include "Relocation.h"
 #include "ShellPreparation.h"
 
 #include "vtkCellArray.h"
@@ -25,7 +26,6 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVersion.h"
-#include "vtkVoxel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,8 +89,8 @@ void AddFieldValue(vtkFieldData* fd, const char* name, ValueT value)
 // Trilinear sampling of one scalar point array of an image in world coordinates, in double
 // precision. The world point goes to a continuous index through the image's own transform
 // (vtkImageData::TransformPhysicalPointToContinuousIndex: origin, spacing, direction matrix); the
-// voxel cell and its parametric coordinates come from that index and the weights from VTK's voxel
-// shape functions (vtkVoxel::InterpolationFunctions).
+// voxel cell and its parametric coordinates come from that index and the weights are VTK's voxel
+// shape functions (those of vtkVoxel::InterpolationFunctions, written out).
 //
 // Why not vtkImageInterpolator: it quantises positions to 2^-16 of a voxel (its fixed-point "fast
 // floor", VTK_INTERPOLATE_FLOOR_TOL), so even a linear field comes out with relative errors of
@@ -156,8 +156,14 @@ public:
         " NaN or infinite voxels";
     }
     this->Image = image;
-    this->Array = array;
     this->Image->GetExtent(this->Extent);
+    // A copy as doubles (what GetComponent returns, so the same values): sampling reads eight of
+    // them per point, and refinement and relocation sample millions of points.
+    this->Values.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      this->Values[static_cast<std::size_t>(i)] = array->GetComponent(i, 0);
+    }
     return std::string();
   }
 
@@ -182,9 +188,14 @@ public:
       cell[d] = std::min(std::max(lo, static_cast<int>(std::floor(x))), std::max(lo, hi - 1));
       pcoords[d] = hi > lo ? x - cell[d] : 0.0;
     }
-    double weights[8];
-    vtkVoxel::InterpolationFunctions(pcoords, weights);
+    // Written out rather than called: the call was an eighth of the relocation's time.
+    const double r = pcoords[0], s = pcoords[1], t = pcoords[2];
+    const double rm = 1.0 - r, sm = 1.0 - s, tm = 1.0 - t;
+    const double weights[8] = { rm * sm * tm, r * sm * tm, rm * s * tm, r * s * tm, rm * sm * t,
+      r * sm * t, rm * s * t, r * s * t };
     value = 0.0;
+    const vtkIdType nx = this->Extent[1] - this->Extent[0] + 1;
+    const vtkIdType ny = this->Extent[3] - this->Extent[2] + 1;
     for (int k = 0; k < 8; ++k)
     {
       // vtkVoxel's corner order: bit 0 of k is i, bit 1 j, bit 2 k.
@@ -195,7 +206,10 @@ public:
       }
       if (weights[k] != 0.0)
       {
-        value += weights[k] * this->Array->GetComponent(this->Image->ComputePointId(corner), 0);
+        // vtkImageData::ComputePointId's order: i fastest, then j, then k.
+        const vtkIdType id = (corner[0] - this->Extent[0]) +
+          nx * ((corner[1] - this->Extent[2]) + ny * (corner[2] - this->Extent[4]));
+        value += weights[k] * this->Values[static_cast<std::size_t>(id)];
       }
     }
     return inside;
@@ -203,7 +217,7 @@ public:
 
 private:
   vtkSmartPointer<vtkImageData> Image;
-  vtkSmartPointer<vtkDataArray> Array;
+  std::vector<double> Values;
   int Extent[6];
 };
 
@@ -484,6 +498,8 @@ int vtkMyocardiumMesher::RequestData(
   double reference = 0.0;
   myomesh::RefinementStats refinement;
   bool refined = false;
+  myomesh::RelocationStats relocation;
+  bool relocated = false;
   auto sampleRange = [&](std::size_t first) {
     for (std::size_t i = first; i < work.points.size(); ++i)
     {
@@ -531,6 +547,13 @@ int vtkMyocardiumMesher::RequestData(
     {
       work.values.push_back(100.0 * c / reference);
     }
+    const myomesh::FieldSampler percent = [&sampler, reference](const myomesh::Vec3& p)
+    {
+      double value = 0.0;
+      sampler.Sample(p.data(), value);
+      return 100.0 * value / reference;
+    };
+    work.numberOfShellPoints = static_cast<myomesh::Id>(shell.points.size());
     if (this->MaximumSubdivisionLevel > 0 && mesh.complete)
     {
       work.boundaryFaces = shell.faces;
@@ -540,7 +563,6 @@ int vtkMyocardiumMesher::RequestData(
         work.boundaryParents[f] = static_cast<myomesh::Id>(f);
       }
       work.parentLabels = shell.faceLabels;
-      work.numberOfShellPoints = static_cast<myomesh::Id>(shell.points.size());
       myomesh::RefinementOptions refineOptions;
       refineOptions.varianceThreshold = this->PerfusionVarianceThreshold;
       refineOptions.criterion = this->SubdivisionCriterion == INTERPOLATION_ERROR
@@ -553,13 +575,7 @@ int vtkMyocardiumMesher::RequestData(
       refineOptions.maximumLevel = this->MaximumSubdivisionLevel;
       refineOptions.minimumEdgeLength = this->MinimumEdgeLength;
       const std::size_t before = work.points.size();
-      refinement = myomesh::RefineInhomogeneous(work, refineOptions,
-        [&sampler, reference](const myomesh::Vec3& p)
-        {
-          double value = 0.0;
-          sampler.Sample(p.data(), value);
-          return 100.0 * value / reference;
-        });
+      refinement = myomesh::RefineInhomogeneous(work, refineOptions, percent);
       refined = true;
       sampleRange(before);
       if (refinement.stoppedBySize)
@@ -567,6 +583,16 @@ int vtkMyocardiumMesher::RequestData(
         vtkWarningMacro("Adaptive subdivision stopped at " << refinement.tetsAfter
                                                            << " tetrahedra (size bound).");
       }
+    }
+    if (this->RelocateInteriorPoints && mesh.complete)
+    {
+      myomesh::RelocationOptions relocateOptions;
+      relocateOptions.qualityFloor = this->RelocationQualityFloor;
+      relocation = myomesh::RelocateInteriorPoints(work, relocateOptions, percent);
+      relocated = true;
+      counts.clear();
+      valid.clear();
+      sampleRange(0); // the moved points' counts and flags
     }
     const vtkIdType outside = static_cast<vtkIdType>(std::count(valid.begin(), valid.end(), 0));
     if (outside > 0)
@@ -693,6 +719,7 @@ int vtkMyocardiumMesher::RequestData(
     AddFieldValue<vtkIdTypeArray>(fd, "RefinementBoundarySplits", refinement.boundarySplits);
     AddFieldValue<vtkIdTypeArray>(fd, "RefinementPasses", refinement.passes);
     AddFieldValue<vtkIdTypeArray>(fd, "Refined", refined ? 1 : 0);
+    AddFieldValue<vtkIdTypeArray>(fd, "RelocatedPoints", relocated ? relocation.moved : 0);
   }
 
   if (!mesh.complete)
@@ -776,5 +803,7 @@ void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SubdivisionCriterion: " << this->SubdivisionCriterion << "\n";
   os << indent << "InterpolationErrorThreshold: " << this->InterpolationErrorThreshold << "\n";
   os << indent << "SubdivisionEdge: " << this->SubdivisionEdge << "\n";
+  os << indent << "RelocateInteriorPoints: " << this->RelocateInteriorPoints << "\n";
+  os << indent << "RelocationQualityFloor: " << this->RelocationQualityFloor << "\n";
   os << indent << "ComputePerfusionError: " << this->ComputePerfusionError << "\n";
 }

@@ -341,6 +341,27 @@ public:
 
   ///@{
   /**
+   * When on (off by default), the interior points (Steiner points of the mesher and of adaptive
+   * subdivision; never a point of either surface or the base ring) are moved, after
+   * subdivision, to where the mesh interpolates the perfusion image best: each point in turn,
+   * the squared L2 error of PerfusionPercent over the tetrahedra around it lowered by a compass
+   * search, its value sampled again at the new position. No tetrahedron is added and the
+   * connectivity is unchanged. A move is kept only when every tetrahedron around the point
+   * stays positive (exact test) and keeps a radius ratio of at least
+   * min(RelocationQualityFloor, its own before the move): no tetrahedron is made worse than
+   * the floor, and one already below it is never made worse. With subdivision it reaches a
+   * given L2 error with several times fewer tetrahedra (README, scripts/perfusion_benchmark.py).
+   * Field data RelocatedPoints counts the points moved.
+   */
+  vtkSetMacro(RelocateInteriorPoints, bool);
+  vtkGetMacro(RelocateInteriorPoints, bool);
+  vtkBooleanMacro(RelocateInteriorPoints, bool);
+  vtkSetClampMacro(RelocationQualityFloor, double, 0.0, 1.0);
+  vtkGetMacro(RelocationQualityFloor, double);
+  ///@}
+
+  ///@{
+  /**
    * When on, field data PerfusionL2Error gets the root-mean-square difference (percentage points)
    * between the mesh-interpolated PerfusionPercent and the image, by quadrature (each tetrahedron
    * cut into 8, 4 points each). For benchmarks; off by default (it samples the image 32 times per
@@ -380,6 +401,8 @@ protected:
   int SubdivisionCriterion = VERTEX_VARIANCE;
   double InterpolationErrorThreshold = 5.0;
   int SubdivisionEdge = LONGEST_EDGE;
+  bool RelocateInteriorPoints = false;
+  double RelocationQualityFloor = 0.3;
   bool ComputePerfusionError = false;
 
 private:

@@ -93,7 +93,8 @@ def check_perfusion(proxies, phantom, unperfused_cells):
     mesher_defaults = {
         "PerfusionReference": 0.0, "DefectThreshold": 60.0, "PerfusionVarianceThreshold": 100.0,
         "MaximumSubdivisionLevel": 3, "MinimumEdgeLength": 0.0, "SubdivisionCriterion": "Vertex variance (paper)",
-        "InterpolationErrorThreshold": 5.0, "SubdivisionEdge": "Longest edge", "ComputePerfusionError": 0}
+        "InterpolationErrorThreshold": 5.0, "SubdivisionEdge": "Longest edge", "RelocateInteriorPoints": 0,
+        "RelocationQualityFloor": 0.3, "ComputePerfusionError": 0}
     check_defaults(plain, "mesher", mesher_defaults)
     # Without a Perfusion input the array list is empty and the name stays '' (active scalars).
     check(plain.PerfusionArrayName == "", "PerfusionArrayName %r" % plain.PerfusionArrayName)

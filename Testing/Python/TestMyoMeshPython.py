@@ -69,6 +69,7 @@ def main():
           and mesher.GetSubdivisionCriterion() == mesher.VERTEX_VARIANCE
           and mesher.GetInterpolationErrorThreshold() == 5.0
           and mesher.GetSubdivisionEdge() == mesher.LONGEST_EDGE
+          and not mesher.GetRelocateInteriorPoints() and mesher.GetRelocationQualityFloor() == 0.3
           and mesher.GetMaximumEdgeLength() == 0.0, "unexpected defaults")
 
     progress = []

@@ -17,6 +17,7 @@ add_library(MyoMeshCore STATIC
   Quality.cxx
   QualityRefinement.cxx
   Refinement.cxx
+  Relocation.cxx
   ShellDiagnostics.cxx
   ShellPreparation.cxx
   ShellRows.cxx

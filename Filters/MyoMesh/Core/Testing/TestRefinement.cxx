@@ -8,6 +8,7 @@
 #include "PerfusionQuantification.h"
 #include "Quality.h"
 #include "Refinement.h"
+#include "Relocation.h"
 #include "TestShells.h"
 
 #include <algorithm>
@@ -371,6 +372,106 @@ int main()
     MYOMESH_CHECK(c.tetsAfter > c.tetsBefore && c.tetsAfter < b.tetsAfter);
     MYOMESH_CHECK(c.closureSplits == 0);
     MYOMESH_CHECK(MidpointSurplus(10.0, 20.0, 17.0) == 2.0);
+
+    // Relocating the interior points of the refined mesh (longest-edge bisection) lowers the L2 error of the interpolant,
+    // measured here exactly (the ridge is quadratic: the interpolant misses it by the sum of
+    // the edge surpluses times the edge bubbles, whose products integrate in closed form), and
+    // leaves the connectivity, the surfaces and the validity as they were.
+    auto exactError = [&](const RefinableMesh& m) {
+      double total = 0;
+      for (const Tet& t : m.tets)
+      {
+        double s[4][4] = {};
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j)
+          {
+            const Vec3 &a = m.points[t[i]], &b = m.points[t[j]];
+            const Vec3 mid{ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
+            s[i][j] = s[j][i] = ridge(mid) - 0.5 * (ridge(a) + ridge(b));
+          }
+        // 16 V sum over edge pairs of s s' times: 1/210 the same edge or two sharing a vertex
+        // (counted once per ordered pair: 1/420 each way), 1/420 opposite edges (1/840 each way).
+        double q = 0;
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j)
+            for (int k = 0; k < 4; ++k)
+              for (int l = k + 1; l < 4; ++l)
+              {
+                const int common = (i == k) + (i == l) + (j == k) + (j == l);
+                q += s[i][j] * s[k][l] * (common == 2 ? 1.0 / 210 : common == 1 ? 1.0 / 420 : 1.0 / 840);
+              }
+        total += 16.0 *
+          SignedVolume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) * q;
+      }
+      return total;
+    };
+    auto smallestRadiusRatio = [](const RefinableMesh& m) {
+      double r = 1.0;
+      for (const Tet& t : m.tets)
+        r = std::min(r, RadiusRatio(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]));
+      return r;
+    };
+    RefinableMesh moved = bent;
+    const RelocationOptions relocation;
+    const RelocationStats rs = RelocateInteriorPoints(moved, relocation, ridge);
+    const RefinedValidationReport mr =
+      ValidateRefinedMesh(moved.points, moved.tets, shell.points, shell.faces);
+    const double before = exactError(bent), after = exactError(moved);
+    std::cout << "relocation: " << rs.moved << " of " << rs.candidates << " interior points moved ("
+              << rs.evaluations << " trials); exact squared L2 error " << before << " -> " << after
+              << " (own quadrature " << rs.errorBefore << " -> " << rs.errorAfter
+              << "); smallest radius ratio " << smallestRadiusRatio(bent) << " -> "
+              << smallestRadiusRatio(moved) << "; valid " << mr.valid << "\n" << mr.message;
+    MYOMESH_CHECK(rs.candidates > 0 && rs.moved > 0);
+    MYOMESH_CHECK(after < 0.95 * before); // measured: 8 % lower on this constant-curvature field
+    MYOMESH_CHECK(rs.errorAfter < rs.errorBefore);
+    MYOMESH_CHECK(mr.valid);
+    MYOMESH_CHECK(moved.tets == bent.tets);
+    Id worse = 0; // tetrahedra that end below min(floor, their radius ratio before)
+    for (std::size_t t = 0; t < moved.tets.size(); ++t)
+    {
+      const Tet& k = moved.tets[t];
+      const double was = RadiusRatio(bent.points[k[0]], bent.points[k[1]], bent.points[k[2]], bent.points[k[3]]);
+      const double is = RadiusRatio(moved.points[k[0]], moved.points[k[1]], moved.points[k[2]], moved.points[k[3]]);
+      worse += is < std::min(relocation.qualityFloor, was);
+    }
+    MYOMESH_CHECK(worse == 0);
+    Id movedPoints = 0;
+    for (std::size_t q = 0; q < moved.points.size(); ++q)
+    {
+      const bool interior = static_cast<Id>(q) >= moved.numberOfShellPoints &&
+        moved.pointLabels[q] == PointLabel::Interior;
+      if (moved.points[q] != bent.points[q])
+      {
+        ++movedPoints;
+        MYOMESH_CHECK(interior); // never a point of a surface or the base ring
+      }
+      MYOMESH_CHECK(moved.values[q] == ridge(moved.points[q])); // sampled where it now is
+    }
+    MYOMESH_CHECK(movedPoints == rs.moved);
+
+    // The same input gives the same points, bit for bit; no sweep moves nothing.
+    RefinableMesh again = bent;
+    RelocateInteriorPoints(again, relocation, ridge);
+    MYOMESH_CHECK(again.points == moved.points);
+    RefinableMesh still = bent;
+    RelocationOptions none;
+    none.sweeps = 0;
+    MYOMESH_CHECK(RelocateInteriorPoints(still, none, ridge).moved == 0 && still.points == bent.points);
+    // Without a floor only positivity binds: still valid, a lower error (measured: 716 against
+    // 844 with the floor of 0.3), and tetrahedra down to a radius ratio of 3e-10, which is what
+    // the floor is for.
+    RefinableMesh loose = bent;
+    RelocationOptions anyShape;
+    anyShape.qualityFloor = 0.0;
+    const RelocationStats ls = RelocateInteriorPoints(loose, anyShape, ridge);
+    const RefinedValidationReport lr =
+      ValidateRefinedMesh(loose.points, loose.tets, shell.points, shell.faces);
+    std::cout << "relocation without a floor: " << ls.moved << " moved, exact squared L2 error "
+              << exactError(loose) << ", smallest radius ratio " << smallestRadiusRatio(loose)
+              << "; valid " << lr.valid << "\n" << lr.message;
+    MYOMESH_CHECK(lr.valid);
+    MYOMESH_CHECK(exactError(loose) < after);
   }
   return MYOMESH_TEST_RESULT();
 }

@@ -470,6 +470,74 @@ void TestPhantom()
     Field(mesh, "DefectExtent"), truth, Field(mesh, "DefectExtent") - truth,
     Field(mesh, "DefectSeverity"), Field(mesh, "PerfusionReference"));
   CHECK(Field(mesh, "DefectExtent") > truth, "blur widens the apparent defect");
+
+  // RelocateInteriorPoints on the blurred image: the same tetrahedra and surface points, a lower
+  // L2 error, a valid mesh, and every moved point's Perfusion the image sampled where it now is.
+  Run fixed(source, source->GetPerfusion()), moved(source, source->GetPerfusion());
+  for (Run* r : { &fixed, &moved })
+  {
+    r->mesher->SetSubdivisionCriterionToInterpolationError();
+    r->mesher->SetInterpolationErrorThreshold(5.0);
+    r->mesher->SetMaximumSubdivisionLevel(10);
+    r->mesher->ComputePerfusionErrorOn();
+  }
+  moved.mesher->RelocateInteriorPointsOn();
+  vtkUnstructuredGrid* before = fixed.Update();
+  vtkUnstructuredGrid* after = moved.Update();
+  std::printf("relocation (blurred image, interpolation error 5, longest edge): %lld tets, L2 error "
+              "%.3f -> %.3f, %g points moved, smallest radius ratio %.3g -> %.3g\n",
+    static_cast<long long>(after->GetNumberOfCells()), Field(before, "PerfusionL2Error"),
+    Field(after, "PerfusionL2Error"), Field(after, "RelocatedPoints"),
+    Field(before, "RadiusRatioMinimum"), Field(after, "RadiusRatioMinimum"));
+  CHECK(!moved.errors->GetError(), "relocated run");
+  CHECK(after->GetNumberOfCells() == before->GetNumberOfCells() &&
+      after->GetNumberOfPoints() == before->GetNumberOfPoints(),
+    "relocation adds no point and no tetrahedron");
+  CHECK(Field(after, "RelocatedPoints") > 0 && Field(before, "RelocatedPoints") == 0,
+    "RelocatedPoints");
+  CHECK(Field(after, "PerfusionL2Error") < 0.9 * Field(before, "PerfusionL2Error"),
+    "relocation lowers the L2 error (measured: by a third)");
+  CHECK(Field(after, "RadiusRatioMinimum") >= std::min(0.3, Field(before, "RadiusRatioMinimum")),
+    "relocation keeps the smallest radius ratio");
+  const myomesh::RefinedValidationReport rv = ValidateRefined(source, after);
+  std::cout << "  relocated mesh: valid " << rv.valid << "\n" << rv.message;
+  CHECK(rv.valid, "relocated mesh valid");
+  vtkDataArray* label = after->GetPointData()->GetArray("SurfaceLabel");
+  vtkDataArray* counts = after->GetPointData()->GetArray("Perfusion");
+  vtkImageData* image = source->GetPerfusion();
+  vtkDataArray* voxels = image->GetPointData()->GetScalars();
+  vtkIdType movedPoints = 0, wrongSamples = 0, movedSurfacePoints = 0;
+  for (vtkIdType i = 0; label && counts && i < after->GetNumberOfPoints(); ++i)
+  {
+    double x[3], y[3];
+    after->GetPoint(i, x);
+    before->GetPoint(i, y);
+    if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+      continue;
+    ++movedPoints;
+    movedSurfacePoints += label->GetTuple1(i) != 0;
+    // Trilinear, written out here (the phantom's image has no direction matrix).
+    int ijk[3];
+    double t[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      const double u = (x[d] - image->GetOrigin()[d]) / image->GetSpacing()[d];
+      ijk[d] = static_cast<int>(std::floor(u));
+      t[d] = u - ijk[d];
+    }
+    double expected = 0;
+    for (int k = 0; k < 8; ++k)
+    {
+      int c[3] = { ijk[0] + (k & 1), ijk[1] + ((k >> 1) & 1), ijk[2] + ((k >> 2) & 1) };
+      const double w = ((k & 1) ? t[0] : 1 - t[0]) * (((k >> 1) & 1) ? t[1] : 1 - t[1]) *
+        (((k >> 2) & 1) ? t[2] : 1 - t[2]);
+      expected += w * voxels->GetTuple1(image->ComputePointId(c));
+    }
+    wrongSamples += std::abs(counts->GetTuple1(i) - expected) > 1e-9 * std::abs(expected);
+  }
+  CHECK(movedPoints == Field(after, "RelocatedPoints"), "the points that moved are those counted");
+  CHECK(movedSurfacePoints == 0, "no surface or base-ring point moves");
+  CHECK(wrongSamples == 0, "moved points sampled where they are");
 }
 }
 

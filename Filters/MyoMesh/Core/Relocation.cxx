@@ -1,0 +1,311 @@
+// Why moving points, after subdividing: bisection can only put a new point at an edge's
+// midpoint, while the field's features (the partial-volume peak in the middle of a blurred wall,
+// the edge of a defect) lie where they lie. Measured on the phantom
+// (scripts/perfusion_benchmark.py): on the clinically blurred image, the 7 561 tetrahedra of
+// interpolation-error subdivision (threshold 5) miss the image by 2.87 percentage points (RMS),
+// and by 1.96 once their interior points are moved; uniform refinement needs about 23 000 for
+// that.
+//
+// Why this search: the star's error is smooth in the point's position but has no closed-form
+// gradient (the field is an image), so a compass search (six axis directions, the step halved
+// four times from a quarter of the point's shortest edge) finds a local minimum with a few dozen
+// evaluations and no tuning per image. Why the quality floor, and per tetrahedron: the error
+// alone would flatten the tetrahedra across the wall without bound, and a floor on the star's
+// worst tetrahedron only (tried) lets every other one sink to it once the star has one bad
+// tetrahedron (threshold 0.6 on the blurred image: the smallest dihedral angle 1.03 -> 0.12
+// degrees, 355 -> 1253 tetrahedra under 10 degrees; per tetrahedron 1.31 degrees and 359).
+#include "Relocation.h"
+
+#include "Predicates.h"
+#include "Quality.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace myomesh
+{
+namespace
+{
+// Barycentric coordinates of the centroids of a tetrahedron's eight midpoint subtetrahedra (four
+// at the corners, four splitting the central octahedron along the diagonal between the midpoints
+// of edges 0-2 and 1-3), each of volume V/8: the centroid rule on each gives an error measure
+// that sees a peak inside the tetrahedron.
+constexpr double kRule[8][4] = { { 0.625, 0.125, 0.125, 0.125 }, { 0.125, 0.625, 0.125, 0.125 },
+  { 0.125, 0.125, 0.625, 0.125 }, { 0.125, 0.125, 0.125, 0.625 }, { 0.375, 0.25, 0.125, 0.25 },
+  { 0.25, 0.125, 0.25, 0.375 }, { 0.125, 0.25, 0.375, 0.25 }, { 0.25, 0.375, 0.25, 0.125 } };
+
+class Relocator
+{
+public:
+  Relocator(RefinableMesh& mesh, const RelocationOptions& options, const FieldSampler& sample)
+    : Mesh(mesh)
+    , Options(options)
+    , Sample(sample)
+  {
+    this->Stars.resize(mesh.points.size());
+    for (Id t = 0; t < static_cast<Id>(mesh.tets.size()); ++t)
+    {
+      for (Id v : mesh.tets[t])
+      {
+        this->Stars[v].push_back(t);
+      }
+    }
+  }
+
+  RelocationStats Run()
+  {
+    RefinableMesh& mesh = this->Mesh;
+    const Id n = static_cast<Id>(mesh.points.size());
+    // Sequence numbers: when each point last moved, and when each was last looked at.
+    std::vector<Id> movedAt(n, 0), triedAt(n, -1);
+    Id clock = 0;
+    std::vector<Id> interior;
+    for (Id p = mesh.numberOfShellPoints; p < n; ++p)
+    {
+      if (mesh.pointLabels[p] == PointLabel::Interior && !this->Stars[p].empty())
+      {
+        interior.push_back(p);
+      }
+    }
+    this->Stats.candidates = static_cast<Id>(interior.size());
+    this->Stats.errorBefore = this->TotalError(interior);
+    for (int sweep = 0; sweep < this->Options.sweeps; ++sweep)
+    {
+      bool anyMoved = false;
+      for (Id p : interior)
+      {
+        if (triedAt[p] >= 0 && !this->StarMovedSince(p, triedAt[p], movedAt))
+        {
+          continue;
+        }
+        triedAt[p] = ++clock;
+        if (this->Relocate(p))
+        {
+          movedAt[p] = ++clock;
+          anyMoved = true;
+        }
+      }
+      if (!anyMoved)
+      {
+        break;
+      }
+    }
+    for (Id p : interior)
+    {
+      this->Stats.moved += movedAt[p] > 0 ? 1 : 0;
+    }
+    this->Stats.errorAfter = this->TotalError(interior);
+    return this->Stats;
+  }
+
+private:
+  bool StarMovedSince(Id p, Id when, const std::vector<Id>& movedAt) const
+  {
+    for (Id t : this->Stars[p])
+    {
+      for (Id v : this->Mesh.tets[t])
+      {
+        if (movedAt[v] > when)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // Whether every tetrahedron around p stays positive with p at x and keeps a radius ratio of
+  // at least floors[i] (i: its place in p's star); with floors null, fills them instead with
+  // min(qualityFloor, the radius ratio now).
+  bool StarShape(Id p, const Vec3& x, std::vector<double>* fill, const std::vector<double>* floors) const
+  {
+    const RefinableMesh& mesh = this->Mesh;
+    const std::vector<Id>& star = this->Stars[p];
+    for (std::size_t i = 0; i < star.size(); ++i)
+    {
+      const Tet& tet = mesh.tets[star[i]];
+      std::array<const Vec3*, 4> v;
+      for (int k = 0; k < 4; ++k)
+      {
+        v[k] = tet[k] == p ? &x : &mesh.points[tet[k]];
+      }
+      if (exact::Orient3D(*v[0], *v[1], *v[2], *v[3]) <= 0)
+      {
+        return false;
+      }
+      const double quality = RadiusRatio(*v[0], *v[1], *v[2], *v[3]);
+      if (fill)
+      {
+        fill->push_back(std::min(this->Options.qualityFloor, quality));
+      }
+      else if (quality < (*floors)[i])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Squared L2 error over the tetrahedra around p with p at x (value fx). It stops summing once
+  // the sum reaches `bound` (a trial that cannot win needs no more samples), so the result is
+  // exact only below it.
+  double StarError(Id p, const Vec3& x, double fx, double bound)
+  {
+    const RefinableMesh& mesh = this->Mesh;
+    double error = 0.0;
+    for (Id t : this->Stars[p])
+    {
+      const Tet& tet = mesh.tets[t];
+      std::array<const Vec3*, 4> v;
+      std::array<double, 4> f;
+      for (int k = 0; k < 4; ++k)
+      {
+        v[k] = tet[k] == p ? &x : &mesh.points[tet[k]];
+        f[k] = tet[k] == p ? fx : mesh.values[tet[k]];
+      }
+      error += SignedVolume(*v[0], *v[1], *v[2], *v[3]) * this->MeanSquaredMiss(v, f);
+      if (error >= bound)
+      {
+        break;
+      }
+    }
+    return error;
+  }
+
+  double MeanSquaredMiss(const std::array<const Vec3*, 4>& v, const std::array<double, 4>& f)
+  {
+    double sum = 0.0;
+    for (const auto& b : kRule)
+    {
+      Vec3 q{ 0.0, 0.0, 0.0 };
+      double interpolated = 0.0;
+      for (int k = 0; k < 4; ++k)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          q[d] += b[k] * (*v[k])[d];
+        }
+        interpolated += b[k] * f[k];
+      }
+      const double miss = interpolated - this->Sample(q);
+      sum += miss * miss;
+    }
+    return sum / 8.0;
+  }
+
+  double TotalError(const std::vector<Id>& points)
+  {
+    std::vector<char> seen(this->Mesh.tets.size(), 0);
+    double total = 0.0;
+    for (Id p : points)
+    {
+      for (Id t : this->Stars[p])
+      {
+        if (seen[t])
+        {
+          continue;
+        }
+        seen[t] = 1;
+        const Tet& tet = this->Mesh.tets[t];
+        std::array<const Vec3*, 4> v;
+        std::array<double, 4> f;
+        for (int k = 0; k < 4; ++k)
+        {
+          v[k] = &this->Mesh.points[tet[k]];
+          f[k] = this->Mesh.values[tet[k]];
+        }
+        total += SignedVolume(*v[0], *v[1], *v[2], *v[3]) * this->MeanSquaredMiss(v, f);
+      }
+    }
+    return total;
+  }
+
+  // Compass search from p's position; true when p moved.
+  bool Relocate(Id p)
+  {
+    RefinableMesh& mesh = this->Mesh;
+    Vec3 x = mesh.points[p];
+    double fx = mesh.values[p];
+    std::vector<double> floors;
+    if (!this->StarShape(p, x, &floors, nullptr))
+    {
+      return false; // not expected: the mesh is valid on entry
+    }
+    double error = this->StarError(p, x, fx, std::numeric_limits<double>::infinity());
+    double shortest2 = std::numeric_limits<double>::max();
+    for (Id t : this->Stars[p])
+    {
+      for (Id v : mesh.tets[t])
+      {
+        if (v != p)
+        {
+          const Vec3& q = mesh.points[v];
+          shortest2 = std::min(shortest2,
+            (q[0] - x[0]) * (q[0] - x[0]) + (q[1] - x[1]) * (q[1] - x[1]) +
+              (q[2] - x[2]) * (q[2] - x[2]));
+        }
+      }
+    }
+    bool moved = false;
+    double step = 0.25 * std::sqrt(shortest2);
+    for (int level = 0; level < 4; ++level, step *= 0.5)
+    {
+      // At most eight steps at one size: the search goes on at the next, smaller one.
+      for (int steps = 0; steps < 8; ++steps)
+      {
+        bool improved = false;
+        for (int d = 0; d < 3 && !improved; ++d)
+        {
+          for (double sign : { -1.0, 1.0 })
+          {
+            Vec3 y = x;
+            y[d] += sign * step;
+            ++this->Stats.evaluations;
+            if (!this->StarShape(p, y, nullptr, &floors))
+            {
+              continue;
+            }
+            const double fy = this->Sample(y);
+            const double bound = error * (1.0 - 1e-9);
+            const double e = this->StarError(p, y, fy, bound);
+            if (e < bound)
+            {
+              x = y;
+              fx = fy;
+              error = e;
+              improved = moved = true;
+              break;
+            }
+          }
+        }
+        if (!improved)
+        {
+          break;
+        }
+      }
+    }
+    if (moved)
+    {
+      mesh.points[p] = x;
+      mesh.values[p] = fx;
+    }
+    return moved;
+  }
+
+  RefinableMesh& Mesh;
+  const RelocationOptions& Options;
+  const FieldSampler& Sample;
+  RelocationStats Stats;
+  std::vector<std::vector<Id>> Stars;
+};
+}
+
+RelocationStats RelocateInteriorPoints(
+  RefinableMesh& mesh, const RelocationOptions& options, const FieldSampler& sample)
+{
+  Relocator relocator(mesh, options, sample);
+  return relocator.Run();
+}
+}
