@@ -108,8 +108,8 @@ Mesher options (vtkMyocardiumMesher):
   --max-tests-per-face N work budget of one run: candidate tests (a node judged, or an
                          intersection test) per input face, at least 250 faces counted
                          (default 2000; successful runs take 40..2000); a run that uses it
-                         up, or stalls (under 90 % filled, under 1 % more in the last
-                         eighth of it), fails and the next variant starts
+                         up, or stalls (under 90 % filled, under 0.25 % more in the last
+                         thirty-second of it), fails and the next variant starts
   --front-point-radius-ratio R
                          the front places a new interior point where the best existing node
                          gives a radius ratio below R (0..1, default 0.1; 0: the paper's pure

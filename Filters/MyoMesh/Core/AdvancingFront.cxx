@@ -276,15 +276,20 @@ void FrontMesher::CheckProgress()
   // the volume (land-m 83 %, ico-l 79 %, ico-xl 11.5 %, land-xl 9.5 %: they then gain 0.0-0.5 %
   // per eighth of the budget until it is spent), while every run that succeeds either gains more
   // than 3.6 % per eighth (the benchmark's ico-m while its front is below 15 %) or is above 91 %.
-  // So a run whose best filled fraction is under 90 % and rose by less than 1 % of the volume over
-  // the last eighth of the budget fails now, as if exhausted. Its best fraction, not the current
-  // one: growing a cavity removes tets, and that is not a stall. In candidate tests, not seconds,
-  // so that the outcome is the same on every machine.
+  // So a run whose best filled fraction is under 90 % and rose by less than a quarter of 1 % of
+  // the volume over the last thirty-second of the budget (the rate of 1 % per eighth) fails now,
+  // as if exhausted. The short window: an eighth (the rule until 2026-12-20) let the runs that
+  // stall early spend three thirty-seconds more for nothing (land-xl 20 % of its budget, now
+  // 11 %; traced on the same 30 cases, 53 runs), while the slowest successful run still gains
+  // 0.72 % in its slowest thirty-second (the benchmark's ico-m at 15 % filled), 2.9 times the
+  // threshold. Its best fraction, not the current one: growing a cavity removes tets, and that is
+  // not a stall. In candidate tests, not seconds, so that the outcome is the same on every
+  // machine.
   const double filled = this->ShellVolume > 0.0 ? this->FilledVolume / this->ShellVolume : 1.0;
   this->BestFilled = std::max(this->BestFilled, filled);
   this->Progress.push_back({ this->Stats.candidateTests, this->BestFilled });
   this->NextProgressCheck = this->Stats.candidateTests + std::max<Id>(1, this->TestLimit / 64);
-  const Id window = std::max<Id>(1, this->TestLimit / 8);
+  const Id window = std::max<Id>(1, this->TestLimit / 32);
   while (this->ProgressWindowStart + 1 < this->Progress.size() &&
     this->Progress[this->ProgressWindowStart + 1].tests <= this->Stats.candidateTests - window)
   {
@@ -292,7 +297,7 @@ void FrontMesher::CheckProgress()
   }
   const ProgressSample& then = this->Progress[this->ProgressWindowStart];
   if (this->Stats.candidateTests - then.tests >= window && this->BestFilled < 0.9 &&
-    this->BestFilled - then.bestFilled < 0.01)
+    this->BestFilled - then.bestFilled < 0.0025)
   {
     this->Exhausted = true;
     this->StalledAfter = this->Stats.candidateTests - then.tests;
@@ -1156,8 +1161,8 @@ std::string FrontMesher::ExhaustedMessage() const
   if (this->StalledAfter > 0)
   {
     return "the run stalled: its last " + std::to_string(this->StalledAfter) +
-      " candidate tests (at least an eighth of its work limit of " + std::to_string(this->TestLimit) +
-      budget + " filled less than 1 % of the volume, with " + reached;
+      " candidate tests (at least a thirty-second of its work limit of " + std::to_string(this->TestLimit) +
+      budget + " filled less than 0.25 % of the volume, with " + reached;
   }
   return "the run exceeded its work limit (" + std::to_string(this->TestLimit) + " candidate tests" +
     budget + " with " + reached;

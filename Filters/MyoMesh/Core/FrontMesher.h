@@ -200,7 +200,7 @@ private:
     double bestFilled;
   };
   std::vector<ProgressSample> Progress; // at each CheckProgress
-  std::size_t ProgressWindowStart = 0;  // the last sample an eighth of the budget back
+  std::size_t ProgressWindowStart = 0;  // the last sample a thirty-second of the budget back
   Id NextProgressCheck = 0;
   double BestFilled = 0.0;
   Id StalledAfter = 0; // > 0: the run stalled, after this many tests without progress

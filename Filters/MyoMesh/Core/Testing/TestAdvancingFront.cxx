@@ -184,9 +184,10 @@ int main(int argc, char* argv[])
   }
   {
     // A front that stops filling the shell fails long before its budget is spent. This staggered
-    // LV (1216 faces) is one: measured, the front alone reaches 74.5 % of the volume and then
-    // gains less than 1 % per eighth of the budget; the rule ends it after 0.17 s instead of
-    // letting it run through all 2.4 million tests. (The Delaunay start meshes it, see
+    // LV (1216 faces) is one: measured, the front alone reaches 67.8 % of the volume and then
+    // gains less than 0.25 % per thirty-second of the budget; the rule ends it there instead of
+    // letting it run through all 2.4 million tests (until 2026-12-20, with an eighth of the
+    // budget as the window, at 74.5 % after 0.17 s). (The Delaunay start meshes it, see
     // TestBoundaryRecovery.)
     Shell shell;
     std::string error;
@@ -200,7 +201,7 @@ int main(int argc, char* argv[])
     std::cout << "staggered LV, front only: " << (ok ? "meshed" : error) << "\n";
     MYOMESH_CHECK(!ok);
     MYOMESH_CHECK(error.find("the run stalled: its last ") == 0);
-    MYOMESH_CHECK(error.find("filled less than 1 % of the volume") != std::string::npos);
+    MYOMESH_CHECK(error.find("filled less than 0.25 % of the volume") != std::string::npos);
     // It stopped below 90 % filled, as the rule says.
     const std::size_t at = error.find(" % of the volume, and");
     MYOMESH_CHECK(at != std::string::npos && std::stod(error.substr(error.rfind(' ', at - 1))) < 90.0);
