@@ -434,7 +434,7 @@
           Work budget of one meshing run, in candidate tests (a candidate node judged, or one
           intersection test) per input face, counting at least 250 faces. A run that uses it up
           fails and the next retry variant starts; so does a run that stalls (under 90 % of the
-          volume filled, and less than 1 % more over the last eighth of the budget). Successful
+          volume filled, and less than 0.25 % more over the last thirty-second of the budget). Successful
           runs take 40 to 2000 per face.
         </Documentation>
       </IdTypeVectorProperty>

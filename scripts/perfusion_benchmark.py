@@ -4,8 +4,9 @@ given L2 error of the mesh-interpolated perfusion against the image (PerfusionL2
 percentage points of the reference, by quadrature in the filter), with either subdivision
 criterion (vertex variance, the paper's; interpolation error at edge midpoints, cutting the
 longest edge or the edge missed most; both also with the interior points relocated,
---relocate-points, at the default quality floor and the first at 0.2, and uniform refinement
-relocated as well, to show the relocation's own share), the quality of every mesh, and the defect
+--relocate-points, at the default quality floor and the first at 0.2; and uniform refinement
+relocated as well, for the relocation's own gain and the subdivision's share when both
+relocate), the quality of every mesh, and the defect
 extent against the thresholds. Runs the built myomesh CLI on the phantom with its synthetic SPECT.
 
     /usr/bin/python3 scripts/perfusion_benchmark.py [--myomesh build/bin/myomesh]
@@ -100,7 +101,9 @@ def main():
                 print(row % (("adaptive, " + label % threshold, n, e, x, x - truth) + q))
         print()
         ucurve = [(n, e) for n, e, _, _ in uniform]
-        acurves = {label: [(n, e) for _, n, e, _, _, _ in series] + [(uniform[0][0], uniform[0][1])]
+        # Each series starts from the unrefined mesh, relocated where the series relocates.
+        acurves = {label: [(n, e) for _, n, e, _, _, _ in series] +
+                   [(relocated[0][0], relocated[0][1]) if "relocated" in label else (uniform[0][0], uniform[0][1])]
                    for label, series in adaptive.items()}
         names = [label.split(" >")[0] for label in acurves]
         print("| target L2 error | uniform tets | " + " | ".join("%s tets | ratio" % n for n in names) + " |")
@@ -116,17 +119,20 @@ def main():
                 cells += ["%.0f" % a if a else "not reached", "%.1f" % (u / a) if u and a else "-"]
             print("| " + " | ".join(cells) + " |")
         print()
-        # The relocated series against uniform refinement relocated the same way: the share of
-        # the gain that is the subdivision's own.
+        # Uniform refinement relocated (default floor) against plain uniform refinement: the
+        # relocation's own gain; and the relocated series at the default floor against it: the
+        # subdivision's own share when both relocate.
         rcurve = [(n, e) for n, e, _, _ in relocated]
-        moved = [label for label in acurves if "relocated" in label]
-        print("| target L2 error | uniform, relocated tets | " +
+        moved = [label for label in acurves if "relocated" in label and "floor" not in label]
+        print("| target L2 error | uniform, relocated tets | ratio to uniform | " +
               " | ".join("%s tets | ratio" % label.split(" >")[0] for label in moved) + " |")
-        print("|---:|---:|" + "---:|---:|" * len(moved))
+        print("|---:|---:|---:|" + "---:|---:|" * len(moved))
         for k in range(1, 5):
             target = hi * (lo / hi) ** (k / 4.0)
             u = tets_for(rcurve, target)
-            cells = ["%.3f" % target, "%.0f" % u if u else "not reached"]
+            plain = tets_for(ucurve, target)
+            cells = ["%.3f" % target, "%.0f" % u if u else "not reached",
+                     "%.1f" % (plain / u) if u and plain else "-"]
             for label in moved:
                 a = tets_for(acurves[label], target)
                 cells += ["%.0f" % a if a else "not reached", "%.1f" % (u / a) if u and a else "-"]

@@ -158,7 +158,7 @@ public:
    * front's restrictions, or one exact intersection test) per input face, counting at least 250
    * faces; default 2000. A run that uses it up fails and the next retry variant starts; when every
    * variant has failed the filter reports an error. A run also fails early when it stalls: under
-   * 90 % of the volume filled and less than 1 % more over the last eighth of the budget.
+   * 90 % of the volume filled and less than 0.25 % more over the last thirty-second of the budget.
    * Successful runs take 40 to 2000 per face; the budget bounds the time a surface the mesher
    * cannot handle takes to be refused, and being a count rather than a clock, the outcome does
    * not depend on the machine.
@@ -348,8 +348,8 @@ public:
    * search, its value sampled again at the new position. No tetrahedron is added and the
    * connectivity is unchanged. A move is kept only when every tetrahedron around the point
    * stays positive (exact test) and keeps a radius ratio of at least
-   * min(RelocationQualityFloor, its own before the move): no tetrahedron is made worse than
-   * the floor, and one already below it is never made worse. With subdivision it reaches a
+   * min(RelocationQualityFloor, its own before the move): no tetrahedron is pushed below the
+   * floor, and one already below it is never made worse. With subdivision it reaches a
    * given L2 error with several times fewer tetrahedra (README, scripts/perfusion_benchmark.py).
    * Field data RelocatedPoints counts the points moved.
    */

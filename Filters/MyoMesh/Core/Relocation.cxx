@@ -7,9 +7,10 @@
 // that.
 //
 // Why this search: the star's error is smooth in the point's position but has no closed-form
-// gradient (the field is an image), so a compass search (six axis directions, the step halved
-// four times from a quarter of the point's shortest edge) finds a local minimum with a few dozen
-// evaluations and no tuning per image. Why the quality floor, and per tetrahedron: the error
+// gradient (the field is an image), so a compass search (six axis directions, four step sizes
+// from a quarter of the point's shortest edge down to a thirty-second) finds a local minimum with
+// a few dozen evaluations (43 per point in the first pass of the core test) and no tuning per
+// image. Why the quality floor, and per tetrahedron: the error
 // alone would flatten the tetrahedra across the wall without bound, and a floor on the star's
 // worst tetrahedron only (tried) lets every other one sink to it once the star has one bad
 // tetrahedron (threshold 0.6 on the blurred image: the smallest dihedral angle 1.03 -> 0.12
@@ -165,7 +166,9 @@ private:
         v[k] = tet[k] == p ? &x : &mesh.points[tet[k]];
         f[k] = tet[k] == p ? fx : mesh.values[tet[k]];
       }
-      error += SignedVolume(*v[0], *v[1], *v[2], *v[3]) * this->MeanSquaredMiss(v, f);
+      // Clamped: a tetrahedron positive by the exact test can still round to a volume <= 0 when
+      // it is nearly flat, and a negative term would break the early exit's monotone sum.
+      error += std::max(0.0, SignedVolume(*v[0], *v[1], *v[2], *v[3])) * this->MeanSquaredMiss(v, f);
       if (error >= bound)
       {
         break;
@@ -216,7 +219,7 @@ private:
           v[k] = &this->Mesh.points[tet[k]];
           f[k] = this->Mesh.values[tet[k]];
         }
-        total += SignedVolume(*v[0], *v[1], *v[2], *v[3]) * this->MeanSquaredMiss(v, f);
+        total += std::max(0.0, SignedVolume(*v[0], *v[1], *v[2], *v[3])) * this->MeanSquaredMiss(v, f);
       }
     }
     return total;

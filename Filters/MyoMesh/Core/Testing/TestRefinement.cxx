@@ -423,7 +423,7 @@ int main()
               << "); smallest radius ratio " << smallestRadiusRatio(bent) << " -> "
               << smallestRadiusRatio(moved) << "; valid " << mr.valid << "\n" << mr.message;
     MYOMESH_CHECK(rs.candidates > 0 && rs.moved > 0);
-    MYOMESH_CHECK(after < 0.95 * before); // measured: 8 % lower on this constant-curvature field
+    MYOMESH_CHECK(after < 0.95 * before); // measured: 10.5 % lower on this constant-curvature field
     MYOMESH_CHECK(rs.errorAfter < rs.errorBefore);
     MYOMESH_CHECK(mr.valid);
     MYOMESH_CHECK(moved.tets == bent.tets);

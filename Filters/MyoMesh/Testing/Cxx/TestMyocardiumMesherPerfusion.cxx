@@ -198,6 +198,32 @@ void TestSampling()
       CHECK(Field(mesh, "NumberOfRefinedTetrahedra") > 0, "refinement happened");
     }
   }
+  // An extent that does not start at 0 (a cropped image): the same box, the voxel index offset.
+  {
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    const int shift[3] = { 5, -3, 7 };
+    image->SetExtent(shift[0], shift[0] + dims[0] - 1, shift[1], shift[1] + dims[1] - 1, shift[2],
+      shift[2] + dims[2] - 1);
+    image->SetOrigin(origin[0] - 2.0 * shift[0], origin[1] - 2.0 * shift[1], origin[2] - 2.0 * shift[2]);
+    image->SetSpacing(2.0, 2.0, 2.0);
+    vtkNew<vtkDoubleArray> values;
+    values->SetName("Counts");
+    values->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      image->GetPoint(i, x);
+      values->SetTuple1(i, f(x));
+    }
+    image->GetPointData()->SetScalars(values);
+    Run run(phantom.source, image);
+    run.mesher->SetMaximumSubdivisionLevel(0);
+    vtkUnstructuredGrid* mesh = run.Update();
+    const double worst = WorstSamplingError(mesh, f);
+    std::cout << "linear field, extent from (5, -3, 7): worst relative error " << worst << "\n";
+    CHECK(!run.errors->GetError() && worst < 1e-12, "linear field sampled exactly (shifted extent)");
+    CHECK(Field(mesh, "PointsOutsidePerfusion") == 0, "all points inside (shifted extent)");
+  }
   // Oblique image: rotated about z by 30 degrees and about x by 20 degrees, larger so the
   // rotated box still holds the ventricle. Ignoring the direction would sample another place.
   {
@@ -506,7 +532,10 @@ void TestPhantom()
   vtkDataArray* counts = after->GetPointData()->GetArray("Perfusion");
   vtkImageData* image = source->GetPerfusion();
   vtkDataArray* voxels = image->GetPointData()->GetScalars();
-  vtkIdType movedPoints = 0, wrongSamples = 0, movedSurfacePoints = 0;
+  vtkDataArray* percent = after->GetPointData()->GetArray("PerfusionPercent");
+  vtkDataArray* inside = after->GetPointData()->GetArray("PerfusionValid");
+  const double reference = Field(after, "PerfusionReference");
+  vtkIdType movedPoints = 0, wrongSamples = 0, movedSurfacePoints = 0, wrongPercent = 0;
   for (vtkIdType i = 0; label && counts && i < after->GetNumberOfPoints(); ++i)
   {
     double x[3], y[3];
@@ -534,7 +563,12 @@ void TestPhantom()
       expected += w * voxels->GetTuple1(image->ComputePointId(c));
     }
     wrongSamples += std::abs(counts->GetTuple1(i) - expected) > 1e-9 * std::abs(expected);
+    // The field the mesh carries (what relocation optimised) is the same sample, normalised.
+    wrongPercent += !percent || !inside || inside->GetTuple1(i) != 1 ||
+      std::abs(percent->GetTuple1(i) - 100.0 * counts->GetTuple1(i) / reference) >
+        1e-12 * std::abs(percent->GetTuple1(i));
   }
+  CHECK(wrongPercent == 0, "moved points' PerfusionPercent and PerfusionValid");
   CHECK(movedPoints == Field(after, "RelocatedPoints"), "the points that moved are those counted");
   CHECK(movedSurfacePoints == 0, "no surface or base-ring point moves");
   CHECK(wrongSamples == 0, "moved points sampled where they are");
