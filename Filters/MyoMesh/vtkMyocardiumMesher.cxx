@@ -588,7 +588,13 @@ int vtkMyocardiumMesher::RequestData(
     {
       myomesh::RelocationOptions relocateOptions;
       relocateOptions.qualityFloor = this->RelocationQualityFloor;
-      relocation = myomesh::RelocateInteriorPoints(work, relocateOptions, percent);
+      myomesh::MesherCallbacks relocationCallbacks = callbacks;
+      relocationCallbacks.progress = [this](double f) { this->UpdateProgress(0.95 + 0.04 * f); };
+      relocation = myomesh::RelocateInteriorPoints(work, relocateOptions, percent, relocationCallbacks);
+      if (relocation.aborted)
+      {
+        return 1; // cancelled, as in meshing: an empty output and no error
+      }
       relocated = true;
       counts.clear();
       valid.clear();

@@ -25,6 +25,35 @@ def check(condition, message):
         failures.append(message)
 
 
+def aborted_run_output(mesher, above, what):
+    """Updates `mesher` with an observer that aborts once its progress passes `above` (what
+    ParaView's Cancel does), capturing VTK's messages; checks there is no mesh and no message."""
+    mesher.AddObserver(vtkCommand.ProgressEvent,
+                       lambda algorithm, event: algorithm.GetProgress() > above and algorithm.SetAbortExecute(1))
+    messages = vtkStringOutputWindow()
+    previous = vtkOutputWindow.GetInstance()
+    vtkOutputWindow.SetInstance(messages)
+    try:
+        mesher.Update()
+    finally:
+        vtkOutputWindow.SetInstance(previous)
+    check(mesher.GetOutput().GetNumberOfCells() == 0,
+          "%s still gave %d tetrahedra" % (what, mesher.GetOutput().GetNumberOfCells()))
+    check(messages.GetOutput() == "", "%s printed: %s" % (what, messages.GetOutput()))
+
+
+def update_recording_progress(mesher, what):
+    """Updates `mesher`, recording its progress events; checks they never go backwards and end
+    at 1; returns them."""
+    progress = []
+    mesher.AddObserver(vtkCommand.ProgressEvent,
+                       lambda algorithm, event: progress.append(algorithm.GetProgress()))
+    mesher.Update()
+    check(len(progress) >= 3 and progress[-1] == 1.0, "%s progress events: %s" % (what, progress[:10]))
+    check(all(a <= b for a, b in zip(progress, progress[1:])), "%s progress goes backwards" % what)
+    return progress
+
+
 def phantom_mesher():
     """Phantom -> mesher; both returned, since VTK 9.2 Python crashes when a connected source is
     only referenced by the pipeline."""
@@ -105,41 +134,35 @@ def main():
     # Abort from a progress observer (what ParaView's Cancel does): no mesh, and no error
     # (a cancelled run is no failure of the pipeline).
     source2, aborting = phantom_mesher()
-    aborting.AddObserver(vtkCommand.ProgressEvent,
-                         lambda algorithm, event: algorithm.GetProgress() > 0.2
-                         and algorithm.SetAbortExecute(1))
-    messages = vtkStringOutputWindow()
-    previous = vtkOutputWindow.GetInstance()
-    vtkOutputWindow.SetInstance(messages)
-    try:
-        aborting.Update()
-    finally:
-        vtkOutputWindow.SetInstance(previous)
-    check(aborting.GetOutput().GetNumberOfCells() == 0,
-          "an aborted run still gave %d tetrahedra" % aborting.GetOutput().GetNumberOfCells())
-    check(messages.GetOutput() == "", "an aborted run printed: " + messages.GetOutput())
+    aborted_run_output(aborting, 0.2, "an aborted run")
 
     # The quality mode meshes with lattice points through the wall, then refines and smooths: its
     # progress only goes forwards, and an abort late in it still gives no mesh.
     source4, quality = phantom_mesher()
     quality.SetTargetDihedralAngle(18.0)
-    quality_progress = []
-    quality.AddObserver(vtkCommand.ProgressEvent,
-                        lambda algorithm, event: quality_progress.append(algorithm.GetProgress()))
-    quality.Update()
+    update_recording_progress(quality, "quality mode")
     wall = quality.GetOutput().GetFieldData().GetArray("WallPoints")
     check(wall is not None and wall.GetValue(0) > 0, "the quality mode used no wall points")
-    check(len(quality_progress) >= 3 and quality_progress[-1] == 1.0,
-          "quality mode progress events: %s" % quality_progress[:10])
-    check(all(a <= b for a, b in zip(quality_progress, quality_progress[1:])),
-          "quality mode progress goes backwards")
     source5, late = phantom_mesher()
     late.SetTargetDihedralAngle(18.0)
-    late.AddObserver(vtkCommand.ProgressEvent,
-                     lambda algorithm, event: algorithm.GetProgress() > 0.6 and algorithm.SetAbortExecute(1))
-    late.Update()
-    check(late.GetOutput().GetNumberOfCells() == 0,
-          "a quality run aborted in its second half still gave %d tetrahedra" % late.GetOutput().GetNumberOfCells())
+    aborted_run_output(late, 0.6, "a quality run aborted in its second half")
+
+    # Relocation reports progress between 0.95 and 0.99 and stops on an abort there: no mesh.
+    def relocating():
+        source, mesher = phantom_mesher()
+        mesher.SetPerfusionConnection(source.GetOutputPort(2))
+        mesher.SetSubdivisionCriterionToInterpolationError()
+        mesher.SetMaximumSubdivisionLevel(8)
+        mesher.RelocateInteriorPointsOn()
+        return source, mesher
+    source6, moving = relocating()
+    moving_progress = update_recording_progress(moving, "relocating run")
+    relocated = moving.GetOutput().GetFieldData().GetArray("RelocatedPoints")
+    check(relocated is not None and relocated.GetValue(0) > 0, "the relocating run moved no point")
+    check(len([f for f in moving_progress if 0.95 < f < 1.0]) >= 2,
+          "no progress during relocation: %s" % moving_progress[-10:])
+    source7, stopping = relocating()
+    aborted_run_output(stopping, 0.955, "a run aborted during relocation")
 
     # A stopped run: partial mesh and the front with exactly one active face.
     source3, stopped = phantom_mesher()

@@ -40,10 +40,12 @@ constexpr double kRule[8][4] = { { 0.625, 0.125, 0.125, 0.125 }, { 0.125, 0.625,
 class Relocator
 {
 public:
-  Relocator(RefinableMesh& mesh, const RelocationOptions& options, const FieldSampler& sample)
+  Relocator(RefinableMesh& mesh, const RelocationOptions& options, const FieldSampler& sample,
+    const MesherCallbacks& callbacks)
     : Mesh(mesh)
     , Options(options)
     , Sample(sample)
+    , Callbacks(callbacks)
   {
     this->Stars.resize(mesh.points.size());
     for (Id t = 0; t < static_cast<Id>(mesh.tets.size()); ++t)
@@ -72,11 +74,25 @@ public:
     }
     this->Stats.candidates = static_cast<Id>(interior.size());
     this->Stats.errorBefore = this->TotalError(interior);
-    for (int sweep = 0; sweep < this->Options.sweeps; ++sweep)
+    const double work = static_cast<double>(interior.size()) * std::max(1, this->Options.sweeps);
+    for (int sweep = 0; sweep < this->Options.sweeps && !this->Stats.aborted; ++sweep)
     {
       bool anyMoved = false;
-      for (Id p : interior)
+      for (std::size_t k = 0; k < interior.size(); ++k)
       {
+        const Id p = interior[k];
+        if (k % 256 == 0)
+        {
+          if (this->Callbacks.abort && this->Callbacks.abort())
+          {
+            this->Stats.aborted = true;
+            break;
+          }
+          if (this->Callbacks.progress)
+          {
+            this->Callbacks.progress((sweep * static_cast<double>(interior.size()) + k) / work);
+          }
+        }
         if (triedAt[p] >= 0 && !this->StarMovedSince(p, triedAt[p], movedAt))
         {
           continue;
@@ -300,15 +316,16 @@ private:
   RefinableMesh& Mesh;
   const RelocationOptions& Options;
   const FieldSampler& Sample;
+  const MesherCallbacks& Callbacks;
   RelocationStats Stats;
   std::vector<std::vector<Id>> Stars;
 };
 }
 
-RelocationStats RelocateInteriorPoints(
-  RefinableMesh& mesh, const RelocationOptions& options, const FieldSampler& sample)
+RelocationStats RelocateInteriorPoints(RefinableMesh& mesh, const RelocationOptions& options,
+  const FieldSampler& sample, const MesherCallbacks& callbacks)
 {
-  Relocator relocator(mesh, options, sample);
+  Relocator relocator(mesh, options, sample, callbacks);
   return relocator.Run();
 }
 }

@@ -3,6 +3,7 @@
 // tetrahedron is added, the connectivity and both surfaces stay as they are. Plain C++, no VTK.
 #pragma once
 
+#include "Mesher.h"
 #include "Refinement.h"
 
 namespace myomesh
@@ -29,12 +30,13 @@ struct RelocationStats
   // interior points, before and after.
   double errorBefore = 0.0;
   double errorAfter = 0.0;
+  bool aborted = false; // callbacks.abort said stop; the points moved so far stay moved
 };
 
 // Moves the points labelled Interior (ids from mesh.numberOfShellPoints on; the shell's points
 // and every point on a boundary face stay where they are) to lower the squared L2 error of the
 // interpolant over their star, each new position's value sampled from the field. Deterministic:
-// points in id order, a fixed search pattern.
-RelocationStats RelocateInteriorPoints(
-  RefinableMesh& mesh, const RelocationOptions& options, const FieldSampler& sample);
+// points in id order, a fixed search pattern. Progress (0..1) and abort polls every 256 points.
+RelocationStats RelocateInteriorPoints(RefinableMesh& mesh, const RelocationOptions& options,
+  const FieldSampler& sample, const MesherCallbacks& callbacks = {});
 }
