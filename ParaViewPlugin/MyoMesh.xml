@@ -644,8 +644,9 @@
         <Documentation>
           After subdivision, move the interior points (never a point of either surface or the
           base ring) to where the mesh interpolates the image best, one at a time, each sampled
-          again where it lands. No tetrahedron is added. Reaches a given L2 error with several
-          times fewer tetrahedra. Field data RelocatedPoints counts the points moved.
+          again where it lands. No tetrahedron is added. With subdivision it reaches a given L2
+          error with several times fewer tetrahedra than uniform refinement. Field data
+          RelocatedPoints counts the points moved.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RelocationQualityFloor"

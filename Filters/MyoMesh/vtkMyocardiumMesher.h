@@ -26,7 +26,7 @@
  *  - Sampling: trilinear interpolation at every mesh point, in world coordinates, in double
  *    precision: the point goes through the image's origin, spacing and direction matrix
  *    (TransformPhysicalPointToContinuousIndex), so oblique images are sampled in the right place;
- *    the weights are vtkVoxel's shape functions. (vtkImageInterpolator is not used: it quantises
+ *    the weights are vtkVoxel's shape functions (written out). (vtkImageInterpolator is not used: it quantises
  *    positions to 2^-16 voxel, about 1e-5 relative error on a linear field.)
  *    Any scalar type. The array is PerfusionArrayName when set, else the active point scalars; it
  *    must be a one-component point array without NaN or infinite voxels (an error otherwise:
@@ -47,10 +47,15 @@
  *    The reference stays fixed during refinement.
  *  - Adaptive subdivision (MaximumSubdivisionLevel > 0): tetrahedra whose PerfusionVariance exceeds
  *    PerfusionVarianceThreshold (or, with SubdivisionCriterion INTERPOLATION_ERROR, whose edges
- *    miss the image at their midpoints by more than InterpolationErrorThreshold) are bisected across their longest edge with conforming closure
- *    (myomesh::RefineInhomogeneous), new points sampled from the image; new boundary points lie on
- *    the input triangles (boundary faces become a refinement of them). Refined tetrahedra get
- *    Origin 5 (myomesh::TetOrigin::Refined).
+ *    miss the image at their midpoints by more than InterpolationErrorThreshold) are bisected
+ *    (across their longest edge, or with SubdivisionEdge LARGEST_ERROR_EDGE the edge missed most)
+ *    with conforming closure (myomesh::RefineInhomogeneous), new points sampled from the image;
+ *    new boundary points lie on the input triangles (boundary faces become a refinement of them).
+ *    Refined tetrahedra get Origin 5 (myomesh::TetOrigin::Refined).
+ *  - Relocation (RelocateInteriorPoints, off by default; myomesh::RelocateInteriorPoints): after
+ *    subdivision, the interior points move to where the mesh interpolates the image best, each
+ *    sampled again; no tetrahedron added, surfaces untouched. Skipped, like subdivision, when the
+ *    mesh is incomplete (MaximumNumberOfSteps).
  *  - Quantification (field data, exact integration of the piecewise-linear PerfusionPercent, no
  *    sampling): MyocardialVolumeML, DefectVolumeML and DefectExtent (% of the myocardium below
  *    DefectThreshold % of the reference), DefectSeverity (mean deficit 100 - PerfusionPercent

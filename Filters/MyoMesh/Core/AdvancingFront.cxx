@@ -280,7 +280,7 @@ void FrontMesher::CheckProgress()
   // the volume over the last thirty-second of the budget (the rate of 1 % per eighth) fails now,
   // as if exhausted. The short window: an eighth (the rule until 2026-12-20) let the runs that
   // stall early spend three thirty-seconds more for nothing (land-xl 20 % of its budget, now
-  // 11 %; traced on the same 30 cases, 53 runs), while the slowest successful run still gains
+  // 11 %; traced on 38 default runs, 53 front runs), while the slowest successful run still gains
   // 0.72 % in its slowest thirty-second (the benchmark's ico-m at 15 % filled), 2.9 times the
   // threshold. Its best fraction, not the current one: growing a cavity removes tets, and that is
   // not a stall. In candidate tests, not seconds, so that the outcome is the same on every
