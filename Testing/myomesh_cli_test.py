@@ -323,11 +323,12 @@ def mode_phantom_default(myomesh, workdir):
               "the Delaunay start")
         check(summary.get("UnrecoveredShellEdges") == 0, "the phantom left shell edges unrecovered")
     # A work budget too small for any run that needs the front (two UV spheres: their Delaunay
-    # cells miss shell edges the recovery does not put back; with theta 20 and phi 9 inside it
-    # now puts back all): every variant fails, the tool says why, and no mesh.
+    # cells miss shell edges the recovery does not put back, also on the turned coordinates of
+    # the last variants; with theta 20 and phi 9 inside it puts back all, with theta 24 and phi
+    # 10/12 the turned ones do): every variant fails, the tool says why, and no mesh.
     endo, epi = os.path.join(workdir, "budget-endo.vtp"), os.path.join(workdir, "budget-epi.vtp")
-    write_polydata(sphere(10.0, theta=24, phi=10), endo)
-    write_polydata(sphere(20.0, theta=24, phi=12), epi)
+    write_polydata(sphere(10.0, theta=32, phi=10), endo)
+    write_polydata(sphere(20.0, theta=32, phi=12), epi)
     output = os.path.join(workdir, "budget.vtu")
     result = run(myomesh, ["--endo", endo, "--epi", epi, "--max-tests-per-face", "1", "-o", output],
                  workdir)

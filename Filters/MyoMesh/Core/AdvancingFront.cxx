@@ -1665,10 +1665,12 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     bool frontPoints;
     bool anyPositive = false;
     bool recover = false; // a Delaunay start with the shell edges recovered
+    int axes = 0;         // MesherOptions::delaunayAxes
     bool operator==(const Variant& v) const
     {
       return clearance == v.clearance && seedOffset == v.seedOffset && method == v.method &&
-        frontPoints == v.frontPoints && anyPositive == v.anyPositive && recover == v.recover;
+        frontPoints == v.frontPoints && anyPositive == v.anyPositive && recover == v.recover &&
+        axes == v.axes;
     }
   };
   const double c = options.frontClearance;
@@ -1732,6 +1734,19 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       }
     }
   }
+  if (options.retryFailedRuns && options.recoverBoundary)
+  {
+    // Last, the recovered Delaunay start with the coordinates in the five other orders
+    // (RecoveredTriangulation): staggered LVs with 8 points per ring and 24, 27, 28 or 30 rings
+    // left 1-4 shell edges missing that every variant above failed to close; with the axes in
+    // another order each of them meshes (8 x 27 only with x and z or y and z swapped; measured
+    // 2026-12-20, README *Measured*, "Staggered LVs").
+    const Method d = Method::DelaunayThenFront;
+    for (const int axes : { 1, 2, 3, 4, 5 })
+    {
+      variants.push_back(Variant{ c, 0, d, true, false, true, axes });
+    }
+  }
   const int attempts = options.retryFailedRuns ? static_cast<int>(variants.size()) : 1;
   const bool quality = options.improveQuality && options.targetDihedralAngle > 0.0;
   // In the quality mode the runs are the first part of the work (0-0.7 of the progress), the
@@ -1765,11 +1780,11 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // rule, all five front runs spent theirs (12 million candidate tests each). So after one, the
   // remaining variants of that kind (method and flat-tet acceptance) are skipped (land-m: 127 s
   // -> 47 s, the same mesh).
-  std::vector<std::tuple<Method, bool, bool>> exhausted;
+  std::vector<std::tuple<Method, bool, bool, int>> exhausted;
   for (int k = 0; k < attempts; ++k)
   {
-    const std::tuple<Method, bool, bool> kind{ variants[k].method, variants[k].anyPositive,
-      variants[k].recover };
+    const std::tuple<Method, bool, bool, int> kind{ variants[k].method, variants[k].anyPositive,
+      variants[k].recover, variants[k].axes };
     if (std::find(exhausted.begin(), exhausted.end(), kind) != exhausted.end())
     {
       continue;
@@ -1784,6 +1799,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       o.frontPointRadiusRatio = 0.0;
     }
     o.recoverBoundary = variants[k].recover;
+    o.delaunayAxes = options.delaunayAxes + variants[k].axes;
     if (variants[k].anyPositive)
     {
       // Not 0: a tet so flat that its radius ratio rounds to 0 is refused even then (measured on

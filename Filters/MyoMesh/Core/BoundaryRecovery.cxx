@@ -70,13 +70,23 @@ public:
   {
   }
 
-  bool Build()
+  // `axes`: CGAL gets the coordinates in another order and with other signs (see
+  // RecoveredTriangulation); the cells are oriented by the exact test on the points themselves
+  // below, so a mirror image is as good as a rotation.
+  bool Build(int axes)
   {
     std::vector<std::pair<Kernel::Point_3, Id>> input;
     input.reserve(this->P.size());
+    static const int order[6][3] = { { 0, 1, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 0, 2, 1 },
+      { 2, 1, 0 }, { 1, 0, 2 } };
+    const int t = ((axes % 48) + 48) % 48;
+    const int* o = order[t % 6];
+    const double sx = (t / 6) & 1 ? -1.0 : 1.0, sy = (t / 6) & 2 ? -1.0 : 1.0,
+                 sz = (t / 6) & 4 ? -1.0 : 1.0;
     for (Id i = 0; i < static_cast<Id>(this->P.size()); ++i)
     {
-      input.emplace_back(Kernel::Point_3(this->P[i][0], this->P[i][1], this->P[i][2]), i);
+      const Vec3& p = this->P[i];
+      input.emplace_back(Kernel::Point_3(sx * p[o[0]], sy * p[o[1]], sz * p[o[2]]), i);
     }
     // Spatial sorting inside insert() makes the result depend only on the point set.
     Delaunay dt(input.begin(), input.end());
@@ -649,7 +659,7 @@ class RecoveredTriangulation::Impl
 {
 public:
   Impl(const std::vector<Vec3>& points, const std::vector<Tri>& faces,
-    const std::function<bool()>& abort)
+    const std::function<bool()>& abort, int axes)
     : All(points)
     , Faces(faces)
     , ShellPoints(static_cast<Id>(points.size()))
@@ -683,7 +693,7 @@ public:
       this->All.push_back(p);
     }
     this->Mesh.Incident.assign(this->All.size(), {});
-    this->Ok = this->Mesh.Build() && this->Recover(abort);
+    this->Ok = this->Mesh.Build(axes) && this->Recover(abort);
   }
 
   bool Usable(Id t) const
@@ -1928,8 +1938,8 @@ bool RecoveredTriangulation::Impl::Inside(
 }
 
 RecoveredTriangulation::RecoveredTriangulation(const std::vector<Vec3>& points,
-  const std::vector<Tri>& faces, const std::function<bool()>& abort)
-  : P(std::make_unique<Impl>(points, faces, abort))
+  const std::vector<Tri>& faces, const std::function<bool()>& abort, int axes)
+  : P(std::make_unique<Impl>(points, faces, abort, axes))
 {
 }
 

@@ -25,9 +25,15 @@ class RecoveredTriangulation
 {
 public:
   // `faces` are the shell's faces over `points`, oriented out of the domain. `abort` is polled
-  // between recoveries.
+  // between recoveries. `axes` (0-47) is the symmetry of the cube applied to the coordinates
+  // CGAL's tetrahedralization sees: axes % 6 picks their order (xyz, yzx, zxy, xzy, zyx, yxz),
+  // the bits of axes / 6 flip the signs of the first, second and third. It is exact, so the
+  // geometry and every predicate are the same, but where points are cospherical CGAL breaks the
+  // tie by their lexicographic order, which this changes. A different tetrahedralization misses
+  // other shell edges, and one a recovery cannot finish from one start it may finish from
+  // another.
   RecoveredTriangulation(const std::vector<Vec3>& points, const std::vector<Tri>& faces,
-    const std::function<bool()>& abort = {});
+    const std::function<bool()>& abort = {}, int axes = 0);
   ~RecoveredTriangulation();
 
   // False when there is no 3D triangulation (fewer than four points not in one plane, or

@@ -42,8 +42,8 @@ using Delaunay = delaunay::Triangulation;
 
 bool FrontMesher::RecoverShell()
 {
-  this->Recovery = std::make_unique<RecoveredTriangulation>(
-    this->Points, this->Input.faces, [this]() { return this->Aborted(); });
+  this->Recovery = std::make_unique<RecoveredTriangulation>(this->Points, this->Input.faces,
+    [this]() { return this->Aborted(); }, this->Options.delaunayAxes);
   if (!this->Recovery->Valid())
   {
     this->Recovery.reset();

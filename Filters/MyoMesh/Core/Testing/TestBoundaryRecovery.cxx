@@ -285,6 +285,41 @@ void CheckStaggered(int around, int rings)
   MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
 }
 
+// A staggered LV with 8 points per ring and 24 rings: the recovered Delaunay start leaves 2 shell
+// edges missing and fails, and so does every variant of the mesher's first sequence. On the
+// coordinates in another order (an exact symmetry: the same geometry, other ties broken where
+// points are cospherical) the recovery puts every edge back, and the mesher's last variants
+// use that: it meshes, valid.
+void CheckTurnedAxes()
+{
+  Shell shell;
+  std::string error;
+  MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, 24),
+    myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, 26), shell, error));
+  RecoveredTriangulation plain(shell.points, shell.faces);
+  RecoveredTriangulation turned(shell.points, shell.faces, {}, 1);
+  const RecoveryStats& p = plain.Stats();
+  const RecoveryStats& q = turned.Stats();
+  std::cout << "staggered LV 8x24 / 8x26: " << p.missingEdges - p.recoveredEdges
+            << " shell edges left missing, " << q.missingEdges - q.recoveredEdges
+            << " on the turned coordinates\n";
+  MYOMESH_CHECK(plain.Valid() && turned.Valid());
+  MYOMESH_CHECK(p.missingEdges > p.recoveredEdges && q.missingEdges == q.recoveredEdges);
+  MesherOptions one;
+  one.method = Method::DelaunayThenFront;
+  one.retryFailedRuns = false;
+  MeshResult mesh;
+  MYOMESH_CHECK(!MeshShell(shell, one, mesh, error));
+  one.delaunayAxes = 1;
+  MYOMESH_CHECK(MeshShell(shell, one, mesh, error));
+  MYOMESH_CHECK(mesh.complete && ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
+  MeshResult byDefault;
+  MYOMESH_CHECK(MeshShell(shell, MesherOptions(), byDefault, error));
+  MYOMESH_CHECK(byDefault.complete && ValidateMesh(byDefault.points, byDefault.tets, shell.faces).valid);
+  std::cout << "  meshed by default after " << byDefault.stats.attempts << " runs, "
+            << byDefault.tets.size() << " tets\n";
+}
+
 // Our own phantom's surfaces (rings turned by half a step) miss nothing: the recovery has nothing
 // to do and the Delaunay cells inside are already a valid mesh.
 void CheckPhantom()
@@ -320,6 +355,7 @@ int main()
   CheckStaggered(12, 14);
   CheckStaggered(16, 18);
   CheckStaggered(8, 19);
+  CheckTurnedAxes();
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
 }
