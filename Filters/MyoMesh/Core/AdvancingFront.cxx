@@ -1739,7 +1739,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     // Last, the recovered Delaunay start with the coordinates in the five other orders
     // (RecoveredTriangulation): staggered LVs with 8 points per ring and 24, 27, 28 or 30 rings
     // left 1-4 shell edges missing that every variant above failed to close; with the axes in
-    // another order each of them meshes (8 x 27 only with x and z or y and z swapped; measured
+    // another order each of them meshes (8 x 27 only with y and z or x and y swapped; measured
     // 2026-12-20, README *Measured*, "Staggered LVs").
     const Method d = Method::DelaunayThenFront;
     for (const int axes : { 1, 2, 3, 4, 5 })
@@ -1778,7 +1778,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   std::string first;
   // A run that spends its whole work budget is thrashing, not unlucky: on land-m, before this
   // rule, all five front runs spent theirs (12 million candidate tests each). So after one, the
-  // remaining variants of that kind (method and flat-tet acceptance) are skipped (land-m: 127 s
+  // remaining variants of that kind (method, flat-tet acceptance, recovery and axes) are skipped (land-m: 127 s
   // -> 47 s, the same mesh).
   std::vector<std::tuple<Method, bool, bool, int>> exhausted;
   for (int k = 0; k < attempts; ++k)
@@ -1799,7 +1799,9 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       o.frontPointRadiusRatio = 0.0;
     }
     o.recoverBoundary = variants[k].recover;
-    o.delaunayAxes = options.delaunayAxes + variants[k].axes;
+    // The other orders keep the signs options.delaunayAxes asks for.
+    const int base = options.delaunayAxes;
+    o.delaunayAxes = base - base % 6 + (base % 6 + variants[k].axes) % 6;
     if (variants[k].anyPositive)
     {
       // Not 0: a tet so flat that its radius ratio rounds to 0 is refused even then (measured on

@@ -88,7 +88,8 @@ public:
       const Vec3& p = this->P[i];
       input.emplace_back(Kernel::Point_3(sx * p[o[0]], sy * p[o[1]], sz * p[o[2]]), i);
     }
-    // Spatial sorting inside insert() makes the result depend only on the point set.
+    // Spatial sorting inside insert() makes the result depend only on the point set and on
+    // `axes`, not on the points' order.
     Delaunay dt(input.begin(), input.end());
     if (dt.dimension() < 3 || dt.number_of_vertices() != this->P.size())
     {

@@ -27,7 +27,7 @@ public:
   // `faces` are the shell's faces over `points`, oriented out of the domain. `abort` is polled
   // between recoveries. `axes` (0-47) is the symmetry of the cube applied to the coordinates
   // CGAL's tetrahedralization sees: axes % 6 picks their order (xyz, yzx, zxy, xzy, zyx, yxz),
-  // the bits of axes / 6 flip the signs of the first, second and third. It is exact, so the
+  // the bits of axes / 6 flip the signs of the first, second and third coordinate in that order. It is exact, so the
   // geometry and every predicate are the same, but where points are cospherical CGAL breaks the
   // tie by their lexicographic order, which this changes. A different tetrahedralization misses
   // other shell edges, and one a recovery cannot finish from one start it may finish from

@@ -86,9 +86,10 @@ struct MesherOptions
   // The Delaunay start puts back the shell edges its cells miss (BoundaryRecovery.h) before it
   // keeps the cells inside; false keeps only the Delaunay cells themselves (a retry variant).
   bool recoverBoundary = true;
-  // The Delaunay start's tetrahedralization is computed on the coordinates in another order and
-  // with other signs (0-47; RecoveredTriangulation): the same geometry, other ties broken. The
-  // last retry variants add 1-5 to it (the other orders of the axes).
+  // The recovered Delaunay start's tetrahedralization (recoverBoundary; the plain start and the
+  // cavity fills are not affected) is computed on the coordinates in another order and with
+  // other signs (0-47; RecoveredTriangulation): the same geometry, other ties broken. The last
+  // retry variants use the five other orders of the axes, with its signs.
   int delaunayAxes = 0;
 };
 
