@@ -498,8 +498,7 @@ int vtkMyocardiumMesher::RequestData(
   double reference = 0.0;
   myomesh::RefinementStats refinement;
   bool refined = false;
-  myomesh::RelocationStats relocation;
-  bool relocated = false;
+  myomesh::RelocationStats relocation; // all zero when relocation is off
   auto sampleRange = [&](std::size_t first) {
     for (std::size_t i = first; i < work.points.size(); ++i)
     {
@@ -595,7 +594,6 @@ int vtkMyocardiumMesher::RequestData(
       {
         return 1; // cancelled, as in meshing: an empty output and no error
       }
-      relocated = true;
       counts.clear();
       valid.clear();
       sampleRange(0); // the moved points' counts and flags
@@ -725,7 +723,7 @@ int vtkMyocardiumMesher::RequestData(
     AddFieldValue<vtkIdTypeArray>(fd, "RefinementBoundarySplits", refinement.boundarySplits);
     AddFieldValue<vtkIdTypeArray>(fd, "RefinementPasses", refinement.passes);
     AddFieldValue<vtkIdTypeArray>(fd, "Refined", refined ? 1 : 0);
-    AddFieldValue<vtkIdTypeArray>(fd, "RelocatedPoints", relocated ? relocation.moved : 0);
+    AddFieldValue<vtkIdTypeArray>(fd, "RelocatedPoints", relocation.moved);
   }
 
   if (!mesh.complete)

@@ -19,6 +19,7 @@
 
 #include "Predicates.h"
 #include "Quality.h"
+#include "VectorMath.h"
 
 #include <algorithm>
 #include <array>
@@ -73,7 +74,6 @@ public:
       }
     }
     this->Stats.candidates = static_cast<Id>(interior.size());
-    this->Stats.errorBefore = this->TotalError(interior);
     const double work = static_cast<double>(interior.size()) * std::max(1, this->Options.sweeps);
     for (int sweep = 0; sweep < this->Options.sweeps && !this->Stats.aborted; ++sweep)
     {
@@ -113,7 +113,6 @@ public:
     {
       this->Stats.moved += movedAt[p] > 0 ? 1 : 0;
     }
-    this->Stats.errorAfter = this->TotalError(interior);
     return this->Stats;
   }
 
@@ -133,31 +132,28 @@ private:
     return false;
   }
 
-  // Whether every tetrahedron around p stays positive with p at x and keeps a radius ratio of
-  // at least floors[i] (i: its place in p's star); with floors null, fills them instead with
-  // min(qualityFloor, the radius ratio now).
-  bool StarShape(Id p, const Vec3& x, std::vector<double>* fill, const std::vector<double>* floors) const
+  // The corners of tet t with its vertex p at x.
+  std::array<const Vec3*, 4> Corners(Id t, Id p, const Vec3& x) const
   {
-    const RefinableMesh& mesh = this->Mesh;
+    const Tet& tet = this->Mesh.tets[t];
+    std::array<const Vec3*, 4> v;
+    for (int k = 0; k < 4; ++k)
+    {
+      v[k] = tet[k] == p ? &x : &this->Mesh.points[tet[k]];
+    }
+    return v;
+  }
+
+  // Whether every tetrahedron around p stays positive with p at x and keeps a radius ratio of
+  // at least floors[i] (i: its place in p's star).
+  bool KeepsShape(Id p, const Vec3& x, const std::vector<double>& floors) const
+  {
     const std::vector<Id>& star = this->Stars[p];
     for (std::size_t i = 0; i < star.size(); ++i)
     {
-      const Tet& tet = mesh.tets[star[i]];
-      std::array<const Vec3*, 4> v;
-      for (int k = 0; k < 4; ++k)
-      {
-        v[k] = tet[k] == p ? &x : &mesh.points[tet[k]];
-      }
-      if (exact::Orient3D(*v[0], *v[1], *v[2], *v[3]) <= 0)
-      {
-        return false;
-      }
-      const double quality = RadiusRatio(*v[0], *v[1], *v[2], *v[3]);
-      if (fill)
-      {
-        fill->push_back(std::min(this->Options.qualityFloor, quality));
-      }
-      else if (quality < (*floors)[i])
+      const std::array<const Vec3*, 4> v = this->Corners(star[i], p, x);
+      if (exact::Orient3D(*v[0], *v[1], *v[2], *v[3]) <= 0 ||
+        RadiusRatio(*v[0], *v[1], *v[2], *v[3]) < floors[i])
       {
         return false;
       }
@@ -165,26 +161,40 @@ private:
     return true;
   }
 
-  // Squared L2 error over the tetrahedra around p with p at x (value fx). It stops summing once
-  // the sum reaches `bound` (a trial that cannot win needs no more samples), so the result is
-  // exact only below it.
+  // Squared L2 error over the tetrahedra around p with p at x (value fx), by the centroids of
+  // the eight midpoint subtetrahedra. It stops summing once the sum reaches `bound` (a trial
+  // that cannot win needs no more samples), so the result is exact only below it.
   double StarError(Id p, const Vec3& x, double fx, double bound)
   {
     const RefinableMesh& mesh = this->Mesh;
     double error = 0.0;
     for (Id t : this->Stars[p])
     {
-      const Tet& tet = mesh.tets[t];
-      std::array<const Vec3*, 4> v;
+      const std::array<const Vec3*, 4> v = this->Corners(t, p, x);
       std::array<double, 4> f;
       for (int k = 0; k < 4; ++k)
       {
-        v[k] = tet[k] == p ? &x : &mesh.points[tet[k]];
-        f[k] = tet[k] == p ? fx : mesh.values[tet[k]];
+        f[k] = mesh.tets[t][k] == p ? fx : mesh.values[mesh.tets[t][k]];
+      }
+      double misses = 0.0;
+      for (const auto& b : kRule)
+      {
+        Vec3 q{ 0.0, 0.0, 0.0 };
+        double interpolated = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          for (int d = 0; d < 3; ++d)
+          {
+            q[d] += b[k] * (*v[k])[d];
+          }
+          interpolated += b[k] * f[k];
+        }
+        const double miss = interpolated - this->Sample(q);
+        misses += miss * miss;
       }
       // Clamped: a tetrahedron positive by the exact test can still round to a volume <= 0 when
       // it is nearly flat, and a negative term would break the early exit's monotone sum.
-      error += std::max(0.0, SignedVolume(*v[0], *v[1], *v[2], *v[3])) * this->MeanSquaredMiss(v, f);
+      error += std::max(0.0, SignedVolume(*v[0], *v[1], *v[2], *v[3])) * (misses / 8.0);
       if (error >= bound)
       {
         break;
@@ -193,80 +203,29 @@ private:
     return error;
   }
 
-  double MeanSquaredMiss(const std::array<const Vec3*, 4>& v, const std::array<double, 4>& f)
-  {
-    double sum = 0.0;
-    for (const auto& b : kRule)
-    {
-      Vec3 q{ 0.0, 0.0, 0.0 };
-      double interpolated = 0.0;
-      for (int k = 0; k < 4; ++k)
-      {
-        for (int d = 0; d < 3; ++d)
-        {
-          q[d] += b[k] * (*v[k])[d];
-        }
-        interpolated += b[k] * f[k];
-      }
-      const double miss = interpolated - this->Sample(q);
-      sum += miss * miss;
-    }
-    return sum / 8.0;
-  }
-
-  double TotalError(const std::vector<Id>& points)
-  {
-    std::vector<char> seen(this->Mesh.tets.size(), 0);
-    double total = 0.0;
-    for (Id p : points)
-    {
-      for (Id t : this->Stars[p])
-      {
-        if (seen[t])
-        {
-          continue;
-        }
-        seen[t] = 1;
-        const Tet& tet = this->Mesh.tets[t];
-        std::array<const Vec3*, 4> v;
-        std::array<double, 4> f;
-        for (int k = 0; k < 4; ++k)
-        {
-          v[k] = &this->Mesh.points[tet[k]];
-          f[k] = this->Mesh.values[tet[k]];
-        }
-        total += std::max(0.0, SignedVolume(*v[0], *v[1], *v[2], *v[3])) * this->MeanSquaredMiss(v, f);
-      }
-    }
-    return total;
-  }
-
   // Compass search from p's position; true when p moved.
   bool Relocate(Id p)
   {
     RefinableMesh& mesh = this->Mesh;
     Vec3 x = mesh.points[p];
     double fx = mesh.values[p];
+    // What each tet around p may not fall below: min(floor, its radius ratio now).
     std::vector<double> floors;
-    if (!this->StarShape(p, x, &floors, nullptr))
-    {
-      return false; // not expected: the mesh is valid on entry
-    }
-    double error = this->StarError(p, x, fx, std::numeric_limits<double>::infinity());
     double shortest2 = std::numeric_limits<double>::max();
     for (Id t : this->Stars[p])
     {
-      for (Id v : mesh.tets[t])
+      const std::array<const Vec3*, 4> v = this->Corners(t, p, x);
+      floors.push_back(std::min(this->Options.qualityFloor, RadiusRatio(*v[0], *v[1], *v[2], *v[3])));
+      for (Id u : mesh.tets[t])
       {
-        if (v != p)
+        if (u != p)
         {
-          const Vec3& q = mesh.points[v];
-          shortest2 = std::min(shortest2,
-            (q[0] - x[0]) * (q[0] - x[0]) + (q[1] - x[1]) * (q[1] - x[1]) +
-              (q[2] - x[2]) * (q[2] - x[2]));
+          const Vec3 d = Sub(mesh.points[u], x);
+          shortest2 = std::min(shortest2, Dot(d, d));
         }
       }
     }
+    double error = this->StarError(p, x, fx, std::numeric_limits<double>::infinity());
     bool moved = false;
     double step = 0.25 * std::sqrt(shortest2);
     for (int level = 0; level < 4; ++level, step *= 0.5)
@@ -282,7 +241,7 @@ private:
             Vec3 y = x;
             y[d] += sign * step;
             ++this->Stats.evaluations;
-            if (!this->StarShape(p, y, nullptr, &floors))
+            if (!this->KeepsShape(p, y, floors))
             {
               continue;
             }

@@ -25,11 +25,6 @@ struct RelocationStats
   Id candidates = 0; // interior points looked at (first pass)
   Id moved = 0;      // points that ended somewhere else
   Id evaluations = 0; // trial positions judged
-  // The squared L2 error of the interpolant against the field, by the relocation's own
-  // quadrature (centroids of the eight midpoint subtetrahedra), over all tetrahedra around
-  // interior points, before and after.
-  double errorBefore = 0.0;
-  double errorAfter = 0.0;
   bool aborted = false; // callbacks.abort said stop; the points moved so far stay moved
 };
 

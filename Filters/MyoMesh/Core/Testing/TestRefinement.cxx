@@ -419,12 +419,10 @@ int main()
     const double before = exactError(bent), after = exactError(moved);
     std::cout << "relocation: " << rs.moved << " of " << rs.candidates << " interior points moved ("
               << rs.evaluations << " trials); exact squared L2 error " << before << " -> " << after
-              << " (own quadrature " << rs.errorBefore << " -> " << rs.errorAfter
-              << "); smallest radius ratio " << smallestRadiusRatio(bent) << " -> "
+              << "; smallest radius ratio " << smallestRadiusRatio(bent) << " -> "
               << smallestRadiusRatio(moved) << "; valid " << mr.valid << "\n" << mr.message;
     MYOMESH_CHECK(rs.candidates > 0 && rs.moved > 0);
     MYOMESH_CHECK(after < 0.95 * before); // measured: 10.5 % lower on this constant-curvature field
-    MYOMESH_CHECK(rs.errorAfter < rs.errorBefore);
     MYOMESH_CHECK(mr.valid);
     MYOMESH_CHECK(moved.tets == bent.tets);
     Id worse = 0; // tetrahedra that end below min(floor, their radius ratio before)
