@@ -46,6 +46,17 @@ def tets_for(curve, target):
     return curve[-1][0] if curve and curve[-1][1] <= target else None
 
 
+def ratio_row(target, base, curves, extra=()):
+    """A table row: the target, the tets `base` needs, `extra` cells, then each curve's tets and
+    base's tets over them."""
+    u = tets_for(base, target)
+    cells = ["%.3f" % target, "%.0f" % u if u else "not reached"] + list(extra)
+    for curve in curves:
+        a = tets_for(curve, target)
+        cells += ["%.0f" % a if a else "not reached", "%.1f" % (u / a) if u and a else "-"]
+    return "| " + " | ".join(cells) + " |"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--myomesh", default=os.path.join(os.path.dirname(__file__), "..", "build", "bin", "myomesh"))
@@ -64,20 +75,16 @@ def main():
             j = run(args.myomesh, image + ["--variance-threshold", "-1", "--max-subdivision-level", str(level),
                                            "--relocate-points"])
             relocated.append((j["NumberOfTetrahedra"], j["PerfusionL2Error"], j["DefectExtent"], quality(j)))
-        errors = (20, 10, 5, 2.5, 1.25, 0.6, 0.3)
+        def by_error(label, extra):
+            return ("interpolation error%s > %%g" % label, "interpolation-error",
+                    "--interpolation-error-threshold", (20, 10, 5, 2.5, 1.25, 0.6, 0.3), extra)
+        largest, relocate = ["--subdivision-edge", "largest-error"], ["--relocate-points"]
         criteria = [("variance > %g", "variance", "--variance-threshold", (400, 100, 25, 5, 1, 0.2), []),
-                    ("interpolation error > %g", "interpolation-error", "--interpolation-error-threshold",
-                     errors, []),
-                    ("interpolation error, largest-error edge > %g", "interpolation-error",
-                     "--interpolation-error-threshold", errors, ["--subdivision-edge", "largest-error"]),
-                    ("interpolation error, relocated > %g", "interpolation-error",
-                     "--interpolation-error-threshold", errors, ["--relocate-points"]),
-                    ("interpolation error, largest-error edge, relocated > %g", "interpolation-error",
-                     "--interpolation-error-threshold", errors,
-                     ["--subdivision-edge", "largest-error", "--relocate-points"]),
-                    ("interpolation error, relocated, floor 0.2 > %g", "interpolation-error",
-                     "--interpolation-error-threshold", errors,
-                     ["--relocate-points", "--relocation-quality-floor", "0.2"])]
+                    by_error("", []),
+                    by_error(", largest-error edge", largest),
+                    by_error(", relocated", relocate),
+                    by_error(", largest-error edge, relocated", largest + relocate),
+                    by_error(", relocated, floor 0.2", relocate + ["--relocation-quality-floor", "0.2"])]
         adaptive = {}
         for label, criterion, option, thresholds, extra in criteria:
             adaptive[label] = []
@@ -110,14 +117,9 @@ def main():
         print("|---:|---:|" + "---:|---:|" * len(names))
         lo = max(min(e for _, e in ucurve), max(min(e for _, e in c) for c in acurves.values()))
         hi = uniform[0][1]
-        for k in range(1, 5):
-            target = hi * (lo / hi) ** (k / 4.0)
-            u = tets_for(ucurve, target)
-            cells = ["%.3f" % target, "%.0f" % u if u else "not reached"]
-            for curve in acurves.values():
-                a = tets_for(curve, target)
-                cells += ["%.0f" % a if a else "not reached", "%.1f" % (u / a) if u and a else "-"]
-            print("| " + " | ".join(cells) + " |")
+        targets = [hi * (lo / hi) ** (k / 4.0) for k in range(1, 5)]
+        for target in targets:
+            print(ratio_row(target, ucurve, acurves.values()))
         print()
         # Uniform refinement relocated (default floor) against plain uniform refinement: the
         # relocation's own gain; and the relocated series at the default floor against it: the
@@ -127,16 +129,10 @@ def main():
         print("| target L2 error | uniform, relocated tets | ratio to uniform | " +
               " | ".join("%s tets | ratio" % label.split(" >")[0] for label in moved) + " |")
         print("|---:|---:|---:|" + "---:|---:|" * len(moved))
-        for k in range(1, 5):
-            target = hi * (lo / hi) ** (k / 4.0)
-            u = tets_for(rcurve, target)
-            plain = tets_for(ucurve, target)
-            cells = ["%.3f" % target, "%.0f" % u if u else "not reached",
-                     "%.1f" % (plain / u) if u and plain else "-"]
-            for label in moved:
-                a = tets_for(acurves[label], target)
-                cells += ["%.0f" % a if a else "not reached", "%.1f" % (u / a) if u and a else "-"]
-            print("| " + " | ".join(cells) + " |")
+        for target in targets:
+            u, plain = tets_for(rcurve, target), tets_for(ucurve, target)
+            gain = "%.1f" % (plain / u) if u and plain else "-"
+            print(ratio_row(target, rcurve, [acurves[label] for label in moved], [gain]))
         print()
 
 if __name__ == "__main__":
