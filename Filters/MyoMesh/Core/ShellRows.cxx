@@ -3,6 +3,7 @@
 #include "Predicates.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -148,7 +149,9 @@ int ShellRows::Side(const Row& row, const Vec3& p) const
 
 std::vector<std::pair<double, double>> ShellRows::InsideSpans(const Row& row) const
 {
-  std::vector<double> xs;
+  // (the rounded crossing, the face's x range): a span runs from the first face's low end to
+  // the second's high end, so it holds the true crossings however the division rounded.
+  std::vector<std::array<double, 3>> xs;
   for (Id f : row.faces)
   {
     const Tri& t = this->Faces[f];
@@ -161,13 +164,13 @@ std::vector<std::pair<double, double>> ShellRows::InsideSpans(const Row& row) co
     // the face, so within its x range.
     const double lo = std::min({ a[0], b[0], c[0] }), hi = std::max({ a[0], b[0], c[0] });
     const double x = a[0] - ((row.y - a[1]) * ny + (row.z - a[2]) * nz) / nx;
-    xs.push_back(std::isfinite(x) ? std::clamp(x, lo, hi) : lo);
+    xs.push_back({ std::isfinite(x) ? std::clamp(x, lo, hi) : lo, lo, hi });
   }
   std::sort(xs.begin(), xs.end());
   std::vector<std::pair<double, double>> spans;
   for (std::size_t k = 0; k + 1 < xs.size(); k += 2)
   {
-    spans.emplace_back(xs[k], xs[k + 1]);
+    spans.emplace_back(xs[k][1], xs[k + 1][2]);
   }
   return spans;
 }

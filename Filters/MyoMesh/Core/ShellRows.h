@@ -35,10 +35,11 @@ public:
   int Side(const Row& row, const Vec3& p) const;
   // The same for any point.
   int Side(const Vec3& p) const { return this->Side(this->At(p[1], p[2]), p); }
-  // Where along x the row is inside, from the crossings' positions rounded (each kept within
-  // its face's x range): the pairs (x0, x1), (x2, x3), ... of the sorted positions. Rounding can
-  // misplace an end by a few ulps, so they bound which points are worth a Side() with a margin;
-  // they decide nothing.
+  // Where along x the row may be inside: the crossings sorted by their rounded positions, paired
+  // (0, 1), (2, 3), ..., each pair widened to its first face's low x and its second face's high
+  // x. The division that places a crossing rounds badly on a face nearly along x; the face's own
+  // x range does not, so a span holds every inside point between its crossings. The caller tries
+  // the lattice points in the spans with Side(), which decides.
   std::vector<std::pair<double, double>> InsideSpans(const Row& row) const;
 
 private:

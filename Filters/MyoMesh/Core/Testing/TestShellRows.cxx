@@ -75,7 +75,8 @@ void Check(const std::vector<Vec3>& points, const std::vector<Tri>& faces, const
   const auto inSpan = [&](double x) {
     for (const auto& span : spans)
     {
-      // A few ulps of rounding at the ends.
+      // The spans are widened to the faces' x ranges (see InsideSpans); the slack is only for
+      // the query points' own rounding.
       const double slack = 1e-9 * (std::abs(span.first) + std::abs(span.second) + 1.0);
       if (x >= span.first - slack && x <= span.second + slack)
       {
@@ -93,7 +94,7 @@ void Check(const std::vector<Vec3>& points, const std::vector<Tri>& faces, const
     {
       ++onRow;
       wrong += rows.Side(row, p) != expected;
-      wrong += (expected > 0) != inSpan(p[0]); // inside exactly where the spans say
+      wrong += expected > 0 && !inSpan(p[0]); // every inside point is in a span
     }
   }
   std::cout << what << ": " << compared << " points (" << inside << " inside) and " << onRow
