@@ -1420,18 +1420,30 @@ bool RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
     {
       return false;
     }
-    const std::vector<Vec3> points = result.points;
-    const std::vector<Tet> tets = result.tets;
-    const std::vector<TetOrigin> origins = result.tetOrigins;
+    // A state to go back to, with its adjacency: restoring it whole spares the next step a
+    // FaceNeighbours of the whole mesh.
+    struct State
+    {
+      std::vector<Vec3> points;
+      std::vector<Tet> tets;
+      std::vector<TetOrigin> origins;
+      std::vector<TetNeighbours> adjacency;
+    };
+    const auto take = [&]() { return State{ result.points, result.tets, result.tetOrigins, adjacency }; };
+    const auto restore = [&](State& state) {
+      result.points = std::move(state.points);
+      result.tets = std::move(state.tets);
+      result.tetOrigins = std::move(state.origins);
+      adjacency = std::move(state.adjacency);
+    };
+    State before = take();
     const QualityRefinementStats refined = RefineBadTets(result.points, result.tets,
       result.tetOrigins, target, budget - used, RefinementPasses, &adjacency);
     if (refined.inserted == 0)
     {
       return true;
     }
-    const std::vector<Vec3> refinedPoints = result.points;
-    const std::vector<Tet> refinedTets = result.tets;
-    const std::vector<TetOrigin> refinedOrigins = result.tetOrigins;
+    State afterRefinement = take();
     const SmoothingStats smoothed =
       SmoothInteriorPoints(result.points, result.tets, static_cast<Id>(shell.points.size()));
     ImprovementStats again;
@@ -1448,18 +1460,12 @@ bool RefineToAngle(const Shell& shell, double target, MeshResult& result, Improv
     const bool smoothingKept = !(smoothedWorst < refined.minimumDihedralAfter);
     if (!smoothingKept)
     {
-      result.points = refinedPoints;
-      result.tets = refinedTets;
-      result.tetOrigins = refinedOrigins;
-      adjacency.clear();
+      restore(afterRefinement);
     }
     const double now = smoothingKept ? smoothedWorst : refined.minimumDihedralAfter;
     if (round > 0 && !(now > worst))
     {
-      result.points = points;
-      result.tets = tets;
-      result.tetOrigins = origins;
-      adjacency.clear();
+      restore(before);
       return true;
     }
     worst = now;

@@ -136,8 +136,9 @@ struct MeshResult
   std::vector<PointLabel> pointLabels;
   std::vector<Tet> tets; // positively oriented (VTK_TETRA order)
   std::vector<TetOrigin> tetOrigins;
-  // The tets' face adjacency where the mesher has it at hand (the Delaunay start's complete
-  // recovery), else empty; the steps after meshing take it over.
+  // Internal to MeshShell: the tets' face adjacency where a run has it at hand (the Delaunay
+  // start's complete recovery, or the front's tet links, LinkedAdjacency), for the steps after
+  // meshing to take over; FinishMesh empties it, so a caller always sees it empty.
   std::vector<TetNeighbours> adjacency;
   MesherStats stats;
   bool complete = false; // false when stopped by maximumNumberOfSteps or abort
