@@ -158,7 +158,17 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
   const Vec3 centre{ (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0, (a[2] + b[2] + c[2]) / 3.0 };
   CandidateRules rules;
   rules.minimumRadiusRatio = minimumRadiusRatio;
-  std::vector<Id> near;
+  std::vector<Id> near, fresh;
+  // The lower apexes' boxes mostly hold the same vertices again. Nothing changes between the
+  // three looks (a trial point is dropped again), so a vertex that failed one look fails the
+  // next: only the new ones are tested, and the others still count as tests, so that the work
+  // limit and the stall rule see the same numbers as if they had been tested again.
+  this->ApexFailed.resize(this->Points.size(), 0);
+  if (++this->ApexCall == 0)
+  {
+    std::fill(this->ApexFailed.begin(), this->ApexFailed.end(), 0);
+    this->ApexCall = 1;
+  }
   // sqrt(2/3) h is the apex height of the regular tet on an equilateral face; lower apexes are
   // tried where the front ahead is closer than that.
   for (double factor : { 0.8165, 0.6, 0.4 })
@@ -195,10 +205,23 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
             wanted2;
       }
     });
-    const Id existing = this->BestCandidate(slot, near, rules, this->Options.objective);
+    fresh.clear();
+    for (Id v : near)
+    {
+      if (this->ApexFailed[v] != this->ApexCall)
+      {
+        fresh.push_back(v);
+      }
+    }
+    this->Stats.candidateTests += static_cast<Id>(near.size() - fresh.size());
+    const Id existing = this->BestCandidate(slot, fresh, rules, this->Options.objective);
     if (existing >= 0)
     {
       return existing;
+    }
+    for (Id v : fresh)
+    {
+      this->ApexFailed[v] = this->ApexCall;
     }
     // A new point must keep clear of the rest of the frontier, or the faces it makes only move
     // the problem into a thinner gap.

@@ -184,6 +184,9 @@ private:
   }
   std::vector<std::uint32_t> PointMarks;
   std::uint32_t CurrentPointMark = 0;
+  // IdealApex: the vertices that failed an earlier look of the current call carry its number.
+  std::vector<std::uint32_t> ApexFailed;
+  std::uint32_t ApexCall = 0;
   std::unordered_map<FaceKey, Id, FaceKeyHash> BoundaryFaces; // key -> shell face
   MesherStats Stats;
   double ShellVolume = 0.0;
