@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -82,8 +83,13 @@ private:
   static constexpr double CavityFoldCosine = 0.99939082701909576;
   // Four points whose tet is flatter than this count as coplanar for the flip.
   static constexpr double FlatRadiusRatio = 1e-6;
-  // The flattest tet the closing steps make (MesherOptions::flatRadiusRatio).
-  double Accepted() const { return M.Options.flatRadiusRatio; }
+  // The flattest tet the closing steps make: MesherOptions::flatRadiusRatio, or any exactly
+  // positive one in the last resort (AnyPositive).
+  double Accepted() const
+  {
+    return this->AnyPositive ? std::numeric_limits<double>::min() : M.Options.flatRadiusRatio;
+  }
+  bool AnyPositive = false;
   // Up to this many faces a cavity is filled by the best tet over all its faces and vertices.
   static constexpr std::size_t SmallCavity = 64;
   FrontMesher& M;
@@ -829,7 +835,11 @@ std::string CavityCloser::Describe(const std::vector<Id>& region) const
   std::ostringstream os;
   os.precision(17);
   const std::vector<Id> verts = this->Vertices(region);
-  os << "a cavity of " << region.size() << " faces and " << verts.size() << " points could not be closed (points";
+  // The region list may name a face more than once (faces are appended as they are made).
+  std::vector<Id> faces = region;
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  os << "a cavity of " << faces.size() << " faces and " << verts.size() << " points could not be closed (points";
   for (std::size_t i = 0; i < verts.size() && i < 8; ++i)
   {
     const Vec3& p = M.Points[verts[i]];
@@ -987,6 +997,23 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
     if (this->PointsAdded < pointBudget)
     {
       this->FillFromVertices(region, TetOrigin::Steiner, pointBudget);
+      if (region.empty())
+      {
+        break;
+      }
+    }
+    // Last of all, a tet flatter than flatRadiusRatio where only such tets close a small
+    // cavity. Over two input faces that meet at nearly 180 degrees the only tet is a sliver on
+    // both (segmentation surfaces: marching cubes of a mask, 2026-12-20: a cavity of four faces,
+    // radius ratio 5e-7, every growth refilled the same way), and failing the run for it cost
+    // 5-17 more runs. It is exactly positive, and the sliver pass after meshing repairs it where
+    // it can (SliverRemoval.h).
+    if (!this->AnyPositive && this->Alive(region).size() <= SmallCavity)
+    {
+      this->AnyPositive = true;
+      this->FillFromVertices(region, origin);
+      this->AnyPositive = false;
+      region = this->Alive(region);
       if (region.empty())
       {
         break;

@@ -8,7 +8,8 @@ vtk_add_test_cxx(MyoMeshFiltersMyoMeshCxxTests tests
   TestMyocardiumMesherDeterminism.cxx
   TestMyocardiumMesherPartial.cxx
   TestMyocardiumMeshCheck.cxx
-  TestMyocardiumMesherPerfusion.cxx)
+  TestMyocardiumMesherPerfusion.cxx
+  TestMyocardiumMesherSegmentation.cxx)
 
 # Regression image tests (vtkRegressionTestImage): the baseline is
 # ../Data/Baseline/<TestName>.png (alternates <TestName>_1.png, ...). They render, so they need an
