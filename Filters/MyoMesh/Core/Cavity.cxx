@@ -674,7 +674,8 @@ bool CavityCloser::KernelPoint(const std::vector<Id>& faces, Vec3& point) const
   {
     tris.push_back(M.Front->Face(s).tri);
   }
-  return KernelCentre(M.Points, tris, point);
+  // Any depth at all in the last resort: the exact test on the rounded centre decides.
+  return this->AnyPositive ? KernelCentre(M.Points, tris, point, 0.0) : KernelCentre(M.Points, tris, point);
 }
 
 bool CavityCloser::CarveWithPoint(const std::vector<Id>& faces)
@@ -1002,16 +1003,26 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
         break;
       }
     }
-    // Last of all, a tet flatter than flatRadiusRatio where only such tets close a small
-    // cavity. Over two input faces that meet at nearly 180 degrees the only tet is a sliver on
+    // Last of all, tets flatter than flatRadiusRatio where only such tets close a small
+    // cavity: from its own vertices, else from a point of a kernel thinner than the usual
+    // minimum. Over two input faces that meet at nearly 180 degrees the only tet is a sliver on
     // both (segmentation surfaces: marching cubes of a mask, 2026-12-20: a cavity of four faces,
-    // radius ratio 5e-7, every growth refilled the same way), and failing the run for it cost
-    // 5-17 more runs. It is exactly positive, and the sliver pass after meshing repairs it where
-    // it can (SliverRemoval.h).
+    // radius ratio 5e-7, every growth refilled the same way; elsewhere an octahedron whose
+    // kernel is 9e-4 of its size deep), and failing the run for it cost 5-17 more runs. The tets
+    // are exactly positive, and the sliver pass after meshing repairs them where it can
+    // (SliverRemoval.h).
     if (!this->AnyPositive && this->Alive(region).size() <= SmallCavity)
     {
       this->AnyPositive = true;
       this->FillFromVertices(region, origin);
+      for (std::vector<Id> rest = region; !(rest = this->Alive(rest)).empty();)
+      {
+        if (!this->ConeFromKernel(this->Component(rest[0])))
+        {
+          break;
+        }
+        coneUsed = true;
+      }
       this->AnyPositive = false;
       region = this->Alive(region);
       if (region.empty())
