@@ -688,6 +688,7 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "CavitiesClosedByFlip", s.cavitiesClosedByFlip);
   AddFieldValue<vtkIdTypeArray>(fd, "CavitiesClosedBySteiner", s.cavitiesClosedBySteiner);
   AddFieldValue<vtkIdTypeArray>(fd, "CavityGrowths", s.cavityGrowths);
+  AddFieldValue<vtkIdTypeArray>(fd, "CavityLastResortTetrahedra", s.lastResortTets);
   AddFieldValue<vtkIdTypeArray>(fd, "FlatGapsRemoved", s.flatGapsRemoved);
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfFrontPoints", s.frontPoints);
   AddFieldValue<vtkIdTypeArray>(fd, "MesherAttempts", s.attempts);

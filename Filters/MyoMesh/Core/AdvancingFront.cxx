@@ -146,7 +146,8 @@ void FrontMesher::DropLastPoint()
 Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
 {
   const Tri f = this->Front->Face(slot).tri;
-  const Vec3 &a = this->Points[f[0]], &b = this->Points[f[1]], &c = this->Points[f[2]];
+  // Copies: the trial point below may move Points.
+  const Vec3 a = this->Points[f[0]], b = this->Points[f[1]], c = this->Points[f[2]];
   const Vec3 u = Sub(b, a), w = Sub(c, a);
   const Vec3 n{ u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
   const double len = std::sqrt(Dot(n, n));
@@ -159,11 +160,14 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
   CandidateRules rules;
   rules.minimumRadiusRatio = minimumRadiusRatio;
   std::vector<Id> near, fresh;
+  std::vector<double> ranked;
   // The lower apexes' boxes mostly hold the same vertices again. Nothing changes between the
   // three looks (a trial point is dropped again), so a vertex that failed one look fails the
-  // next: only the new ones are tested, and the others still count as tests, so that the work
-  // limit and the stall rule see the same numbers as if they had been tested again.
+  // next: only the new ones are tested. The others still count what testing them again would
+  // have cost (one judgement, and an intersection test where a ranked one comes before the
+  // winner or there is none), so that the work limit and the stall rule see the same numbers.
   this->ApexFailed.resize(this->Points.size(), 0);
+  this->ApexValue.resize(this->Points.size(), 0.0);
   if (++this->ApexCall == 0)
   {
     std::fill(this->ApexFailed.begin(), this->ApexFailed.end(), 0);
@@ -213,15 +217,27 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
         fresh.push_back(v);
       }
     }
-    this->Stats.candidateTests += static_cast<Id>(near.size() - fresh.size());
-    const Id existing = this->BestCandidate(slot, fresh, rules, this->Options.objective);
+    double value = 0.0;
+    const Id existing =
+      this->BestCandidate(slot, fresh, rules, this->Options.objective, &value, &ranked);
+    for (Id v : near)
+    {
+      if (this->ApexFailed[v] == this->ApexCall)
+      {
+        const double x = this->ApexValue[v];
+        const bool tested = x != std::numeric_limits<double>::infinity() &&
+          (existing < 0 || x < value || (x == value && v < existing));
+        this->Stats.candidateTests += tested ? 2 : 1;
+      }
+    }
     if (existing >= 0)
     {
       return existing;
     }
-    for (Id v : fresh)
+    for (std::size_t k = 0; k < fresh.size(); ++k)
     {
-      this->ApexFailed[v] = this->ApexCall;
+      this->ApexFailed[fresh[k]] = this->ApexCall;
+      this->ApexValue[fresh[k]] = ranked[k];
     }
     // A new point must keep clear of the rest of the frontier, or the faces it makes only move
     // the problem into a thinner gap.
@@ -693,8 +709,12 @@ bool FrontMesher::IntersectsAny(
 }
 
 Id FrontMesher::BestCandidate(Id slot, const std::vector<Id>& candidates, const CandidateRules& rules,
-  Objective objective, double* bestValue)
+  Objective objective, double* bestValue, std::vector<double>* rankedValues)
 {
+  if (rankedValues)
+  {
+    rankedValues->assign(candidates.size(), std::numeric_limits<double>::infinity());
+  }
   const Tri f = this->Front->Face(slot).tri;
   struct Ranked
   {
@@ -704,8 +724,9 @@ Id FrontMesher::BestCandidate(Id slot, const std::vector<Id>& candidates, const 
   };
   std::vector<Ranked> ranked;
   this->Stats.candidateTests += static_cast<Id>(candidates.size());
-  for (Id d : candidates)
+  for (std::size_t i = 0; i < candidates.size(); ++i)
   {
+    const Id d = candidates[i];
     Ranked r;
     if (this->PassesLocalRules(slot, d, rules, r.newFace) &&
       RadiusRatio(this->Points[f[0]], this->Points[f[1]], this->Points[f[2]], this->Points[d]) >=
@@ -719,6 +740,11 @@ Id FrontMesher::BestCandidate(Id slot, const std::vector<Id>& candidates, const 
       }
       r.d = d;
       ranked.push_back(r);
+      // A value of max is never tested for intersections (below): reported as unranked.
+      if (rankedValues && r.value != std::numeric_limits<double>::max())
+      {
+        (*rankedValues)[i] = r.value;
+      }
     }
   }
   // Only the best few pay for the intersection test: sort, then stop at the first that passes.

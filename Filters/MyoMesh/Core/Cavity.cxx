@@ -704,7 +704,8 @@ bool CavityCloser::CarveWithPoint(const std::vector<Id>& faces)
 bool CavityCloser::PlaceIdealPoint(Id slot)
 {
   const Tri f = M.Front->Face(slot).tri;
-  const Vec3 &a = M.Points[f[0]], &b = M.Points[f[1]], &c = M.Points[f[2]];
+  // Copies: the trial point below may move Points.
+  const Vec3 a = M.Points[f[0]], b = M.Points[f[1]], c = M.Points[f[2]];
   const Vec3 u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
   const Vec3 n{ u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -750,6 +751,19 @@ bool CavityCloser::ConeFromKernel(const std::vector<Id>& faces)
   if (!this->KernelPoint(faces, point))
   {
     return false;
+  }
+  // A kernel of any depth is taken in the last resort; a tet whose radius ratio rounds to 0 is
+  // still refused there, as everywhere.
+  if (this->AnyPositive)
+  {
+    for (Id slot : faces)
+    {
+      const Tri& f = M.Front->Face(slot).tri;
+      if (!(RadiusRatio(M.Points[f[0]], M.Points[f[1]], M.Points[f[2]], point) >= this->Accepted()))
+      {
+        return false;
+      }
+    }
   }
   const Id s = M.AddPoint(point);
   // The point sees every face, so the cone fills the cavity; the frontier test still guards
@@ -1011,9 +1025,13 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
     // kernel is 9e-4 of its size deep), and failing the run for it cost 5-17 more runs. The tets
     // are exactly positive, and the sliver pass after meshing repairs them where it can
     // (SliverRemoval.h).
-    if (!this->AnyPositive && this->Alive(region).size() <= SmallCavity)
+    std::vector<Id> open = this->Alive(region);
+    std::sort(open.begin(), open.end());
+    open.erase(std::unique(open.begin(), open.end()), open.end());
+    if (!this->AnyPositive && open.size() <= SmallCavity)
     {
       this->AnyPositive = true;
+      const Id tetsBefore = M.Tets.AliveCount();
       this->FillFromVertices(region, origin);
       for (std::vector<Id> rest = region; !(rest = this->Alive(rest)).empty();)
       {
@@ -1024,6 +1042,7 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
         coneUsed = true;
       }
       this->AnyPositive = false;
+      M.Stats.lastResortTets += M.Tets.AliveCount() - tetsBefore;
       region = this->Alive(region);
       if (region.empty())
       {

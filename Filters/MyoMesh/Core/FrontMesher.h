@@ -61,9 +61,11 @@ private:
   void AddBoundaryFrontier();
   // Advances while the active queue has faces; returns false when stopped (steps or abort).
   bool Advance(TetOrigin origin);
-  // Best valid candidate for the frontier face, or -1. `candidates` are point ids.
+  // Best valid candidate for the frontier face, or -1. `candidates` are point ids. With
+  // `ranked`, also each candidate's objective value where it passed the local rules (and so was
+  // ranked), +infinity where it did not.
   Id BestCandidate(Id slot, const std::vector<Id>& candidates, const CandidateRules& rules,
-    Objective objective, double* bestValue = nullptr);
+    Objective objective, double* bestValue = nullptr, std::vector<double>* ranked = nullptr);
   // Candidate lists come unsorted and without duplicates (BestCandidate does not depend on
   // their order): a mark per point replaces sorting the vertices of every face found.
   void SkirtCandidates(const Tri& face, std::vector<Id>& out);
@@ -184,8 +186,10 @@ private:
   }
   std::vector<std::uint32_t> PointMarks;
   std::uint32_t CurrentPointMark = 0;
-  // IdealApex: the vertices that failed an earlier look of the current call carry its number.
+  // IdealApex: the vertices that failed an earlier look of the current call carry its number,
+  // and their objective value where they were ranked (+infinity where not).
   std::vector<std::uint32_t> ApexFailed;
+  std::vector<double> ApexValue;
   std::uint32_t ApexCall = 0;
   std::unordered_map<FaceKey, Id, FaceKeyHash> BoundaryFaces; // key -> shell face
   MesherStats Stats;

@@ -50,7 +50,9 @@ struct MesherOptions
   // vertices that are not its own (0: no test): passing closer leaves cracks.
   double frontClearance = 0.05;
   // The flattest tet (radius ratio) the cavity stage, the Delaunay start and the front's last
-  // look at a face accept (the orientation is always checked exactly).
+  // look at a face accept (the orientation is always checked exactly). Only the cavity stage's
+  // last resort, where nothing else closes a small cavity, goes below it (MesherStats::
+  // lastResortTets; the sliver pass after meshing repairs those tets where it can).
   double flatRadiusRatio = 1e-6;
   // Repeat a failed run with other starting triangles and clearances (a fixed sequence), then
   // with the other method, then (last) with flatRadiusRatio the smallest positive double.
@@ -104,6 +106,9 @@ struct MesherStats
   Id cavitiesClosedByFlip = 0;
   Id cavitiesClosedBySteiner = 0;
   Id cavityGrowths = 0;
+  // Tets made by the cavity stage's last resort, where tets flatter than flatRadiusRatio are
+  // allowed.
+  Id lastResortTets = 0;
   Id flatGapsRemoved = 0;      // four faces on four coplanar points, flipped away
   Id delaunayTets = 0;         // tets of cavities filled from their Delaunay tetrahedralization
   Id recoveredEdges = 0;       // Delaunay start: shell edges missing from the Delaunay cells, put back

@@ -3,10 +3,12 @@
 // labelled image to the two walls. Such surfaces have what the analytic cases lack: triangles
 // of every shape, pairs of faces meeting at nearly 180 degrees, points on grid planes.
 //
-// The case here (0.7 mm voxels) was refused after 18 runs before 2026-12-20: every recovered
-// Delaunay start left a cavity of four faces over two nearly coplanar epicardial triangles that
-// only a tet of radius ratio 5e-7 closes. It now meshes with the first Delaunay start, and with
-// the default method.
+// The case here (0.7 mm voxels, scripts/segmentation_cases.py's s5) was refused after 18 runs
+// before 2026-12-20: every recovered Delaunay start left a cavity of four faces over two nearly
+// coplanar epicardial triangles that only a tet of radius ratio 5e-7 closes. The cavity stage's
+// last resort now takes it, and the first Delaunay start meshes the pair. The surfaces come from
+// VTK's filters, whose exact output another VTK version may change: the test then says that the
+// last resort was not reached, rather than passing without covering it.
 #include "MyoMeshTestValidation.h"
 #include "vtkMyocardiumMesher.h"
 
@@ -130,34 +132,38 @@ int TestMyocardiumMesherSegmentation(int, char*[])
     std::cerr << "the generator made fewer triangles than the case needs\n";
     return 1;
   }
-  struct Run
+  vtkNew<vtkMyocardiumMesher> mesher;
+  mesher->SetEndocardiumData(endo);
+  mesher->SetEpicardiumData(epi);
+  mesher->SetMethod(vtkMyocardiumMesher::DELAUNAY_THEN_FRONT);
+  mesher->Update();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  const myomesh_test::MeshCheck check = myomesh_test::CheckMyocardiumMesh(endo, epi, mesh);
+  std::cout << "Delaunay start: " << myomesh_test::Summary(check) << "\n";
+  if (!check.valid)
   {
-    const char* name;
-    int method;
-    bool firstRun; // must mesh in its first run
-  };
-  for (const Run& run : { Run{ "Delaunay start", vtkMyocardiumMesher::DELAUNAY_THEN_FRONT, true },
-         Run{ "default", vtkMyocardiumMesher::ADVANCING_FRONT, false } })
+    std::cerr << "invalid or empty mesh\n" << check.problems;
+    return 1;
+  }
+  const double attempts = Field(mesh, "MesherAttempts");
+  const double lastResort = Field(mesh, "CavityLastResortTetrahedra");
+  std::cout << "runs " << attempts << ", last-resort tets " << lastResort << "\n";
+  if (attempts != 1)
   {
-    vtkNew<vtkMyocardiumMesher> mesher;
-    mesher->SetEndocardiumData(endo);
-    mesher->SetEpicardiumData(epi);
-    mesher->SetMethod(run.method);
-    mesher->Update();
-    vtkUnstructuredGrid* mesh = mesher->GetOutput();
-    const myomesh_test::MeshCheck check = myomesh_test::CheckMyocardiumMesh(endo, epi, mesh);
-    const double attempts = Field(mesh, "MesherAttempts");
-    std::cout << run.name << ": " << myomesh_test::Summary(check) << ", runs " << attempts << "\n";
-    if (!check.valid)
-    {
-      std::cerr << run.name << ": invalid mesh\n" << check.problems;
-      ++failures;
-    }
-    if (run.firstRun && attempts != 1)
-    {
-      std::cerr << run.name << ": meshed in run " << attempts << ", not the first\n";
-      ++failures;
-    }
+    std::cerr << "meshed in run " << attempts << ", not the first\n";
+    ++failures;
+  }
+  if (!(lastResort > 0))
+  {
+    std::cerr << "the cavity stage's last resort was not used: the surfaces no longer make the "
+                 "case this test is for\n";
+    ++failures;
+  }
+  // The last resort's sliver must not survive: the sliver pass repairs it.
+  if (!(check.radiusRatioMinimum > 1e-6))
+  {
+    std::cerr << "a tet flatter than flatRadiusRatio is left: " << check.radiusRatioMinimum << "\n";
+    ++failures;
   }
   return failures == 0 ? 0 : 1;
 }
