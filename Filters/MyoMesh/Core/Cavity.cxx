@@ -74,6 +74,8 @@ private:
   // The grown cavity: the component of a surviving region face or of a face around the absorbed tets.
   std::vector<Id> Regrown(const std::vector<Id>& region, const std::vector<Id>& absorbed) const;
   std::vector<Id> Alive(const std::vector<Id>& region) const;
+  // Each face once: the region lists name a face again when a step appends the faces it made.
+  static std::vector<Id> Distinct(std::vector<Id> faces);
   // What is still open of the region after a step closed part of it: the connected part of its
   // live faces that holds the first of them (empty when all are closed).
   std::vector<Id> StillOpen(const std::vector<Id>& region) const;
@@ -139,6 +141,13 @@ std::vector<Id> CavityCloser::StillOpen(const std::vector<Id>& region) const
 {
   const std::vector<Id> alive = this->Alive(region);
   return alive.empty() ? alive : this->Component(alive[0]);
+}
+
+std::vector<Id> CavityCloser::Distinct(std::vector<Id> faces)
+{
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
 }
 
 std::vector<Id> CavityCloser::Alive(const std::vector<Id>& region) const
@@ -675,7 +684,8 @@ bool CavityCloser::KernelPoint(const std::vector<Id>& faces, Vec3& point) const
     tris.push_back(M.Front->Face(s).tri);
   }
   // Any depth at all in the last resort: the exact test on the rounded centre decides.
-  return this->AnyPositive ? KernelCentre(M.Points, tris, point, 0.0) : KernelCentre(M.Points, tris, point);
+  return this->AnyPositive ? KernelCentre(M.Points, tris, point, 0.0)
+                           : KernelCentre(M.Points, tris, point);
 }
 
 bool CavityCloser::CarveWithPoint(const std::vector<Id>& faces)
@@ -850,11 +860,7 @@ std::string CavityCloser::Describe(const std::vector<Id>& region) const
   std::ostringstream os;
   os.precision(17);
   const std::vector<Id> verts = this->Vertices(region);
-  // The region list may name a face more than once (faces are appended as they are made).
-  std::vector<Id> faces = region;
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-  os << "a cavity of " << faces.size() << " faces and " << verts.size() << " points could not be closed (points";
+  os << "a cavity of " << Distinct(region).size() << " faces and " << verts.size() << " points could not be closed (points";
   for (std::size_t i = 0; i < verts.size() && i < 8; ++i)
   {
     const Vec3& p = M.Points[verts[i]];
@@ -1025,10 +1031,7 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
     // kernel is 9e-4 of its size deep), and failing the run for it cost 5-17 more runs. The tets
     // are exactly positive, and the sliver pass after meshing repairs them where it can
     // (SliverRemoval.h).
-    std::vector<Id> open = this->Alive(region);
-    std::sort(open.begin(), open.end());
-    open.erase(std::unique(open.begin(), open.end()), open.end());
-    if (!this->AnyPositive && open.size() <= SmallCavity)
+    if (Distinct(this->Alive(region)).size() <= SmallCavity)
     {
       this->AnyPositive = true;
       const Id tetsBefore = M.Tets.AliveCount();

@@ -62,8 +62,9 @@ private:
   // Advances while the active queue has faces; returns false when stopped (steps or abort).
   bool Advance(TetOrigin origin);
   // Best valid candidate for the frontier face, or -1. `candidates` are point ids. With
-  // `ranked`, also each candidate's objective value where it passed the local rules (and so was
-  // ranked), +infinity where it did not.
+  // `ranked`, also each candidate's objective value where it passed the rules and the radius
+  // ratio bound (so that it was ranked, and tested for intersections unless a better one won),
+  // +infinity where it did not.
   Id BestCandidate(Id slot, const std::vector<Id>& candidates, const CandidateRules& rules,
     Objective objective, double* bestValue = nullptr, std::vector<double>* ranked = nullptr);
   // Candidate lists come unsorted and without duplicates (BestCandidate does not depend on

@@ -245,14 +245,24 @@ MappedSurface MapSurface(const char* name, vtkPolyData* surface, bool outwardPos
 // A single-tuple field data array, or NaN (and a problem) when missing.
 double FieldValue(vtkUnstructuredGrid* mesh, const char* name, Problems& problems)
 {
-  vtkDataArray* array = mesh->GetFieldData() ? mesh->GetFieldData()->GetArray(name) : nullptr;
-  if (!array || array->GetNumberOfTuples() != 1 || array->GetNumberOfComponents() != 1)
+  const double value = FieldNumber(mesh, name);
+  if (std::isnan(value))
   {
     problems.Add() << "field data " << name << " missing or not a single value\n";
+  }
+  return value;
+}
+}
+
+double FieldNumber(vtkDataObject* data, const char* name)
+{
+  vtkFieldData* fields = data ? data->GetFieldData() : nullptr;
+  vtkDataArray* array = fields ? fields->GetArray(name) : nullptr;
+  if (!array || array->GetNumberOfTuples() != 1 || array->GetNumberOfComponents() != 1)
+  {
     return std::nan("");
   }
   return array->GetTuple1(0);
-}
 }
 
 MeshCheck CheckMyocardiumMesh(

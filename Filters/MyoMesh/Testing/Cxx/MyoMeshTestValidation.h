@@ -9,6 +9,7 @@
 
 #include <string>
 
+class vtkDataObject;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -53,6 +54,10 @@ constexpr double NumericallyFlatRadiusRatio = 1e-10;
  */
 MeshCheck CheckMyocardiumMesh(
   vtkPolyData* endocardium, vtkPolyData* epicardium, vtkUnstructuredGrid* mesh);
+
+/** A single-value field data array of `data`, or NaN when it is missing or not one value (every
+ * comparison with NaN is false, so a check on a missing array fails). */
+double FieldNumber(vtkDataObject* data, const char* name);
 
 /** One-line summary of a check: counts, quality and, when invalid, the first problems. */
 std::string Summary(const MeshCheck& check);

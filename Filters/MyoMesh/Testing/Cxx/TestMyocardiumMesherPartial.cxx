@@ -37,12 +37,6 @@ Face FaceOf(vtkDataSet* data, vtkIdList* ids, int a, int b, int c)
   return f;
 }
 
-double Field(vtkUnstructuredGrid* mesh, const char* name)
-{
-  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
-  return a && a->GetNumberOfTuples() == 1 ? a->GetTuple1(0) : -1.0;
-}
-
 int CheckPartial(const SurfacePair& c, vtkIdType steps)
 {
   int failures = 0;
@@ -63,7 +57,7 @@ int CheckPartial(const SurfacePair& c, vtkIdType steps)
   {
     fail("has " + std::to_string(mesh->GetNumberOfCells()) + " tets");
   }
-  if (Field(mesh, "Complete") != 0.0)
+  if (FieldNumber(mesh, "Complete") != 0.0)
   {
     fail("not marked incomplete");
   }

@@ -3,6 +3,7 @@
 // (validity of the refined mesh, Origin), and the quantification on the phantom's synthetic
 // SPECT against its true defect extent, with the table of extent against variance threshold.
 #include "MeshValidation.h"
+#include "MyoMeshTestValidation.h"
 #include "ShellPreparation.h"
 #include "vtkLeftVentricleSource.h"
 #include "vtkMyocardiumMesher.h"
@@ -35,6 +36,7 @@
 
 namespace
 {
+using myomesh_test::FieldNumber;
 int failures = 0;
 #define CHECK(condition, what)                                                                     \
   do                                                                                               \
@@ -45,12 +47,6 @@ int failures = 0;
       ++failures;                                                                                  \
     }                                                                                              \
   } while (false)
-
-double Field(vtkUnstructuredGrid* mesh, const char* name)
-{
-  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : std::nan("");
-}
 
 struct Phantom
 {
@@ -192,10 +188,10 @@ void TestSampling()
               << " points, worst relative error " << worst << "\n";
     CHECK(!run.errors->GetError() && mesh->GetNumberOfCells() > 0, "linear field run");
     CHECK(worst < 1e-12, "linear field sampled exactly (axis-aligned)");
-    CHECK(Field(mesh, "PointsOutsidePerfusion") == 0, "all points inside");
+    CHECK(FieldNumber(mesh, "PointsOutsidePerfusion") == 0, "all points inside");
     if (level > 0)
     {
-      CHECK(Field(mesh, "NumberOfRefinedTetrahedra") > 0, "refinement happened");
+      CHECK(FieldNumber(mesh, "NumberOfRefinedTetrahedra") > 0, "refinement happened");
     }
   }
   // An extent that does not start at 0 (a cropped image): the same box, the voxel index offset.
@@ -222,7 +218,7 @@ void TestSampling()
     const double worst = WorstSamplingError(mesh, f);
     std::cout << "linear field, extent from (5, -3, 7): worst relative error " << worst << "\n";
     CHECK(!run.errors->GetError() && worst < 1e-12, "linear field sampled exactly (shifted extent)");
-    CHECK(Field(mesh, "PointsOutsidePerfusion") == 0, "all points inside (shifted extent)");
+    CHECK(FieldNumber(mesh, "PointsOutsidePerfusion") == 0, "all points inside (shifted extent)");
   }
   // Oblique image: rotated about z by 30 degrees and about x by 20 degrees, larger so the
   // rotated box still holds the ventricle. Ignoring the direction would sample another place.
@@ -317,7 +313,7 @@ void TestSampling()
     const std::size_t start = warning.find(std::to_string(outside) + " of ");
     std::cout << "partial image: " << outside << " points outside, warning: "
               << (start == std::string::npos ? warning : warning.substr(start, 110)) << "\n";
-    CHECK(outside > 0 && Field(mesh, "PointsOutsidePerfusion") == outside, "outside count");
+    CHECK(outside > 0 && FieldNumber(mesh, "PointsOutsidePerfusion") == outside, "outside count");
     CHECK(run.warnings->GetWarning() &&
         run.warnings->GetWarningMessage().find(std::to_string(outside)) != std::string::npos,
       "warning with the count");
@@ -435,7 +431,7 @@ void TestPhantom()
     vtkUnstructuredGrid* mesh = run.Update();
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double extent = Field(mesh, "DefectExtent");
+    const double extent = FieldNumber(mesh, "DefectExtent");
     const double error = extent - truth;
     if (threshold < -1)
       firstError = error;
@@ -443,7 +439,7 @@ void TestPhantom()
     std::printf("  %-10s %8lld %10.3f %9.3f %9.2f %9.2f\n",
       threshold < -1 ? "none" : std::to_string(static_cast<int>(threshold)).c_str(),
       static_cast<long long>(mesh->GetNumberOfCells()), extent, error,
-      Field(mesh, "DefectSeverity"), seconds);
+      FieldNumber(mesh, "DefectSeverity"), seconds);
     CHECK(!run.errors->GetError(), "phantom run");
     if (threshold == 100.0 || threshold == 5.0)
     {
@@ -458,9 +454,11 @@ void TestPhantom()
       vtkIdType refined = 0;
       for (vtkIdType c = 0; origin && c < origin->GetNumberOfTuples(); ++c)
         refined += origin->GetTuple1(c) == 5;
-      CHECK(refined == Field(mesh, "NumberOfRefinedTetrahedra") && refined > 0, "Origin 5 counts");
-      CHECK(Field(mesh, "NumberOfTetrahedra") == mesh->GetNumberOfCells(), "tet count field");
-      CHECK(std::abs(Field(mesh, "MyocardialVolumeML") * 1000 - r.meshVolume) < 1e-9 * r.meshVolume,
+      CHECK(refined == FieldNumber(mesh, "NumberOfRefinedTetrahedra") && refined > 0,
+        "Origin 5 counts");
+      CHECK(FieldNumber(mesh, "NumberOfTetrahedra") == mesh->GetNumberOfCells(), "tet count field");
+      CHECK(std::abs(FieldNumber(mesh, "MyocardialVolumeML") * 1000 - r.meshVolume) <
+          1e-9 * r.meshVolume,
         "myocardial volume is the mesh volume");
     }
   }
@@ -479,10 +477,11 @@ void TestPhantom()
     vtkUnstructuredGrid* mesh = run.Update();
     const myomesh::RefinedValidationReport r = ValidateRefined(closed, mesh);
     std::cout << "closed ellipsoids: " << r.tets << " tets, valid " << r.valid << ", extent "
-              << Field(mesh, "DefectExtent") << " (true "
+              << FieldNumber(mesh, "DefectExtent") << " (true "
               << closed->GetPerfusion()->GetFieldData()->GetArray("TrueDefectExtent")->GetTuple1(0)
               << ")\n" << r.message;
-    CHECK(r.valid && Field(mesh, "NumberOfRefinedTetrahedra") > 0, "refined closed phantom valid");
+    CHECK(r.valid && FieldNumber(mesh, "NumberOfRefinedTetrahedra") > 0,
+      "refined closed phantom valid");
   }
 
   // With the clinical blur (FWHM 12 mm at human size), the bias, reported (partial volume).
@@ -493,9 +492,9 @@ void TestPhantom()
   vtkUnstructuredGrid* mesh = blurred.Update();
   std::printf("clinical blur (FWHM 4.8 mm at scale 1 = 12 mm at 2.5): extent %.3f %% (true %.3f, "
               "bias %+.3f points), severity %.2f, reference %.2f counts\n",
-    Field(mesh, "DefectExtent"), truth, Field(mesh, "DefectExtent") - truth,
-    Field(mesh, "DefectSeverity"), Field(mesh, "PerfusionReference"));
-  CHECK(Field(mesh, "DefectExtent") > truth, "blur widens the apparent defect");
+    FieldNumber(mesh, "DefectExtent"), truth, FieldNumber(mesh, "DefectExtent") - truth,
+    FieldNumber(mesh, "DefectSeverity"), FieldNumber(mesh, "PerfusionReference"));
+  CHECK(FieldNumber(mesh, "DefectExtent") > truth, "blur widens the apparent defect");
 
   // RelocateInteriorPoints on the blurred image: the same tetrahedra and surface points, a lower
   // L2 error, a valid mesh, and every moved point's Perfusion the image sampled where it now is.
@@ -512,18 +511,19 @@ void TestPhantom()
   vtkUnstructuredGrid* after = moved.Update();
   std::printf("relocation (blurred image, interpolation error 5, longest edge): %lld tets, L2 error "
               "%.3f -> %.3f, %g points moved, smallest radius ratio %.3g -> %.3g\n",
-    static_cast<long long>(after->GetNumberOfCells()), Field(before, "PerfusionL2Error"),
-    Field(after, "PerfusionL2Error"), Field(after, "RelocatedPoints"),
-    Field(before, "RadiusRatioMinimum"), Field(after, "RadiusRatioMinimum"));
+    static_cast<long long>(after->GetNumberOfCells()), FieldNumber(before, "PerfusionL2Error"),
+    FieldNumber(after, "PerfusionL2Error"), FieldNumber(after, "RelocatedPoints"),
+    FieldNumber(before, "RadiusRatioMinimum"), FieldNumber(after, "RadiusRatioMinimum"));
   CHECK(!moved.errors->GetError(), "relocated run");
   CHECK(after->GetNumberOfCells() == before->GetNumberOfCells() &&
       after->GetNumberOfPoints() == before->GetNumberOfPoints(),
     "relocation adds no point and no tetrahedron");
-  CHECK(Field(after, "RelocatedPoints") > 0 && Field(before, "RelocatedPoints") == 0,
+  CHECK(FieldNumber(after, "RelocatedPoints") > 0 && FieldNumber(before, "RelocatedPoints") == 0,
     "RelocatedPoints");
-  CHECK(Field(after, "PerfusionL2Error") < 0.9 * Field(before, "PerfusionL2Error"),
+  CHECK(FieldNumber(after, "PerfusionL2Error") < 0.9 * FieldNumber(before, "PerfusionL2Error"),
     "relocation lowers the L2 error (measured: by a third)");
-  CHECK(Field(after, "RadiusRatioMinimum") >= std::min(0.3, Field(before, "RadiusRatioMinimum")),
+  CHECK(FieldNumber(after, "RadiusRatioMinimum") >=
+      std::min(0.3, FieldNumber(before, "RadiusRatioMinimum")),
     "relocation keeps the smallest radius ratio");
   const myomesh::RefinedValidationReport rv = ValidateRefined(source, after);
   std::cout << "  relocated mesh: valid " << rv.valid << "\n" << rv.message;
@@ -534,7 +534,7 @@ void TestPhantom()
   vtkDataArray* voxels = image->GetPointData()->GetScalars();
   vtkDataArray* percent = after->GetPointData()->GetArray("PerfusionPercent");
   vtkDataArray* inside = after->GetPointData()->GetArray("PerfusionValid");
-  const double reference = Field(after, "PerfusionReference");
+  const double reference = FieldNumber(after, "PerfusionReference");
   vtkIdType movedPoints = 0, wrongSamples = 0, movedSurfacePoints = 0, wrongPercent = 0;
   for (vtkIdType i = 0; label && counts && i < after->GetNumberOfPoints(); ++i)
   {
@@ -569,7 +569,8 @@ void TestPhantom()
         1e-12 * std::abs(percent->GetTuple1(i));
   }
   CHECK(wrongPercent == 0, "moved points' PerfusionPercent and PerfusionValid");
-  CHECK(movedPoints == Field(after, "RelocatedPoints"), "the points that moved are those counted");
+  CHECK(movedPoints == FieldNumber(after, "RelocatedPoints"),
+    "the points that moved are those counted");
   CHECK(movedSurfacePoints == 0, "no surface or base-ring point moves");
   CHECK(wrongSamples == 0, "moved points sampled where they are");
 }

@@ -35,6 +35,7 @@
 
 namespace
 {
+using myomesh_test::FieldNumber;
 // A prolate ellipsoid's "radius" (1 on its surface) sampled on a voxel grid over
 // [-40, 40] x [-40, 40] x [-60, 20] mm; the wall is the isosurface at 1.
 vtkSmartPointer<vtkImageData> Mask(double spacing, double rs, double rl)
@@ -111,12 +112,6 @@ vtkSmartPointer<vtkPolyData> Wall(vtkImageData* mask, double baseZ)
   wall->DeepCopy(clean->GetOutput());
   return wall;
 }
-
-double Field(vtkUnstructuredGrid* mesh, const char* name)
-{
-  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : -1.0;
-}
 }
 
 int TestMyocardiumMesherSegmentation(int, char*[])
@@ -145,8 +140,8 @@ int TestMyocardiumMesherSegmentation(int, char*[])
     std::cerr << "invalid or empty mesh\n" << check.problems;
     return 1;
   }
-  const double attempts = Field(mesh, "MesherAttempts");
-  const double lastResort = Field(mesh, "CavityLastResortTetrahedra");
+  const double attempts = FieldNumber(mesh, "MesherAttempts");
+  const double lastResort = FieldNumber(mesh, "CavityLastResortTetrahedra");
   std::cout << "runs " << attempts << ", last-resort tets " << lastResort << "\n";
   if (attempts != 1)
   {
