@@ -109,6 +109,39 @@ def write_polydata(surface, path):
     check(writer.Write() == 1, "could not write " + path)
 
 
+def staggered_lv(rs, rl, z_base, around, rings):
+    """The core tests' StaggeredTruncatedEllipsoid: a truncated ellipsoid whose rings are turned
+    by half a step every other ring, each quad split along the diagonal that leans the same way."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    u_base = math.acos(z_base / rl)
+    points = vtkPoints()
+    points.InsertNextPoint(0.0, 0.0, -rl)
+    for i in range(1, rings + 1):
+        u = math.pi + (u_base - math.pi) * i / rings
+        for j in range(around):
+            v = 2.0 * math.pi * j / around + (math.pi / around if i % 2 else 0.0)
+            points.InsertNextPoint(rs * math.sin(u) * math.cos(v), rs * math.sin(u) * math.sin(v),
+                                   rl * math.cos(u))
+    at = lambda ring, j: 1 + (ring - 1) * around + (j % around)
+    triangles = [(0, at(1, j + 1), at(1, j)) for j in range(around)]
+    for i in range(1, rings):
+        for j in range(around):
+            if i % 2:
+                triangles += [(at(i, j), at(i, j + 1), at(i + 1, j)),
+                              (at(i, j + 1), at(i + 1, j + 1), at(i + 1, j))]
+            else:
+                triangles += [(at(i, j), at(i + 1, j + 1), at(i + 1, j)),
+                              (at(i, j), at(i, j + 1), at(i + 1, j + 1))]
+    cells = vtkCellArray()
+    for t in triangles:
+        cells.InsertNextCell(3, t)
+    surface = vtkPolyData()
+    surface.SetPoints(points)
+    surface.SetPolys(cells)
+    return surface
+
+
 def sphere(radius, center=(0.0, 0.0, 0.0), theta=16, phi=10):
     from vtkmodules.vtkFiltersSources import vtkSphereSource
     from vtkmodules.vtkCommonDataModel import vtkPolyData
@@ -322,13 +355,13 @@ def mode_phantom_default(myomesh, workdir):
         check(summary.get("MeshingMethod") == 1, "--max-tests-per-face 1: the phantom was not meshed by "
               "the Delaunay start")
         check(summary.get("UnrecoveredShellEdges") == 0, "the phantom left shell edges unrecovered")
-    # A work budget too small for any run that needs the front (two UV spheres: their Delaunay
-    # cells miss shell edges the recovery does not put back, also on the turned coordinates of
-    # the last variants; with theta 20 and phi 9 inside it puts back all, with theta 24 and phi
-    # 10/12 the turned ones do): every variant fails, the tool says why, and no mesh.
+    # A work budget too small for any run that needs the front: a staggered LV with 8 points
+    # per ring, whose Delaunay cells miss shell edges the recovery does not put back, also on the
+    # turned coordinates of the last variants (UV spheres served here until the recovery learnt
+    # to flip in the plane of their rings): every variant fails, the tool says why, and no mesh.
     endo, epi = os.path.join(workdir, "budget-endo.vtp"), os.path.join(workdir, "budget-epi.vtp")
-    write_polydata(sphere(10.0, theta=32, phi=10), endo)
-    write_polydata(sphere(20.0, theta=32, phi=12), epi)
+    write_polydata(staggered_lv(7.0, 17.0, 5.0, 8, 31), endo)
+    write_polydata(staggered_lv(10.0, 20.0, 5.0, 8, 33), epi)
     output = os.path.join(workdir, "budget.vtu")
     result = run(myomesh, ["--endo", endo, "--epi", epi, "--max-tests-per-face", "1", "-o", output],
                  workdir)

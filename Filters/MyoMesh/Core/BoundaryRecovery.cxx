@@ -778,6 +778,30 @@ private:
     const std::vector<Id>& ring, std::size_t ia, std::size_t ic, bool beyondMayStayEmpty);
   // Puts back the shell edge (both of its faces given); false when it is there or cannot be.
   bool RecoverEdge(EdgeKey edge, Id face0, Id face1);
+  // Where the cells hold another triangulation of the plane the missing shell edge a-c lies in
+  // (a planar cap on cocircular points, as a capped cylinder has: every triangulation of it is
+  // Delaunay and CGAL's tie-break picks one, seldom the input's fan): the cells' edges that
+  // cross a-c in that plane are flipped as in the plane (Sloan's edge insertion), each by the
+  // removal of the edge with its planar quad's other diagonal imposed on its ring (a 4-4 flip
+  // when four tets share it), until a-c is an edge. Nothing but the flipped edges goes, and
+  // none of them is a shell edge (it crosses one), so no face recovered before is lost. False
+  // when a-c is not missing, does not lie in such a plane, or the flips do not reach it.
+  bool RecoverInPlane(Id a, Id c, Id face0);
+  // The cells' edges crossing a-c in its plane, in order from a, walking through the
+  // triangles of that plane; false where the walk leaves the plane or meets a vertex on a-c.
+  bool CrossingInPlane(Id a, Id c, std::vector<std::array<Id, 2>>& crossing);
+  // Where p-q's ring is not re-triangulated by cones over p and q: the part of its ring from
+  // ring[from] to ring[to] (one side of the plane) filled with the planar quad's other diagonal
+  // x-y in place, from its own vertices by the exact search, else (`withPoint`) from one new
+  // point: the centre of its kernel, else a point just off p-q. The point is appended to
+  // `points`, numbered on from All's end; the caller adds it.
+  bool FillPlanarSide(Id p, Id q, Id x, Id y, const std::vector<Id>& ring, std::size_t from,
+    std::size_t to, std::vector<Tet>& out, std::vector<Vec3>& points, bool withPoint = true);
+  // The two vertices of edge p-q's ring in the plane of p, q and `inPlane` (a vertex of that
+  // ring), and the ring (`open`: it ends at a hole an earlier recovery left outside the shell,
+  // between its last vertex and its first); false when there is no ring or not exactly two.
+  bool PlanarApexes(Id p, Id q, Id inPlane, std::vector<Id>& tets, std::vector<Id>& ring,
+    std::size_t& ix, std::size_t& iy, bool& open);
   // Where neither the quad's other diagonal nor the cavity step puts a-c back: the removal of an
   // edge p-q of the common link of a and c (tets (a,p,q,*) and (c,p,q,*)) whose ring holds a
   // and c, by RemoveRingEdge. On skewed surfaces (staggered rings with the long diagonal, rings
@@ -1206,7 +1230,7 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   const auto ic = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), c) - ring.begin());
   if (shape == RecoveryMesh::RingShape::None || ia == ring.size() || ic == ring.size())
   {
-    return this->RecoverByCavity(face0, face1);
+    return this->RecoverInPlane(a, c, face0) || this->RecoverByCavity(face0, face1);
   }
   // The part of the ring that goes reaches from b-d through the sliver and across the two shell
   // faces. When the sliver lies inside the shell, what lies beyond them is outside and may stay
@@ -1216,7 +1240,7 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   if (shape == RecoveryMesh::RingShape::Closed)
   {
     return this->RemoveRingEdge(b, d, a, c, tets, ring, ia, ic, sliverInside) ||
-      this->RecoverByCavity(face0, face1);
+      this->RecoverInPlane(a, c, face0) || this->RecoverByCavity(face0, face1);
   }
   // Open, next to a hole an earlier recovery left (outside the shell): what lies between a and c
   // through the hole goes, when the sliver is inside and the part kept, from c to a the other
@@ -1225,7 +1249,7 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   const std::size_t from = o > 0 ? ia : ic, to = o > 0 ? ic : ia;
   if (o == 0 || !sliverInside || from < to)
   {
-    return this->RecoverByCavity(face0, face1);
+    return this->RecoverInPlane(a, c, face0) || this->RecoverByCavity(face0, face1);
   }
   std::vector<Id> removed;
   for (std::size_t k = 0; k < tets.size(); ++k)
@@ -1237,6 +1261,306 @@ bool RecoveredTriangulation::Impl::RecoverEdge(EdgeKey edge, Id face0, Id face1)
   }
   this->Mesh.Replace(removed, { o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a } });
   return true;
+}
+
+bool RecoveredTriangulation::Impl::PlanarApexes(Id p, Id q, Id inPlane, std::vector<Id>& tets,
+  std::vector<Id>& ring, std::size_t& ix, std::size_t& iy, bool& open)
+{
+  const Id t = this->Mesh.Find(p, q);
+  const RecoveryMesh::RingShape shape =
+    t < 0 ? RecoveryMesh::RingShape::None : this->Mesh.Ring(t, p, q, tets, ring);
+  if (shape == RecoveryMesh::RingShape::None)
+  {
+    return false;
+  }
+  open = shape == RecoveryMesh::RingShape::Open;
+  ix = iy = ring.size();
+  for (std::size_t k = 0; k < ring.size(); ++k)
+  {
+    if (exact::Orient3D(this->All[p], this->All[q], this->All[inPlane], this->All[ring[k]]) == 0)
+    {
+      if (ix == ring.size())
+      {
+        ix = k;
+      }
+      else if (iy == ring.size())
+      {
+        iy = k;
+      }
+      else
+      {
+        return false;
+      }
+    }
+  }
+  return iy != ring.size();
+}
+
+bool RecoveredTriangulation::Impl::CrossingInPlane(
+  Id a, Id c, std::vector<std::array<Id, 2>>& crossing)
+{
+  crossing.clear();
+  const Vec3 &pa = this->All[a], &pc = this->All[c];
+  auto crosses = [&](Id p, Id q) {
+    return exact::CoplanarOrientation(pa, pc, this->All[p], this->All[q]) < 0 &&
+      exact::CoplanarOrientation(this->All[p], this->All[q], pa, pc) < 0;
+  };
+  // The first: the edge opposite a of a triangle at a in the plane, which a-c passes through.
+  Id p = -1, q = -1;
+  const std::vector<Id> around = this->Mesh.Incident[a];
+  for (std::size_t k = 0; k < around.size() && p < 0; ++k)
+  {
+    const Id t = around[k];
+    if (!this->Mesh.Alive[t])
+    {
+      continue;
+    }
+    const Tet& tet = this->Mesh.T[t];
+    for (int i = 0; i < 4 && p < 0; ++i)
+    {
+      for (int j = i + 1; j < 4 && p < 0; ++j)
+      {
+        const Id u = tet[i], v = tet[j];
+        if (u != a && v != a && exact::Orient3D(pa, pc, this->All[u], this->All[v]) == 0 &&
+          crosses(u, v))
+        {
+          p = u;
+          q = v;
+        }
+      }
+    }
+  }
+  if (p < 0)
+  {
+    return false;
+  }
+  Id previous = a;
+  std::vector<Id> tets, ring;
+  while (crossing.size() < RecoveryMesh::MaximumRing)
+  {
+    crossing.push_back({ p, q });
+    std::size_t ix, iy;
+    bool open;
+    if (!this->PlanarApexes(p, q, previous, tets, ring, ix, iy, open))
+    {
+      return false;
+    }
+    const Id x = ring[ix] == previous ? ring[iy] : ring[ix];
+    if (x == c)
+    {
+      return true;
+    }
+    // a-c leaves the triangle (p, q, x) through the side whose ends it separates.
+    const int side = exact::CoplanarOrientation(pa, pc, this->All[x], this->All[p]);
+    if (side == 0 || exact::CoplanarOrientation(pa, pc, this->All[x], this->All[q]) == 0)
+    {
+      return false; // a vertex on a-c
+    }
+    previous = side < 0 ? q : p;
+    (side < 0 ? q : p) = x;
+  }
+  return false;
+}
+
+bool RecoveredTriangulation::Impl::FillPlanarSide(Id p, Id q, Id x, Id y,
+  const std::vector<Id>& ring, std::size_t from, std::size_t to, std::vector<Tet>& out,
+  std::vector<Vec3>& points, bool withPoint)
+{
+  const std::size_t n = ring.size();
+  // Facing into the side: the vertex opposite the face lies on its positive side.
+  auto facing = [&](Tri f, Id inside) {
+    if (exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], this->All[inside]) < 0)
+    {
+      std::swap(f[0], f[1]);
+    }
+    return f;
+  };
+  std::vector<Tri> faces;
+  for (std::size_t k = from; k != to; k = (k + 1) % n)
+  {
+    const Id u = ring[k], w = ring[(k + 1) % n];
+    faces.push_back(facing(Tri{ p, u, w }, q));
+    faces.push_back(facing(Tri{ q, u, w }, p));
+  }
+  const Id inner = ring[(from + 1) % n];
+  faces.push_back(facing(Tri{ x, y, p }, inner));
+  faces.push_back(facing(Tri{ x, y, q }, inner));
+  if (PolyhedronFiller(this->All, faces).Fill(out))
+  {
+    return true;
+  }
+  if (!withPoint)
+  {
+    return false;
+  }
+  const Id point = static_cast<Id>(this->All.size() + points.size());
+  auto cone = [&](const Vec3& apex) {
+    out.clear();
+    for (const Tri& f : faces)
+    {
+      out.push_back(Tet{ f[0], f[1], f[2], point });
+    }
+    points.push_back(apex);
+    return true;
+  };
+  // A side is often a Schönhardt prism: on a capped cylinder every two vertical edges are
+  // coplanar, and the diagonals of the prism's three quads turn the same way. Its kernel then
+  // takes one point (the paper's own remedy for such a prism).
+  Vec3 centre;
+  if (KernelCentre(this->All, faces, centre))
+  {
+    bool flat = false;
+    for (const Tri& f : faces)
+    {
+      flat = flat || RadiusRatio(this->All[f[0]], this->All[f[1]], this->All[f[2]], centre) < FlatCone;
+    }
+    if (!flat)
+    {
+      return cone(centre);
+    }
+  }
+  // Else the kernel is too thin for that, but the points just off the middle of p-q on this
+  // side see every face of it (the tets were p-q's, and the new faces lie in the plane through
+  // p-q): off by less each time until the rounded point passes the exact test, and none
+  // flatter than the recovery's other cones.
+  const Vec3 &pp = this->All[p], &pq = this->All[q];
+  const Vec3 mid{ 0.5 * (pp[0] + pq[0]), 0.5 * (pp[1] + pq[1]), 0.5 * (pp[2] + pq[2]) };
+  // Straight off the plane: sideways it would soon pass behind a sliver of the ring (the
+  // Delaunay cells of cospherical points have them).
+  Vec3 towards = Cross(Sub(pq, pp), Sub(this->All[x], pp));
+  if (Dot(towards, Sub(this->All[inner], pp)) < 0.0)
+  {
+    towards = { -towards[0], -towards[1], -towards[2] };
+  }
+  const double length = Norm(Sub(pq, pp)), norm = Norm(towards);
+  if (!(norm > 0.0))
+  {
+    return false;
+  }
+  for (double step = 0.25; step > 1e-9; step *= 0.25)
+  {
+    Vec3 m;
+    for (int i = 0; i < 3; ++i)
+    {
+      m[i] = mid[i] + step * length * towards[i] / norm;
+    }
+    bool sees = true;
+    for (const Tri& f : faces)
+    {
+      const Vec3 &u = this->All[f[0]], &v = this->All[f[1]], &w = this->All[f[2]];
+      sees = sees && exact::Orient3D(u, v, w, m) > 0 && RadiusRatio(u, v, w, m) >= FlatCone;
+    }
+    if (sees)
+    {
+      return cone(m);
+    }
+  }
+  return false;
+}
+
+bool RecoveredTriangulation::Impl::RecoverInPlane(Id a, Id c, Id face0)
+{
+  std::vector<std::array<Id, 2>> crossing;
+  if (this->Mesh.Find(a, c) >= 0 || !this->CrossingInPlane(a, c, crossing))
+  {
+    return false;
+  }
+  const Vec3 &pa = this->All[a], &pc = this->All[c];
+  auto crosses = [&](Id p, Id q, Id u, Id v) {
+    return exact::CoplanarOrientation(this->All[p], this->All[q], this->All[u], this->All[v]) < 0 &&
+      exact::CoplanarOrientation(this->All[u], this->All[v], this->All[p], this->All[q]) < 0;
+  };
+  // Whether the shell face lies in the plane, and so tells which side is outside the shell.
+  const Tri& face = this->Faces[face0];
+  const Vec3& p0 = this->All[crossing[0][0]];
+  const bool faceInPlane = exact::Orient3D(pa, pc, p0, this->All[face[0]]) == 0 &&
+    exact::Orient3D(pa, pc, p0, this->All[face[1]]) == 0 &&
+    exact::Orient3D(pa, pc, p0, this->All[face[2]]) == 0;
+  // Sloan's queue: an edge whose quad is not convex waits at the back until its neighbours'
+  // flips make it so; a flip whose new edge still crosses a-c puts that one at the back.
+  // A whole round of the queue without a flip changes nothing: the next would be the same.
+  std::deque<std::array<Id, 2>> queue(crossing.begin(), crossing.end());
+  const std::size_t limit = 4 * crossing.size() * crossing.size() + 16;
+  std::vector<Id> tets, ring;
+  std::size_t idle = 0;
+  for (std::size_t step = 0; !queue.empty() && step < limit && idle <= queue.size(); ++step)
+  {
+    const auto [p, q] = queue.front();
+    queue.pop_front();
+    std::size_t ix, iy;
+    bool open;
+    if (!this->PlanarApexes(p, q, a, tets, ring, ix, iy, open))
+    {
+      return false;
+    }
+    const Id x = ring[ix], y = ring[iy];
+    std::vector<Tet> added;
+    if (crosses(x, y, p, q))
+    {
+      RingTriangulation triangulation(this->All, ring, p, q);
+      if (open || !(triangulation.Best(ix, iy, added) > 0.0 && triangulation.Best(iy, ix, added) > 0.0))
+      {
+        // Not both sides by cones over p and q: each side on its own. The side the plane's
+        // shell faces face away from is outside the shell, and what fills it is discarded:
+        // it keeps a filling from its own vertices, else it is left empty (a hole outside the
+        // shell, as the cavity step leaves). Without such a face both sides are filled.
+        added.clear();
+        const std::size_t n = ring.size();
+        const bool firstOutside = faceInPlane &&
+          exact::Orient3D(this->All[face[0]], this->All[face[1]], this->All[face[2]],
+            this->All[ring[(ix + 1) % n]]) > 0;
+        const std::size_t inFrom = firstOutside ? iy : ix, inTo = firstOutside ? ix : iy;
+        // An open ring's gap lies between its last vertex and its first: on the outside.
+        const bool gapInside = open && (!faceInPlane || inFrom > inTo);
+        std::vector<Tet> inside, other;
+        std::vector<Vec3> points;
+        auto fill = [&](std::size_t from, std::size_t to, std::vector<Tet>& out) {
+          return triangulation.Best(from, to, out) > 0.0 ||
+            (out.clear(), this->FillPlanarSide(p, q, x, y, ring, from, to, out, points));
+        };
+        bool done = !gapInside && fill(inFrom, inTo, inside);
+        if (done && faceInPlane)
+        {
+          if (!open && !(triangulation.Best(inTo, inFrom, other) > 0.0))
+          {
+            other.clear();
+            if (!this->FillPlanarSide(p, q, x, y, ring, inTo, inFrom, other, points, false))
+            {
+              other.clear();
+            }
+          }
+        }
+        else if (done)
+        {
+          done = fill(inTo, inFrom, other);
+        }
+        if (done)
+        {
+          added = inside;
+          added.insert(added.end(), other.begin(), other.end());
+          for (const Vec3& point : points)
+          {
+            this->All.push_back(point);
+            this->Mesh.Incident.emplace_back();
+            ++this->Stats.steinerPoints;
+          }
+        }
+      }
+    }
+    if (added.empty())
+    {
+      queue.push_back({ p, q });
+      ++idle;
+      continue;
+    }
+    idle = 0;
+    this->Mesh.Replace(tets, added);
+    if (x != a && x != c && y != a && y != c && crosses(a, c, x, y))
+    {
+      queue.push_back({ x, y });
+    }
+  }
+  return this->Mesh.Find(a, c) >= 0;
 }
 
 bool RecoveredTriangulation::Impl::RemoveRingEdge(Id p, Id q, Id a, Id c,

@@ -5,8 +5,9 @@
 // as it is; on a fourth one edge needs an interior point, which the mesh then has. On a fifth one
 // edge stays missing: the triangulation stays consistent (positive cells, a face lookup that
 // agrees with them) and the front meshes around what is left. Three staggered LVs with long,
-// skewed triangles need edges of the links removed, or a sliver put into a hole. Our own phantom's surfaces miss nothing, and
-// their cells inside are a valid mesh at once.
+// skewed triangles need edges of the links removed, or a sliver put into a hole. Two pairs of
+// capped cylinders need flips in the planes of their caps. Our own phantom's surfaces miss
+// nothing, and their cells inside are a valid mesh at once.
 #include "BoundaryRecovery.h"
 #include "CoreTestUtilities.h"
 #include "MeshValidation.h"
@@ -320,6 +321,67 @@ void CheckTurnedAxes()
             << byDefault.tets.size() << " tets\n";
 }
 
+// A closed cylinder of `around` points on each of two rings, the caps fanned from one point,
+// each side rectangle split along one diagonal (what vtkCylinderSource and vtkTriangleFilter
+// give), the coordinates rounded to float as a VTK file holds them. Normals outwards.
+TriangleSurface CappedCylinder(double radius, double halfHeight, int around)
+{
+  const double pi = std::acos(-1.0);
+  // Through a volatile float: GCC 12 at -O2 dropped the plain round trip here.
+  auto rounded = [](double v) {
+    volatile float f = static_cast<float>(v);
+    return static_cast<double>(f);
+  };
+  TriangleSurface s;
+  for (double z : { -halfHeight, halfHeight })
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      s.points.push_back({ rounded(radius * std::cos(2.0 * pi * j / around)),
+        rounded(radius * std::sin(2.0 * pi * j / around)), z });
+    }
+  }
+  auto bottom = [&](int j) { return static_cast<Id>(j % around); };
+  auto top = [&](int j) { return static_cast<Id>(around + j % around); };
+  for (int j = 0; j < around; ++j)
+  {
+    s.triangles.push_back({ bottom(j), bottom(j + 1), top(j + 1) });
+    s.triangles.push_back({ bottom(j), top(j + 1), top(j) });
+  }
+  for (int j = 1; j + 1 < around; ++j)
+  {
+    s.triangles.push_back({ top(0), top(j), top(j + 1) });
+    s.triangles.push_back({ bottom(0), bottom(j + 1), bottom(j) });
+  }
+  return s;
+}
+
+// Two capped cylinders with their points at the same angles: every cap's points are cocircular
+// and every two vertical edges coplanar, so the Delaunay cells hold some triangulation of each
+// cap, rarely its fan, and CGAL's tie-break decides which. The caps come back by flips in their
+// plane (before, 130 of the 180 missing edges of the 40-point pair stayed missing and the front
+// stalled in the gaps: no run meshed it); a flip whose side is a Schönhardt prism takes a point.
+// (In unrounded doubles the 40-point pair still leaves 36 edges missing: its Delaunay cells hold
+// slivers flat to the last bit, beside which no side of a flip can be filled.)
+void CheckCappedCylinders(int around)
+{
+  Shell shell;
+  std::string error;
+  MYOMESH_CHECK(PrepareShell(CappedCylinder(8, 8, around), CappedCylinder(12, 10, around), shell, error));
+  RecoveredTriangulation recovered(shell.points, shell.faces);
+  std::vector<Vec3> all;
+  CheckRecovered(shell, recovered, "capped cylinders, " + std::to_string(around) + " points per ring", all);
+  MesherOptions one;
+  one.method = Method::DelaunayThenFront;
+  one.retryFailedRuns = false;
+  MeshResult mesh;
+  MYOMESH_CHECK(MeshShell(shell, one, mesh, error));
+  MYOMESH_CHECK(mesh.complete && mesh.stats.unrecoveredEdges == 0);
+  MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
+  std::cout << "  the Delaunay start meshes it: " << mesh.tets.size() << " tets, "
+            << mesh.stats.steinerPoints << " interior points\n";
+}
+
 // Our own phantom's surfaces (rings turned by half a step) miss nothing: the recovery has nothing
 // to do and the Delaunay cells inside are already a valid mesh.
 void CheckPhantom()
@@ -356,6 +418,8 @@ int main()
   CheckStaggered(16, 18);
   CheckStaggered(8, 19);
   CheckTurnedAxes();
+  CheckCappedCylinders(16);
+  CheckCappedCylinders(40);
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
 }
