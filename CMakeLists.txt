@@ -30,6 +30,7 @@ mark_as_advanced(MYOMESH_PYTHON_DESTINATION)
 set(myomesh_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersSources FiltersGeometry FiltersVerdict FiltersExtraction
+  FiltersModeling
   ImagingCore ImagingGeneral IOXML IOLegacy IOGeometry IOPLY IOImage
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle
   TestingCore TestingRendering)

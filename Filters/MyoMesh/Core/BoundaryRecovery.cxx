@@ -47,6 +47,7 @@
 
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <map>
@@ -1394,6 +1395,8 @@ bool RecoveredTriangulation::Impl::FillPlanarSide(Id p, Id q, Id x, Id y,
     return false;
   }
   const Id point = static_cast<Id>(this->All.size() + points.size());
+  // Copies: the search below appends to All.
+  const Vec3 pp = this->All[p], pq = this->All[q], px = this->All[x], pInner = this->All[inner];
   auto cone = [&](const Vec3& apex) {
     out.clear();
     for (const Tri& f : faces)
@@ -1405,7 +1408,7 @@ bool RecoveredTriangulation::Impl::FillPlanarSide(Id p, Id q, Id x, Id y,
   };
   // A side is often a Schönhardt prism: on a capped cylinder every two vertical edges are
   // coplanar, and the diagonals of the prism's three quads turn the same way. Its kernel then
-  // takes one point (the paper's own remedy for such a prism).
+  // takes one point (the paper's own remedy for such a prism), coned to every face.
   Vec3 centre;
   if (KernelCentre(this->All, faces, centre))
   {
@@ -1419,16 +1422,47 @@ bool RecoveredTriangulation::Impl::FillPlanarSide(Id p, Id q, Id x, Id y,
       return cone(centre);
     }
   }
+  // Where the kernel is thinner than that (an LV capped flat by vtkFillHolesFilter: the wedge
+  // between the two caps' rims, 1e-3 of its size deep) the search with one point among the
+  // side's vertices: the kernel's centre at any depth, else a centroid of the side's tets.
+  std::vector<Vec3> tries;
+  if (KernelCentre(this->All, faces, centre, 0.0))
+  {
+    tries.push_back(centre);
+  }
+  for (std::size_t k = from; k != to; k = (k + 1) % n)
+  {
+    const Vec3 u = this->All[ring[k]], w = this->All[ring[(k + 1) % n]];
+    Vec3 c;
+    for (int i = 0; i < 3; ++i)
+    {
+      c[i] = (pp[i] + pq[i] + u[i] + w[i]) / 4.0;
+    }
+    tries.push_back(c);
+  }
+  // The search reads the point from All: it goes there for the search only, under the id the
+  // caller will give it (when no other point of this flip is pending).
+  for (std::size_t k = 0; k < tries.size() && points.empty(); ++k)
+  {
+    this->All.push_back(tries[k]);
+    const bool filled = PolyhedronFiller(this->All, faces, { point }).Fill(out);
+    this->All.pop_back();
+    if (filled)
+    {
+      points.push_back(tries[k]);
+      return true;
+    }
+  }
+  out.clear();
   // Else the kernel is too thin for that, but the points just off the middle of p-q on this
   // side see every face of it (the tets were p-q's, and the new faces lie in the plane through
   // p-q): off by less each time until the rounded point passes the exact test, and none
   // flatter than the recovery's other cones.
-  const Vec3 &pp = this->All[p], &pq = this->All[q];
   const Vec3 mid{ 0.5 * (pp[0] + pq[0]), 0.5 * (pp[1] + pq[1]), 0.5 * (pp[2] + pq[2]) };
   // Straight off the plane: sideways it would soon pass behind a sliver of the ring (the
   // Delaunay cells of cospherical points have them).
-  Vec3 towards = Cross(Sub(pq, pp), Sub(this->All[x], pp));
-  if (Dot(towards, Sub(this->All[inner], pp)) < 0.0)
+  Vec3 towards = Cross(Sub(pq, pp), Sub(px, pp));
+  if (Dot(towards, Sub(pInner, pp)) < 0.0)
   {
     towards = { -towards[0], -towards[1], -towards[2] };
   }

@@ -9,7 +9,8 @@ vtk_add_test_cxx(MyoMeshFiltersMyoMeshCxxTests tests
   TestMyocardiumMesherPartial.cxx
   TestMyocardiumMeshCheck.cxx
   TestMyocardiumMesherPerfusion.cxx
-  TestMyocardiumMesherSegmentation.cxx)
+  TestMyocardiumMesherSegmentation.cxx
+  TestMyocardiumMesherFlatCaps.cxx)
 
 # Regression image tests (vtkRegressionTestImage): the baseline is
 # ../Data/Baseline/<TestName>.png (alternates <TestName>_1.png, ...). They render, so they need an

@@ -4,11 +4,15 @@
 #include "vtkLeftVentricleSource.h"
 
 #include "vtkCellArray.h"
+#include "vtkCleanPolyData.h"
+#include "vtkClipPolyData.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
+#include "vtkPlane.h"
 #include "vtkPoints.h"
 #include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
 
 #include <cmath>
 #include <map>
@@ -366,6 +370,27 @@ vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* surface, double scale, con
     p = { p[0] * scale + offset[0], p[1] * scale + offset[1], p[2] * scale + offset[2] };
   }
   return Write(s);
+}
+
+vtkSmartPointer<vtkPolyData> ClippedBelow(vtkPolyData* surface, double baseZ)
+{
+  vtkNew<vtkPlane> base;
+  base->SetOrigin(0, 0, baseZ);
+  base->SetNormal(0, 0, 1);
+  vtkNew<vtkClipPolyData> clip;
+  clip->SetInputData(surface);
+  clip->SetClipFunction(base);
+  clip->InsideOutOn();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(clip->GetOutputPort());
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->PointMergingOn();
+  clean->SetTolerance(0.0);
+  clean->Update();
+  auto part = vtkSmartPointer<vtkPolyData>::New();
+  part->DeepCopy(clean->GetOutput());
+  return part;
 }
 
 vtkSmartPointer<vtkPolyData> Bumped(vtkPolyData* surface, double amplitude)

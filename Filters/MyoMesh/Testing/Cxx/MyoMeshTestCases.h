@@ -62,6 +62,9 @@ vtkSmartPointer<vtkPolyData> Bumped(vtkPolyData* surface, double amplitude);
 vtkSmartPointer<vtkPolyData> FlipEveryOther(vtkPolyData* surface);
 // Every triangle with its own three points, as read from an STL file.
 vtkSmartPointer<vtkPolyData> Soup(vtkPolyData* surface);
+// The part below the plane z = baseZ (vtkClipPolyData, the usual cut at an LV's base),
+// triangulated and with coincident points merged.
+vtkSmartPointer<vtkPolyData> ClippedBelow(vtkPolyData* surface, double baseZ);
 ///@}
 
 /** Number of edges (by point id) whose dihedral angle is reflex, seen from the side the

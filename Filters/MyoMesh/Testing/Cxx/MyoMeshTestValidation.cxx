@@ -3,6 +3,7 @@
 #include "MeshValidation.h"
 #include "Predicates.h"
 #include "Quality.h"
+#include "vtkMyocardiumMesher.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -625,5 +626,17 @@ std::string Summary(const MeshCheck& check)
     }
   }
   return os.str();
+}
+
+MeshCheck MeshByDelaunayStart(
+  vtkPolyData* endocardium, vtkPolyData* epicardium, vtkSmartPointer<vtkUnstructuredGrid>& mesh)
+{
+  vtkNew<vtkMyocardiumMesher> mesher;
+  mesher->SetEndocardiumData(endocardium);
+  mesher->SetEpicardiumData(epicardium);
+  mesher->SetMethod(vtkMyocardiumMesher::DELAUNAY_THEN_FRONT);
+  mesher->Update();
+  mesh = mesher->GetOutput();
+  return CheckMyocardiumMesh(endocardium, epicardium, mesh);
 }
 }

@@ -5,6 +5,7 @@
 #ifndef MyoMeshTestValidation_h
 #define MyoMeshTestValidation_h
 
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <string>
@@ -61,6 +62,11 @@ double FieldNumber(vtkDataObject* data, const char* name);
 
 /** One-line summary of a check: counts, quality and, when invalid, the first problems. */
 std::string Summary(const MeshCheck& check);
+
+/** The pair meshed by vtkMyocardiumMesher's Delaunay start (the other settings its defaults),
+ * into `mesh`, and checked. */
+MeshCheck MeshByDelaunayStart(
+  vtkPolyData* endocardium, vtkPolyData* epicardium, vtkSmartPointer<vtkUnstructuredGrid>& mesh);
 }
 
 #endif

@@ -9,24 +9,21 @@
 // last resort now takes it, and the first Delaunay start meshes the pair. The surfaces come from
 // VTK's filters, whose exact output another VTK version may change: the test then says that the
 // last resort was not reached, rather than passing without covering it.
+#include "MyoMeshTestCases.h"
 #include "MyoMeshTestValidation.h"
 #include "vtkMyocardiumMesher.h"
 
-#include "vtkCleanPolyData.h"
-#include "vtkClipPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataConnectivityFilter.h"
 #include "vtkQuadricDecimation.h"
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
@@ -94,23 +91,8 @@ vtkSmartPointer<vtkPolyData> Wall(vtkImageData* mask, double baseZ)
   decimate->SetInputConnection(smooth->GetOutputPort());
   decimate->SetTargetReduction(0.7);
   decimate->VolumePreservationOn();
-  vtkNew<vtkPlane> base;
-  base->SetOrigin(0, 0, baseZ);
-  base->SetNormal(0, 0, 1);
-  vtkNew<vtkClipPolyData> clip;
-  clip->SetInputConnection(decimate->GetOutputPort());
-  clip->SetClipFunction(base);
-  clip->InsideOutOn();
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(clip->GetOutputPort());
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  clean->PointMergingOn();
-  clean->SetTolerance(0.0);
-  clean->Update();
-  auto wall = vtkSmartPointer<vtkPolyData>::New();
-  wall->DeepCopy(clean->GetOutput());
-  return wall;
+  decimate->Update();
+  return myomesh_test::ClippedBelow(decimate->GetOutput(), baseZ);
 }
 }
 
@@ -127,13 +109,8 @@ int TestMyocardiumMesherSegmentation(int, char*[])
     std::cerr << "the generator made fewer triangles than the case needs\n";
     return 1;
   }
-  vtkNew<vtkMyocardiumMesher> mesher;
-  mesher->SetEndocardiumData(endo);
-  mesher->SetEpicardiumData(epi);
-  mesher->SetMethod(vtkMyocardiumMesher::DELAUNAY_THEN_FRONT);
-  mesher->Update();
-  vtkUnstructuredGrid* mesh = mesher->GetOutput();
-  const myomesh_test::MeshCheck check = myomesh_test::CheckMyocardiumMesh(endo, epi, mesh);
+  vtkSmartPointer<vtkUnstructuredGrid> mesh;
+  const myomesh_test::MeshCheck check = myomesh_test::MeshByDelaunayStart(endo, epi, mesh);
   std::cout << "Delaunay start: " << myomesh_test::Summary(check) << "\n";
   if (!check.valid)
   {
