@@ -28,17 +28,25 @@ from vtkmodules.vtkFiltersSources import (vtkCubeSource, vtkCylinderSource, vtkP
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 
-def run(f, pd):
-    f.SetInputData(pd)
-    f.Update()
-    return f.GetOutput()
+def made(algorithm, source=None, **settings):
+    """Runs a VTK algorithm: each keyword NAME=value calls SetNAME(value) (a tuple is unpacked,
+    None calls NAMEOn()), `source` is its input; returns its output."""
+    for name, value in settings.items():
+        if value is None:
+            getattr(algorithm, name + "On")()
+        elif isinstance(value, tuple):
+            getattr(algorithm, "Set" + name)(*value)
+        else:
+            getattr(algorithm, "Set" + name)(value)
+    if source is not None:
+        algorithm.SetInputData(source)
+    algorithm.Update()
+    return algorithm.GetOutput()
 
 
 def triangulated(pd):
-    t = vtkTriangleFilter()
-    t.PassLinesOff()
-    t.PassVertsOff()
-    return run(vtkCleanPolyData(), run(t, pd))
+    t = made(vtkTriangleFilter(), pd, PassLines=0, PassVerts=0)
+    return made(vtkCleanPolyData(), t)
 
 
 def moved(pd, scale=(1, 1, 1), rotate=(0, 0, 0), translate=(0, 0, 0)):
@@ -48,18 +56,11 @@ def moved(pd, scale=(1, 1, 1), rotate=(0, 0, 0), translate=(0, 0, 0)):
     tr.RotateY(rotate[1])
     tr.RotateZ(rotate[2])
     tr.Scale(*scale)
-    f = vtkTransformPolyDataFilter()
-    f.SetTransform(tr)
-    return run(f, pd)
+    return made(vtkTransformPolyDataFilter(), pd, Transform=tr)
 
 
 def sphere(r, theta, phi):
-    s = vtkSphereSource()
-    s.SetRadius(r)
-    s.SetThetaResolution(theta)
-    s.SetPhiResolution(phi)
-    s.Update()
-    return s.GetOutput()
+    return made(vtkSphereSource(), Radius=r, ThetaResolution=theta, PhiResolution=phi)
 
 
 def ellipsoid(a, c, theta, phi):
@@ -67,14 +68,11 @@ def ellipsoid(a, c, theta, phi):
 
 
 def icosphere(r, level):
-    s = vtkPlatonicSolidSource()
-    s.SetSolidTypeToIcosahedron()
-    s.Update()
-    pd = s.GetOutput()
+    solid = vtkPlatonicSolidSource()
+    solid.SetSolidTypeToIcosahedron()
+    pd = made(solid)
     if level:
-        loop = vtkLoopSubdivisionFilter()
-        loop.SetNumberOfSubdivisions(level)
-        pd = run(loop, pd)
+        pd = made(vtkLoopSubdivisionFilter(), pd, NumberOfSubdivisions=level)
     points = pd.GetPoints()
     for i in range(points.GetNumberOfPoints()):
         p = points.GetPoint(i)
@@ -84,38 +82,18 @@ def icosphere(r, level):
 
 
 def superquadric(size, roundness):
-    s = vtkSuperquadricSource()
-    s.SetSize(size)
-    s.SetThetaResolution(32)
-    s.SetPhiResolution(32)
-    s.SetThetaRoundness(roundness)
-    s.SetPhiRoundness(roundness)
-    s.ToroidalOff()
-    s.Update()
-    return s.GetOutput()
+    return made(vtkSuperquadricSource(), Size=size, ThetaResolution=32, PhiResolution=32,
+                ThetaRoundness=roundness, PhiRoundness=roundness, Toroidal=0)
 
 
 def cylinder(r, h, resolution):
-    s = vtkCylinderSource()
-    s.SetRadius(r)
-    s.SetHeight(h)
-    s.SetResolution(resolution)
-    s.CappingOn()
-    s.Update()
-    return s.GetOutput()
+    return made(vtkCylinderSource(), Radius=r, Height=h, Resolution=resolution, Capping=None)
 
 
 def box(a, level):
-    c = vtkCubeSource()
-    c.SetXLength(a)
-    c.SetYLength(a)
-    c.SetZLength(a)
-    c.Update()
-    pd = triangulated(c.GetOutput())
+    pd = triangulated(made(vtkCubeSource(), XLength=a, YLength=a, ZLength=a))
     if level:
-        s = vtkLinearSubdivisionFilter()
-        s.SetNumberOfSubdivisions(level)
-        pd = run(s, pd)
+        pd = made(vtkLinearSubdivisionFilter(), pd, NumberOfSubdivisions=level)
     return pd
 
 
@@ -123,29 +101,19 @@ def below(pd, z, normal=(0, 0, 1)):
     plane = vtkPlane()
     plane.SetOrigin(0, 0, z)
     plane.SetNormal(*normal)
-    c = vtkClipPolyData()
-    c.SetClipFunction(plane)
-    c.InsideOutOn()
-    return run(c, pd)
+    return made(vtkClipPolyData(), pd, ClipFunction=plane, InsideOut=None)
 
 
 def capped(pd):
-    f = vtkFillHolesFilter()
-    f.SetHoleSize(1e6)
-    return run(f, pd)
+    return made(vtkFillHolesFilter(), pd, HoleSize=1e6)
 
 
 def decimated(pd, fraction):
-    d = vtkQuadricDecimation()
-    d.SetTargetReduction(fraction)
-    return run(d, pd)
+    return made(vtkQuadricDecimation(), pd, TargetReduction=fraction)
 
 
 def smoothed(pd, iterations):
-    s = vtkWindowedSincPolyDataFilter()
-    s.SetNumberOfIterations(iterations)
-    s.SetPassBand(0.1)
-    return run(s, pd)
+    return made(vtkWindowedSincPolyDataFilter(), pd, NumberOfIterations=iterations, PassBand=0.1)
 
 
 def cases():
