@@ -47,7 +47,6 @@
 
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <map>
@@ -793,9 +792,10 @@ private:
   bool CrossingInPlane(Id a, Id c, std::vector<std::array<Id, 2>>& crossing);
   // Where p-q's ring is not re-triangulated by cones over p and q: the part of its ring from
   // ring[from] to ring[to] (one side of the plane) filled with the planar quad's other diagonal
-  // x-y in place, from its own vertices by the exact search, else (`withPoint`) from one new
-  // point: the centre of its kernel, else a point just off p-q. The point is appended to
-  // `points`, numbered on from All's end; the caller adds it.
+  // x-y in place, from its own vertices by the exact search, else (`withPoint`) with one new
+  // point: the centre of its kernel coned to its faces, else the search with one point (the
+  // kernel's centre at any depth, a centroid of the side's tets), else a cone from a point just
+  // off p-q. The point is appended to `points`, numbered on from All's end; the caller adds it.
   bool FillPlanarSide(Id p, Id q, Id x, Id y, const std::vector<Id>& ring, std::size_t from,
     std::size_t to, std::vector<Tet>& out, std::vector<Vec3>& points, bool withPoint = true);
   // The two vertices of edge p-q's ring in the plane of p, q and `inPlane` (a vertex of that

@@ -6,7 +6,7 @@
 //
 // Both were refused by every run before 2026-12-21 (the cylinders, 40 points per ring: 130 of
 // their 180 missing edges stayed missing and the front stalled in the gaps; the LV pair,
-// 6 398 / 6 878 faces: 69 of 490). The recovery now flips in the plane of a cap (and of a
+// 6 398 / 6 878 faces: 132 of 490). The recovery now flips in the plane of a cap (and of a
 // cylinder's side rectangles), and where one side of a flip cannot be re-filled from its own
 // vertices it takes one point: the first Delaunay start recovers every edge and meshes both.
 #include "MyoMeshTestCases.h"
