@@ -757,6 +757,12 @@ public:
   {
     return std::binary_search(this->ShellEdges.begin(), this->ShellEdges.end(), key);
   }
+  // Segments p-q and u-v, of four coplanar points, cross at a point inside both.
+  bool CrossInPlane(Id p, Id q, Id u, Id v) const
+  {
+    const Vec3 &a = this->All[p], &b = this->All[q], &c = this->All[u], &d = this->All[v];
+    return exact::CoplanarOrientation(a, b, c, d) < 0 && exact::CoplanarOrientation(c, d, a, b) < 0;
+  }
   bool Ok = false;
   static constexpr int GrowthLevels = 2;
   static constexpr double FlatCone = 1e-6;
@@ -794,8 +800,8 @@ private:
   // ring[from] to ring[to] (one side of the plane) filled with the planar quad's other diagonal
   // x-y in place, from its own vertices by the exact search, else (`withPoint`) with one new
   // point: the centre of its kernel coned to its faces, else the search with one point (the
-  // kernel's centre at any depth, a centroid of the side's tets), else a cone from a point just
-  // off p-q. The point is appended to `points`, numbered on from All's end; the caller adds it.
+  // kernel's centre at any depth, a centroid of the side's tets). The point is appended to
+  // `points`, numbered on from All's end; the caller adds it.
   bool FillPlanarSide(Id p, Id q, Id x, Id y, const std::vector<Id>& ring, std::size_t from,
     std::size_t to, std::vector<Tet>& out, std::vector<Vec3>& points, bool withPoint = true);
   // The two vertices of edge p-q's ring in the plane of p, q and `inPlane` (a vertex of that
@@ -1302,10 +1308,6 @@ bool RecoveredTriangulation::Impl::CrossingInPlane(
 {
   crossing.clear();
   const Vec3 &pa = this->All[a], &pc = this->All[c];
-  auto crosses = [&](Id p, Id q) {
-    return exact::CoplanarOrientation(pa, pc, this->All[p], this->All[q]) < 0 &&
-      exact::CoplanarOrientation(this->All[p], this->All[q], pa, pc) < 0;
-  };
   // The first: the edge opposite a of a triangle at a in the plane, which a-c passes through.
   Id p = -1, q = -1;
   const std::vector<Id> around = this->Mesh.Incident[a];
@@ -1323,7 +1325,7 @@ bool RecoveredTriangulation::Impl::CrossingInPlane(
       {
         const Id u = tet[i], v = tet[j];
         if (u != a && v != a && exact::Orient3D(pa, pc, this->All[u], this->All[v]) == 0 &&
-          crosses(u, v))
+          this->CrossInPlane(a, c, u, v))
         {
           p = u;
           q = v;
@@ -1396,7 +1398,7 @@ bool RecoveredTriangulation::Impl::FillPlanarSide(Id p, Id q, Id x, Id y,
   }
   const Id point = static_cast<Id>(this->All.size() + points.size());
   // Copies: the search below appends to All.
-  const Vec3 pp = this->All[p], pq = this->All[q], px = this->All[x], pInner = this->All[inner];
+  const Vec3 pp = this->All[p], pq = this->All[q];
   auto cone = [&](const Vec3& apex) {
     out.clear();
     for (const Tri& f : faces)
@@ -1454,41 +1456,6 @@ bool RecoveredTriangulation::Impl::FillPlanarSide(Id p, Id q, Id x, Id y,
     }
   }
   out.clear();
-  // Else the kernel is too thin for that, but the points just off the middle of p-q on this
-  // side see every face of it (the tets were p-q's, and the new faces lie in the plane through
-  // p-q): off by less each time until the rounded point passes the exact test, and none
-  // flatter than the recovery's other cones.
-  const Vec3 mid{ 0.5 * (pp[0] + pq[0]), 0.5 * (pp[1] + pq[1]), 0.5 * (pp[2] + pq[2]) };
-  // Straight off the plane: sideways it would soon pass behind a sliver of the ring (the
-  // Delaunay cells of cospherical points have them).
-  Vec3 towards = Cross(Sub(pq, pp), Sub(px, pp));
-  if (Dot(towards, Sub(pInner, pp)) < 0.0)
-  {
-    towards = { -towards[0], -towards[1], -towards[2] };
-  }
-  const double length = Norm(Sub(pq, pp)), norm = Norm(towards);
-  if (!(norm > 0.0))
-  {
-    return false;
-  }
-  for (double step = 0.25; step > 1e-9; step *= 0.25)
-  {
-    Vec3 m;
-    for (int i = 0; i < 3; ++i)
-    {
-      m[i] = mid[i] + step * length * towards[i] / norm;
-    }
-    bool sees = true;
-    for (const Tri& f : faces)
-    {
-      const Vec3 &u = this->All[f[0]], &v = this->All[f[1]], &w = this->All[f[2]];
-      sees = sees && exact::Orient3D(u, v, w, m) > 0 && RadiusRatio(u, v, w, m) >= FlatCone;
-    }
-    if (sees)
-    {
-      return cone(m);
-    }
-  }
   return false;
 }
 
@@ -1500,10 +1467,6 @@ bool RecoveredTriangulation::Impl::RecoverInPlane(Id a, Id c, Id face0)
     return false;
   }
   const Vec3 &pa = this->All[a], &pc = this->All[c];
-  auto crosses = [&](Id p, Id q, Id u, Id v) {
-    return exact::CoplanarOrientation(this->All[p], this->All[q], this->All[u], this->All[v]) < 0 &&
-      exact::CoplanarOrientation(this->All[u], this->All[v], this->All[p], this->All[q]) < 0;
-  };
   // Whether the shell face lies in the plane, and so tells which side is outside the shell.
   const Tri& face = this->Faces[face0];
   const Vec3& p0 = this->All[crossing[0][0]];
@@ -1529,7 +1492,7 @@ bool RecoveredTriangulation::Impl::RecoverInPlane(Id a, Id c, Id face0)
     }
     const Id x = ring[ix], y = ring[iy];
     std::vector<Tet> added;
-    if (crosses(x, y, p, q))
+    if (this->CrossInPlane(x, y, p, q))
     {
       RingTriangulation triangulation(this->All, ring, p, q);
       if (open || !(triangulation.Best(ix, iy, added) > 0.0 && triangulation.Best(iy, ix, added) > 0.0))
@@ -1589,7 +1552,7 @@ bool RecoveredTriangulation::Impl::RecoverInPlane(Id a, Id c, Id face0)
     }
     idle = 0;
     this->Mesh.Replace(tets, added);
-    if (x != a && x != c && y != a && y != c && crosses(a, c, x, y))
+    if (x != a && x != c && y != a && y != c && this->CrossInPlane(a, c, x, y))
     {
       queue.push_back({ x, y });
     }

@@ -62,6 +62,9 @@ private:
   // Every flat gap inside a larger cavity; returns how many were flipped away.
   Id FlipFlatQuads(const std::vector<Id>& region);
   bool ConeFromKernel(const std::vector<Id>& faces);
+  // Cones the region's connected pieces from their kernels, one after the other, until one has
+  // none; true when any was coned.
+  bool ConePieces(const std::vector<Id>& region);
   bool KernelPoint(const std::vector<Id>& faces, Vec3& point) const;
   // A new point in front of one face (the face's ideal apex, pulled closer while it collides).
   bool CarveWithPoint(const std::vector<Id>& faces);
@@ -755,6 +758,20 @@ bool CavityCloser::PlaceIdealPoint(Id slot)
   return false;
 }
 
+bool CavityCloser::ConePieces(const std::vector<Id>& region)
+{
+  bool coned = false;
+  for (std::vector<Id> rest = region; !(rest = this->Alive(rest)).empty();)
+  {
+    if (!this->ConeFromKernel(this->Component(rest[0])))
+    {
+      break;
+    }
+    coned = true;
+  }
+  return coned;
+}
+
 bool CavityCloser::ConeFromKernel(const std::vector<Id>& faces)
 {
   Vec3 point;
@@ -974,17 +991,8 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       }
     }
     // What is left may be several pieces; a star-shaped one takes a single point in its kernel.
-    bool coned = false;
-    for (std::vector<Id> rest = region; !(rest = this->Alive(rest)).empty();)
-    {
-      const std::vector<Id> piece = this->Component(rest[0]);
-      if (!this->ConeFromKernel(piece))
-      {
-        break;
-      }
-      coned = true;
-      coneUsed = true;
-    }
+    const bool coned = this->ConePieces(region);
+    coneUsed = coneUsed || coned;
     region = this->Alive(region);
     if (region.empty())
     {
@@ -1036,14 +1044,7 @@ CavityCloser::Outcome CavityCloser::Close(std::vector<Id> region, std::string& e
       this->AnyPositive = true;
       const Id tetsBefore = M.Tets.AliveCount();
       this->FillFromVertices(region, origin);
-      for (std::vector<Id> rest = region; !(rest = this->Alive(rest)).empty();)
-      {
-        if (!this->ConeFromKernel(this->Component(rest[0])))
-        {
-          break;
-        }
-        coneUsed = true;
-      }
+      coneUsed = this->ConePieces(region) || coneUsed;
       this->AnyPositive = false;
       M.Stats.lastResortTets += M.Tets.AliveCount() - tetsBefore;
       region = this->Alive(region);

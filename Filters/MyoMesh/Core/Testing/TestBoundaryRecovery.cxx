@@ -359,8 +359,9 @@ TriangleSurface CappedCylinder(double radius, double halfHeight, int around)
 // Two capped cylinders with their points at the same angles: every cap's points are cocircular
 // and every two vertical edges coplanar, so the Delaunay cells hold some triangulation of each
 // cap, rarely its fan, and CGAL's tie-break decides which. The caps come back by flips in their
-// plane (before, 130 of the 180 missing edges of the 40-point pair stayed missing and the front
-// stalled in the gaps: no run meshed it); a flip whose side is a Schönhardt prism takes a point.
+// plane (before, 82 of the 180 missing edges of the 40-point pair stayed missing, and the
+// defaults meshed it only in their fourth run; with vtkCylinderSource's own caps 130 stayed
+// missing and no run meshed it); a flip whose side is a Schönhardt prism takes a point.
 // (In unrounded doubles the 40-point pair still leaves 36 edges missing: its Delaunay cells hold
 // slivers flat to the last bit, beside which no side of a flip can be filled.)
 void CheckCappedCylinders(int around)
