@@ -110,6 +110,10 @@ Mesher options (vtkMyocardiumMesher):
                          (default 2000; successful runs take 40..2000); a run that uses it
                          up, or stalls (under 90 % filled, under 0.25 % more in the last
                          thirty-second of it), fails and the next variant starts
+  --max-front-wall-thickness T
+                         with --method front: where the wall is more than T surface edges
+                         thick (field WallThicknessInEdges) start with the Delaunay start
+                         instead, as no front has meshed such a wall (default 6; 0: never)
   --front-point-radius-ratio R
                          the front places a new interior point where the best existing node
                          gives a radius ratio below R (0..1, default 0.1; 0: the paper's pure
@@ -194,6 +198,7 @@ struct Options
   std::optional<vtkIdType> maximumNumberOfSteps;
   std::optional<int> maximumCavityGrowth;
   std::optional<vtkIdType> maximumTestsPerFace;
+  std::optional<double> maximumFrontWallThickness;
   std::optional<double> frontPointRadiusRatio;
   bool noImprove = false;
   std::optional<double> sliverRadiusRatio;
@@ -363,6 +368,8 @@ Options ParseCommandLine(int argc, char* argv[])
       o.maximumCavityGrowth = ParseInteger<int>(name, value(), 0, 1000);
     else if (name == "--max-tests-per-face")
       o.maximumTestsPerFace = ParseInteger<vtkIdType>(name, value(), 1, VTK_ID_MAX / 1000000);
+    else if (name == "--max-front-wall-thickness")
+      o.maximumFrontWallThickness = ParsePositive(name, value(), 0.0, 1e300);
     else if (name == "--no-improve")
       o.noImprove = true;
     else if (name == "--sliver-radius-ratio")
@@ -1058,6 +1065,8 @@ int Run(const Options& o)
     mesher->SetMaximumCavityGrowth(*o.maximumCavityGrowth);
   if (o.maximumTestsPerFace)
     mesher->SetMaximumTestsPerFace(*o.maximumTestsPerFace);
+  if (o.maximumFrontWallThickness)
+    mesher->SetMaximumFrontWallThickness(*o.maximumFrontWallThickness);
   if (o.frontPointRadiusRatio)
     mesher->SetFrontPointRadiusRatio(*o.frontPointRadiusRatio);
   if (o.maximumEdgeLength)

@@ -188,7 +188,7 @@ def mode_help(myomesh, workdir):
     result = run(myomesh, ["--help"], workdir)
     check(result.returncode == 0, "--help should exit 0")
     for word in ["--endo", "--epi", "--perfusion", "--phantom", "--json", "--method", "--objective", "--seed",
-                 "--max-steps", "--max-cavity-growth", "--max-tests-per-face", "--front", "--phantom-shape",
+                 "--max-steps", "--max-cavity-growth", "--max-tests-per-face", "--max-front-wall-thickness", "--front", "--phantom-shape",
                  "--phantom-scale", "--phantom-resolution", "--write-surfaces", "--version",
                  "--perfusion-array", "--perfusion-reference", "--defect-threshold",
                  "--variance-threshold", "--max-subdivision-level", "--min-edge-length",
@@ -343,6 +343,21 @@ def mode_phantom_default(myomesh, workdir):
     if summary:
         check(summary.get("MeshingMethod") == 1, "--method delaunay: MeshingMethod is not 1")
         check(summary.get("DelaunayCavityTetrahedra", 0) > 0, "--method delaunay took no Delaunay cell")
+    # A wall thicker than the limit skips the front: the phantom's is about two edges thick, so
+    # with a limit of one edge its first and only run is the Delaunay start, the same mesh as
+    # --method delaunay's.
+    output = os.path.join(workdir, "thick-limit.vtu")
+    result = run(myomesh, ["--phantom", "--no-perfusion", "--max-front-wall-thickness", "1", "--json",
+                           "-o", output], workdir)
+    thick = parse_json(result)
+    check_mesh_summary(thick, result, output)
+    if thick and summary:
+        wall = thick.get("WallThicknessInEdges", 0)
+        check(wall > 1, "WallThicknessInEdges %r: the phantom's wall is thicker than one edge" % wall)
+        check(thick.get("MeshingMethod") == 1 and thick.get("MesherAttempts") == 1,
+              "--max-front-wall-thickness 1: the front was not skipped")
+        check(thick.get("NumberOfTetrahedra") == summary.get("NumberOfTetrahedra"),
+              "--max-front-wall-thickness 1: not the Delaunay start's mesh")
     # The phantom's surfaces miss no edge in the Delaunay cells of their points, so after the
     # front has spent even the smallest budget the recovered Delaunay start meshes the shell
     # without a single candidate test.

@@ -456,6 +456,7 @@ int vtkMyocardiumMesher::RequestData(
   options.maximumNumberOfSteps = this->MaximumNumberOfSteps;
   options.maximumCavityGrowth = this->MaximumCavityGrowth;
   options.maximumTestsPerFace = this->MaximumTestsPerFace;
+  options.maximumFrontWallThickness = this->MaximumFrontWallThickness;
   options.frontPointRadiusRatio = this->FrontPointRadiusRatio;
   options.improveQuality = this->ImproveQuality;
   options.sliverRadiusRatio = this->SliverRadiusRatio;
@@ -693,6 +694,7 @@ int vtkMyocardiumMesher::RequestData(
   AddFieldValue<vtkIdTypeArray>(fd, "NumberOfFrontPoints", s.frontPoints);
   AddFieldValue<vtkIdTypeArray>(fd, "MesherAttempts", s.attempts);
   AddFieldValue<vtkIdTypeArray>(fd, "MeshingMethod", static_cast<vtkIdType>(s.method));
+  AddFieldValue<vtkDoubleArray>(fd, "WallThicknessInEdges", s.wallThickness);
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips23", s.flips23);
   AddFieldValue<vtkIdTypeArray>(fd, "ImprovementFlips32", s.flips32);
   AddFieldValue<vtkIdTypeArray>(fd, "SmoothingMoves", s.smoothingMoves);
@@ -793,6 +795,7 @@ void vtkMyocardiumMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "MaximumCavityGrowth: " << this->MaximumCavityGrowth << "\n";
   os << indent << "MaximumTestsPerFace: " << this->MaximumTestsPerFace << "\n";
+  os << indent << "MaximumFrontWallThickness: " << this->MaximumFrontWallThickness << "\n";
   os << indent << "FrontPointRadiusRatio: " << this->FrontPointRadiusRatio << "\n";
   os << indent << "ImproveQuality: " << this->ImproveQuality << "\n";
   os << indent << "SliverRadiusRatio: " << this->SliverRadiusRatio << "\n";

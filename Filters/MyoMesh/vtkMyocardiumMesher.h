@@ -174,6 +174,20 @@ public:
 
   ///@{
   /**
+   * With Method ADVANCING_FRONT: where the wall is more than this many surface edges thick (the
+   * median distance from an epicardial point to the nearest endocardial one, over the median
+   * edge of the finer surface; field data WallThicknessInEdges), the front's runs are skipped
+   * and the Delaunay start comes first. The front starts from one tetrahedron across the wall
+   * and has never meshed a wall thicker than about 5 edges (measured on 124 surface pairs), so
+   * on those it only delayed the Delaunay start's mesh. Not applied with MaximumNumberOfSteps
+   * (construction steps). 0: never skipped. Default 6.
+   */
+  vtkSetClampMacro(MaximumFrontWallThickness, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumFrontWallThickness, double);
+  ///@}
+
+  ///@{
+  /**
    * Where the best existing node for a front face would make a tetrahedron with a radius ratio
    * below this value, the front places a new interior point (or uses a node near the ideal apex)
    * instead. Walls several triangles thick cannot be filled well from the surface nodes alone.
@@ -392,6 +406,7 @@ protected:
   vtkIdType MaximumNumberOfSteps = -1;
   int MaximumCavityGrowth = 8;
   vtkIdType MaximumTestsPerFace = 2000;
+  double MaximumFrontWallThickness = 6.0;
   double FrontPointRadiusRatio = 0.1;
   bool ImproveQuality = true;
   double SliverRadiusRatio = 0.01;

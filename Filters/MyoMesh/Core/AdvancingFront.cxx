@@ -10,6 +10,7 @@
 #include "TetReplacement.h"
 #include "VectorMath.h"
 #include "WallPoints.h"
+#include "WallThickness.h"
 #include "Predicates.h"
 #include "Quality.h"
 
@@ -1816,6 +1817,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     }
   };
   int runs = 0;
+  const double wall = WallThicknessInEdges(shell);
   if (quality)
   {
     const Seeded seeded = SeedWall(shell, options, meshing, callbacks, result);
@@ -1826,6 +1828,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     }
     if (seeded == Seeded::Meshed)
     {
+      result.stats.wallThickness = wall;
       return FinishMesh(shell, options, result, error, Stages{ callbacks, 0.7, 1.0 });
     }
     runs += seeded == Seeded::Failed ? 1 : 0;
@@ -1836,6 +1839,20 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // remaining variants of that kind (method, flat-tet acceptance, recovery and axes) are skipped (land-m: 127 s
   // -> 47 s, the same mesh).
   std::vector<std::tuple<Method, bool, bool, int>> exhausted;
+  // The front starts from one tet across the wall and grows along it, so where the wall is many
+  // triangles thick its faces span the wall while the surfaces beside them are fine, and it
+  // stalls. Measured on 124 pairs (the shared and benchmark cases, 47 made with VTK's sources, 32
+  // segmentation-like ones): no front run meshed a wall more than 5.2 of the finer surface's
+  // median edges thick (the ratio WallThicknessInEdges gives), while the Delaunay start meshed
+  // all 31 of them; their first front run stalled, up to 59 million candidate tests long, before
+  // it. So there the front's runs are skipped as if the first had spent its budget: the same
+  // mesh, without the wait.
+  if (options.retryFailedRuns && options.maximumNumberOfSteps < 0 && attempts > 1 &&
+    options.maximumFrontWallThickness > 0.0 && wall > options.maximumFrontWallThickness &&
+    variants[0].method == Method::AdvancingFront)
+  {
+    exhausted.emplace_back(variants[0].method, variants[0].anyPositive, variants[0].recover, variants[0].axes);
+  }
   for (int k = 0; k < attempts; ++k)
   {
     const std::tuple<Method, bool, bool, int> kind{ variants[k].method, variants[k].anyPositive,
@@ -1873,6 +1890,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       result.stats.attempts = runs;
       result.stats.method = o.method;
+      result.stats.wallThickness = wall;
       return FinishMesh(shell, options, result, error,
         quality ? Stages{ callbacks, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 });
     }
@@ -1884,7 +1902,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       exhausted.push_back(kind);
     }
-    if (k == 0)
+    if (first.empty())
     {
       first = error;
     }

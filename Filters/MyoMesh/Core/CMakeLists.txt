@@ -29,7 +29,8 @@ add_library(MyoMeshCore STATIC
   SurfaceTopology.cxx
   TetComplex.cxx
   Types.cxx
-  WallPoints.cxx)
+  WallPoints.cxx
+  WallThickness.cxx)
 set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MyoMeshCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"

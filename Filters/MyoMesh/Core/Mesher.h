@@ -57,6 +57,10 @@ struct MesherOptions
   // Repeat a failed run with other starting triangles and clearances (a fixed sequence), then
   // with the other method, then (last) with flatRadiusRatio the smallest positive double.
   bool retryFailedRuns = true;
+  // With retryFailedRuns and the front first: where the wall is more than this many surface
+  // edges thick (WallThicknessInEdges, WallThickness.h) the front's runs are skipped and the
+  // Delaunay start comes first; no front run has meshed such a wall (MeshShell). 0: never.
+  double maximumFrontWallThickness = 6.0;
   // Work budget of one run, in candidate tests (a candidate node judged against the restrictions,
   // or one intersection test) per input face (at least 250 faces): past it the run fails and the
   // next variant starts. Successful runs take 40 to 2000 per face (thin 40, the shared ico-m 1074,
@@ -124,6 +128,7 @@ struct MesherStats
   Id qualityPoints = 0;        // interior points of the quality refinement (targetDihedralAngle)
   Id wallPoints = 0;           // lattice points through the wall the quality mode's start used
   Id candidateTests = 0;       // candidate nodes judged plus intersection tests: the work budget's unit
+  double wallThickness = 0.0;  // WallThicknessInEdges of the shell
 };
 
 // The front as it was when the mesher stopped early (for construction-step pictures).

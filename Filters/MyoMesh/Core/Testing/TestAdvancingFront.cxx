@@ -4,6 +4,7 @@
 #include "Mesher.h"
 #include "ShellPreparation.h"
 #include "TestShells.h"
+#include "WallThickness.h"
 
 #include <chrono>
 #include <cmath>
@@ -205,6 +206,49 @@ int main(int argc, char* argv[])
     // It stopped below 90 % filled, as the rule says.
     const std::size_t at = error.find(" % of the volume, and");
     MYOMESH_CHECK(at != std::string::npos && std::stod(error.substr(error.rfind(' ', at - 1))) < 90.0);
+  }
+  {
+    // A wall many triangles thick goes to the Delaunay start at once: concentric icospheres, so
+    // every epicardial point's nearest endocardial point is the one on its own ray, at the wall's
+    // thickness.
+    const TriangleSurface inner = Scaled(Icosphere(3), { 10, 10, 10 });
+    std::vector<double> edges;
+    for (const Tri& t : inner.triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const Vec3 &p = inner.points[t[k]], &q = inner.points[t[(k + 1) % 3]];
+        edges.push_back(std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2])));
+      }
+    }
+    std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
+    const double edge = edges[edges.size() / 2];
+    for (const double wall : { 1.0, 20.0 })
+    {
+      const Shell shell = HandShell(inner, Scaled(Icosphere(3), { 10 + wall, 10 + wall, 10 + wall }));
+      const double measured = WallThicknessInEdges(shell);
+      std::cout << "wall " << wall << " mm: " << measured << " edges of " << edge << " mm\n";
+      MYOMESH_CHECK(std::abs(measured - wall / edge) < 1e-9 * measured);
+    }
+    const Shell thick = HandShell(inner, Scaled(Icosphere(3), { 30, 30, 30 }));
+    MesherOptions options;
+    MeshResult result;
+    std::string error;
+    MYOMESH_CHECK(MeshShell(thick, options, result, error));
+    std::cout << "thick wall: " << result.stats.attempts << " runs, method " << int(result.stats.method) << "\n";
+    MYOMESH_CHECK(result.stats.attempts == 1 && result.stats.method == Method::DelaunayThenFront);
+    MYOMESH_CHECK(std::abs(result.stats.wallThickness - 20.0 / edge) < 1e-9 * result.stats.wallThickness);
+    const std::vector<Tet> skipped = result.tets;
+    // Without the limit the front runs first; where it fails, the Delaunay start that follows
+    // makes the same mesh.
+    options.maximumFrontWallThickness = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    MYOMESH_CHECK(MeshShell(thick, options, result, error));
+    std::cout << "thick wall, front first: " << result.stats.attempts << " runs, method "
+              << int(result.stats.method) << ", "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+    MYOMESH_CHECK(result.stats.attempts > 1 || result.stats.method == Method::AdvancingFront);
+    MYOMESH_CHECK(result.stats.method == Method::AdvancingFront || result.tets == skipped);
   }
   return MYOMESH_TEST_RESULT();
 }

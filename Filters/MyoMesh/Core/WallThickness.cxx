@@ -1,0 +1,77 @@
+#include "WallThickness.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace myomesh
+{
+namespace
+{
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+double Median(std::vector<double>& values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+}
+
+double WallThicknessInEdges(const Shell& shell)
+{
+  std::vector<double> endoEdges, epiEdges;
+  std::vector<char> onEndo(shell.points.size(), 0), onEpi(shell.points.size(), 0);
+  for (std::size_t i = 0; i < shell.faces.size(); ++i)
+  {
+    const FaceLabel label = shell.faceLabels[i];
+    if (label == FaceLabel::BaseRing)
+    {
+      continue;
+    }
+    std::vector<double>& edges = label == FaceLabel::Endocardium ? endoEdges : epiEdges;
+    std::vector<char>& on = label == FaceLabel::Endocardium ? onEndo : onEpi;
+    const Tri& f = shell.faces[i];
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 &p = shell.points[f[k]], &q = shell.points[f[(k + 1) % 3]];
+      edges.push_back(std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+        (p[2] - q[2]) * (p[2] - q[2])));
+      on[f[k]] = 1;
+    }
+  }
+  const double edge = std::min(Median(endoEdges), Median(epiEdges));
+  if (endoEdges.empty() || epiEdges.empty() || !(edge > 0.0))
+  {
+    return 0.0;
+  }
+  using Search = CGAL::Orthogonal_k_neighbor_search<CGAL::Search_traits_3<K>>;
+  std::vector<K::Point_3> endo;
+  for (std::size_t v = 0; v < shell.points.size(); ++v)
+  {
+    if (onEndo[v])
+    {
+      endo.emplace_back(shell.points[v][0], shell.points[v][1], shell.points[v][2]);
+    }
+  }
+  const Search::Tree tree(endo.begin(), endo.end());
+  std::vector<double> distances;
+  for (std::size_t v = 0; v < shell.points.size(); ++v)
+  {
+    if (onEpi[v])
+    {
+      const Search search(tree, K::Point_3(shell.points[v][0], shell.points[v][1], shell.points[v][2]), 1);
+      // The search reports squared distances; the nearest one's value does not depend on ties.
+      distances.push_back(std::sqrt(search.begin()->second));
+    }
+  }
+  return Median(distances) / edge;
+}
+}
