@@ -1841,10 +1841,10 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   std::vector<std::tuple<Method, bool, bool, int>> exhausted;
   // The front starts from one tet across the wall and grows along it, so where the wall is many
   // triangles thick its faces span the wall while the surfaces beside them are fine, and it
-  // stalls. Measured on 124 pairs (the shared and benchmark cases, 47 made with VTK's sources, 32
-  // segmentation-like ones): no front run meshed a wall more than 5.2 of the finer surface's
+  // stalls. Measured on 108 pairs (the shared and benchmark cases, 47 made with VTK's sources, 32
+  // segmentation-like ones): no front run meshed a wall more than 5.23 of the finer surface's
   // median edges thick (the ratio WallThicknessInEdges gives), while the Delaunay start meshed
-  // all 31 of them; their first front run stalled, up to 59 million candidate tests long, before
+  // all 21 above 6; their first front run stalled, up to 59 million candidate tests long, before
   // it. So there the front's runs are skipped as if the first had spent its budget: the same
   // mesh, without the wait.
   if (options.retryFailedRuns && options.maximumNumberOfSteps < 0 && attempts > 1 &&
