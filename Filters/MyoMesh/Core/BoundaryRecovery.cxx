@@ -385,6 +385,36 @@ public:
     return Q[0][m - 1];
   }
 
+  // The whole ring with the triangle (R[i], R[j], R[k]) among its triangles (i, j, k in ring
+  // order): that triangle and the best triangulation of each chain between two of its corners.
+  // Its worst radius ratio, or -1 (and nothing added) when some tet is not positive.
+  double BestWith(std::size_t i, std::size_t j, std::size_t k, std::vector<Tet>& out)
+  {
+    double worst = this->Triangle(this->R[i], this->R[j], this->R[k]);
+    if (worst <= 0.0)
+    {
+      return -1.0;
+    }
+    std::vector<Tet> added{ { this->R[i], this->R[j], this->R[k], this->D },
+      { this->R[j], this->R[i], this->R[k], this->B } };
+    const std::size_t n = this->R.size();
+    for (const auto& [from, to] : { std::make_pair(i, j), std::make_pair(j, k), std::make_pair(k, i) })
+    {
+      if ((to + n - from) % n < 2)
+      {
+        continue; // the two corners are neighbours on the ring: nothing between them
+      }
+      const double q = this->Best(from, to, added);
+      if (q <= 0.0)
+      {
+        return -1.0;
+      }
+      worst = std::min(worst, q);
+    }
+    out.insert(out.end(), added.begin(), added.end());
+    return worst;
+  }
+
 private:
   double Triangle(Id x, Id y, Id z) const
   {
@@ -815,6 +845,12 @@ private:
   // closer than half the triangles' width) the edge crossing a-c is not the quad's b-d, and the
   // quad's sides are missing too, so neither step applies.
   bool RecoverByLinkEdge(EdgeKey edge, Id face0, Id face1);
+  // A shell face whose three edges are there but not the face itself: an edge p-q of the cells
+  // pierces it. Where p-q is in the link of one of the face's edges and its ring of tets holds
+  // the face's three corners, p-q goes and its ring is re-triangulated with the face in it (a
+  // 3-2 flip when three tets share p-q). Only p-q is removed, and it is no shell edge (it
+  // crosses a shell face), so nothing recovered before is lost.
+  bool RecoverFace(Id face);
   // Where the quad's other diagonal b-d has, over its two faces with a and with c, kept tets on
   // one side and a hole (left outside the shell by an earlier recovery) on the side of the
   // quad's sliver: the sliver goes into the hole, and the tets around b-d beyond it (outside,
@@ -1191,6 +1227,20 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
       const Id face0 = edgeUses[entry.first].second, face1 = edgeUses[entry.first + 1].second;
       if (this->RecoverEdge(entry.edge, face0, face1) || this->RecoverByLinkEdge(entry.edge, face0, face1) ||
         this->RecoverIntoHole(entry.edge, face0, face1))
+      {
+        progress = true;
+      }
+    }
+    // Faces are there once their edges are, but not always: on staggered LVs whose points were
+    // moved at random, 2-15 faces with all three edges present stayed missing, each pierced by
+    // one edge of the cells, and the front could not close the gap left around them.
+    for (Id i = 0; i < static_cast<Id>(this->Faces.size()); ++i)
+    {
+      if (abort && abort())
+      {
+        return false;
+      }
+      if (this->RecoverFace(i))
       {
         progress = true;
       }
@@ -1677,6 +1727,75 @@ bool RecoveredTriangulation::Impl::RecoverIntoHole(EdgeKey edge, Id face0, Id fa
   }
   this->Mesh.Replace(removed, { o > 0 ? Tet{ b, d, a, c } : Tet{ b, d, c, a } });
   return true;
+}
+
+bool RecoveredTriangulation::Impl::RecoverFace(Id face)
+{
+  const Tri f = this->Faces[face];
+  if (this->Mesh.Find(f[0], f[1], f[2]) >= 0)
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    if (this->Mesh.Find(f[k], f[(k + 1) % 3]) < 0)
+    {
+      return false; // an edge missing: the edge steps' business
+    }
+  }
+  const Vec3 &a = this->All[f[0]], &b = this->All[f[1]], &c = this->All[f[2]];
+  auto pierces = [&](Id p, Id q) {
+    const int op = exact::Orient3D(a, b, c, this->All[p]), oq = exact::Orient3D(a, b, c, this->All[q]);
+    if (op == 0 || oq == 0 || op == oq)
+    {
+      return false;
+    }
+    const Vec3 &x = this->All[p], &y = this->All[q];
+    const int s0 = exact::Orient3D(x, y, a, b), s1 = exact::Orient3D(x, y, b, c), s2 = exact::Orient3D(x, y, c, a);
+    return s0 != 0 && s0 == s1 && s1 == s2;
+  };
+  std::vector<Id> tets, ring, pqTets, pqRing;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Id u = f[k], v = f[(k + 1) % 3];
+    if (this->Mesh.Ring(this->Mesh.Find(u, v), u, v, tets, ring) == RecoveryMesh::RingShape::None)
+    {
+      continue;
+    }
+    // tets[m] is (u, v, ring[m], ring[m + 1]): its edge ring[m]-ring[m + 1] is in u-v's link.
+    for (std::size_t m = 0; m < tets.size(); ++m)
+    {
+      const Id p = ring[m], q = ring[(m + 1) % ring.size()];
+      if (p == f[0] || p == f[1] || p == f[2] || q == f[0] || q == f[1] || q == f[2] || !pierces(p, q))
+      {
+        continue;
+      }
+      if (this->Mesh.Ring(this->Mesh.Find(p, q), p, q, pqTets, pqRing) != RecoveryMesh::RingShape::Closed)
+      {
+        continue;
+      }
+      std::array<std::size_t, 3> at{};
+      bool all = true;
+      for (int corner = 0; corner < 3 && all; ++corner)
+      {
+        at[corner] = static_cast<std::size_t>(std::find(pqRing.begin(), pqRing.end(), f[corner]) - pqRing.begin());
+        all = at[corner] < pqRing.size();
+      }
+      if (!all)
+      {
+        continue;
+      }
+      std::sort(at.begin(), at.end());
+      RingTriangulation triangulation(this->All, pqRing, p, q);
+      std::vector<Tet> added;
+      if (triangulation.BestWith(at[0], at[1], at[2], added) > 0.0)
+      {
+        this->Mesh.Replace(pqTets, added);
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 bool RecoveredTriangulation::Impl::RecoverByLinkEdge(EdgeKey edge, Id face0, Id face1)

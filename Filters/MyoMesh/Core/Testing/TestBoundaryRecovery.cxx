@@ -6,8 +6,9 @@
 // edge stays missing: the triangulation stays consistent (positive cells, a face lookup that
 // agrees with them) and the front meshes around what is left. Three staggered LVs with long,
 // skewed triangles need edges of the links removed, or a sliver put into a hole. Two pairs of
-// capped cylinders need flips in the planes of their caps. Our own phantom's surfaces miss
-// nothing, and their cells inside are a valid mesh at once.
+// capped cylinders need flips in the planes of their caps. Two LVs whose points were moved at
+// random keep faces missing whose edges are all there, until the edge piercing each is removed.
+// Our own phantom's surfaces miss nothing, and their cells inside are a valid mesh at once.
 #include "BoundaryRecovery.h"
 #include "CoreTestUtilities.h"
 #include "MeshValidation.h"
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 
 using namespace myomesh;
@@ -403,6 +405,87 @@ void CheckPhantom()
 }
 }
 
+// A truncated ellipsoid of `rings` rings of `around` points, the rings not turned against each
+// other (every quad split along the same diagonal), its points moved in 3D by up to `fraction`
+// of their mean edge, pseudo-randomly from `seed` (splitmix64: the same on every machine).
+TriangleSurface MovedTruncatedEllipsoid(
+  double rs, double rl, double zBase, int around, int rings, double fraction, std::uint64_t seed)
+{
+  const double pi = std::acos(-1.0);
+  const double uBase = std::acos(zBase / rl);
+  TriangleSurface s;
+  s.points.push_back({ 0.0, 0.0, -rl });
+  for (int i = 1; i <= rings; ++i)
+  {
+    const double u = pi + (uBase - pi) * i / rings;
+    for (int j = 0; j < around; ++j)
+    {
+      const double v = 2.0 * pi * j / around;
+      s.points.push_back({ rs * std::sin(u) * std::cos(v), rs * std::sin(u) * std::sin(v), rl * std::cos(u) });
+    }
+  }
+  auto at = [around](int ring, int j) { return static_cast<Id>(1 + (ring - 1) * around + (j % around)); };
+  for (int j = 0; j < around; ++j)
+  {
+    s.triangles.push_back({ 0, at(1, j + 1), at(1, j) });
+  }
+  for (int i = 1; i < rings; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      s.triangles.push_back({ at(i, j), at(i + 1, j + 1), at(i + 1, j) });
+      s.triangles.push_back({ at(i, j), at(i, j + 1), at(i + 1, j + 1) });
+    }
+  }
+  std::vector<double> sum(s.points.size(), 0.0), count(s.points.size(), 0.0);
+  for (const Tri& t : s.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 &p = s.points[t[k]], &q = s.points[t[(k + 1) % 3]];
+      sum[t[k]] += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+      count[t[k]] += 1.0;
+    }
+  }
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      std::uint64_t z = (seed += 0x9e3779b97f4a7c15ull);
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      z ^= z >> 31;
+      const double uniform = 2.0 * static_cast<double>(z >> 11) / 9007199254740992.0 - 1.0;
+      s.points[i][k] += fraction * sum[i] / count[i] * uniform;
+    }
+  }
+  return s;
+}
+
+// LVs whose points were moved at random: every edge recovered, and then shell faces whose three
+// edges are there but not the face, each pierced by one edge of the cells (12 x 40 moved by
+// 4.5 %: 6 such faces until 2026-12-21, and the front then failed in the gap around them). The
+// face steps remove the piercing edge with the face imposed on its ring: nothing is left.
+void CheckMovedPoints(int around, int rings, double fraction, std::uint64_t seed)
+{
+  Shell shell;
+  std::string error;
+  MYOMESH_CHECK(PrepareShell(MovedTruncatedEllipsoid(7, 17, 5, around, rings, fraction, 2 * seed),
+    MovedTruncatedEllipsoid(10, 20, 5, around, rings + 2, fraction, 2 * seed + 1), shell, error));
+  RecoveredTriangulation recovered(shell.points, shell.faces);
+  std::vector<Vec3> all;
+  CheckRecovered(shell, recovered,
+    "LV " + std::to_string(around) + "x" + std::to_string(rings) + " moved by " +
+      std::to_string(fraction) + " of the edge",
+    all);
+  MesherOptions options;
+  options.method = Method::DelaunayThenFront;
+  MeshResult mesh;
+  MYOMESH_CHECK(MeshShell(shell, options, mesh, error));
+  MYOMESH_CHECK(mesh.complete && mesh.stats.attempts == 1);
+  MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
+}
+
 int main()
 {
   CheckComplete(0.1, 8, 3, 16, 10, 0);
@@ -421,6 +504,8 @@ int main()
   CheckTurnedAxes();
   CheckCappedCylinders(16);
   CheckCappedCylinders(40);
+  CheckMovedPoints(8, 25, 0.03, 1);
+  CheckMovedPoints(12, 40, 0.045, 1);
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
 }
