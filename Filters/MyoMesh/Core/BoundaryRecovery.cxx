@@ -1231,9 +1231,9 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
         progress = true;
       }
     }
-    // Faces are there once their edges are, but not always: on staggered LVs whose points were
-    // moved at random, 2-15 faces with all three edges present stayed missing, each pierced by
-    // one edge of the cells, and the front could not close the gap left around them.
+    // Faces are there once their edges are, but not always: on LVs whose points were moved at
+    // random, 1-15 faces with all three edges present stayed missing, each pierced by one edge
+    // of the cells, and the front could not close the gap left around them.
     for (Id i = 0; i < static_cast<Id>(this->Faces.size()); ++i)
     {
       if (abort && abort())
