@@ -178,7 +178,7 @@ public:
    * median distance from an epicardial point to the nearest endocardial one, over the median
    * edge of the finer surface; field data WallThicknessInEdges), the front's runs are skipped
    * and the Delaunay start comes first. The front starts from one tetrahedron across the wall
-   * and has never meshed a wall thicker than about 5 edges (measured on 124 surface pairs), so
+   * and has never meshed a wall thicker than about 5 edges (measured on 108 surface pairs), so
    * on those it only delayed the Delaunay start's mesh. Not applied with MaximumNumberOfSteps
    * (construction steps). 0: never skipped. Default 6.
    */
