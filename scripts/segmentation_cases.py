@@ -11,7 +11,8 @@ vtkCleanPolyData last. TestMyocardiumMesherSegmentation builds case s5 the same 
 
     /usr/bin/python3 scripts/segmentation_cases.py OUTDIR [CASE ...]
 
-Without CASE names it writes all 32 (README, Measured, "Segmentation surfaces")."""
+Without CASE names it writes all 32 (README, Measured, "Segmentation surfaces"); r01, r02, r06, r11,
+r12 and r15, which the mesher still refuses (README, Status), only when named."""
 import argparse
 import math
 import os
@@ -59,6 +60,22 @@ CASES = {
     "u4": dict(spacing=0.8, smooth=20, decimate=0.8, bumps=0.05, sphere=40),
     "u5": dict(spacing=0.9, smooth=20, decimate=0.7, bumps=0.1),
     "u6": dict(spacing=1.2, smooth=20, decimate=0.5, bumps=0.07, cut=True),
+}
+
+# Pairs with random parameters that every run of the mesher refuses (2026-12-21, eleventh stop:
+# 24 drawn with random.Random(20261221), README Status), kept to be meshed one day. Written only
+# when named.
+REFUSED = {
+    "r01": dict(spacing=0.6, smooth=5, decimate=0.5, base=5.860131486857733, tilt=0.3, bumps=0.1,
+                sphere=40.0),
+    "r02": dict(spacing=0.8, smooth=30, decimate=0.7, base=2.112217142290774, tilt=0.2, bumps=0.1,
+                wall=1.1),
+    "r06": dict(spacing=0.7, smooth=20, decimate=0.7, base=7.040970478139728, tilt=0.1, bumps=0.03,
+                wall=1.1, epibase=8.573368598700368),
+    "r11": dict(spacing=0.6, smooth=20, decimate=0.3, base=3.8652726413053866, tilt=0.1, bumps=0.03,
+                sphere=80.0),
+    "r12": dict(spacing=0.8, smooth=0, decimate=0.95, base=6.706912621162196, tilt=0.3, bumps=0.1),
+    "r15": dict(spacing=0.6, smooth=5, decimate=0.8, base=7.470880700944765, bumps=0.03),
 }
 
 
@@ -154,12 +171,13 @@ def write_case(directory, spacing=1.0, smooth=20, decimate=0.7, base=5.0, tilt=0
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir")
-    ap.add_argument("cases", nargs="*", help="case names (default: all)")
+    ap.add_argument("cases", nargs="*", help="case names (default: all but the refused ones)")
     args = ap.parse_args()
+    known = dict(CASES, **REFUSED)
     for name in args.cases or CASES:
-        if name not in CASES:
-            sys.exit("unknown case %s (known: %s)" % (name, " ".join(CASES)))
-        params = dict(CASES[name])
+        if name not in known:
+            sys.exit("unknown case %s (known: %s)" % (name, " ".join(known)))
+        params = dict(known[name])
         if "wall" in params:
             params["wall_scale"] = params.pop("wall")
         endo, epi = write_case(os.path.join(args.outdir, name), **params)
