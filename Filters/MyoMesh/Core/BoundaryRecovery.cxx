@@ -1209,6 +1209,18 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
     return count;
   };
   this->Stats.missingEdges = missing();
+  // The faces the cells miss now are the only ones the face step below can meet: no step
+  // removes a shell face the cells have (each keeps the faces on its outline and refuses a
+  // cavity with a shell face inside), so those are not looked up again in every pass.
+  std::vector<Id> unseen;
+  for (Id i = 0; i < static_cast<Id>(this->Faces.size()); ++i)
+  {
+    const Tri& f = this->Faces[i];
+    if (this->Mesh.Find(f[0], f[1], f[2]) < 0)
+    {
+      unseen.push_back(i);
+    }
+  }
   // Passes while one recovers something: a recovery changes the rings of the edges near it.
   bool progress = true;
   for (int pass = 0; progress && pass < MaximumPasses; ++pass)
@@ -1234,7 +1246,7 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
     // Faces are there once their edges are, but not always: on LVs whose points were moved at
     // random, 1-15 faces with all three edges present stayed missing, each pierced by one edge
     // of the cells, and the front could not close the gap left around them.
-    for (Id i = 0; i < static_cast<Id>(this->Faces.size()); ++i)
+    for (const Id i : unseen)
     {
       if (abort && abort())
       {
@@ -1743,16 +1755,11 @@ bool RecoveredTriangulation::Impl::RecoverFace(Id face)
       return false; // an edge missing: the edge steps' business
     }
   }
-  const Vec3 &a = this->All[f[0]], &b = this->All[f[1]], &c = this->All[f[2]];
+  // An edge of the cells with no end at a corner meets the face's edges (edges of the cells)
+  // nowhere, so where it meets the face at all it pierces its inside: the closed test does.
   auto pierces = [&](Id p, Id q) {
-    const int op = exact::Orient3D(a, b, c, this->All[p]), oq = exact::Orient3D(a, b, c, this->All[q]);
-    if (op == 0 || oq == 0 || op == oq)
-    {
-      return false;
-    }
-    const Vec3 &x = this->All[p], &y = this->All[q];
-    const int s0 = exact::Orient3D(x, y, a, b), s1 = exact::Orient3D(x, y, b, c), s2 = exact::Orient3D(x, y, c, a);
-    return s0 != 0 && s0 == s1 && s1 == s2;
+    return exact::SegmentTriangleIntersect(
+      this->All[p], this->All[q], this->All[f[0]], this->All[f[1]], this->All[f[2]]);
   };
   std::vector<Id> tets, ring, pqTets, pqRing;
   for (int k = 0; k < 3; ++k)

@@ -28,23 +28,19 @@ double Median(std::vector<double>& values)
 double WallThicknessInEdges(const Shell& shell)
 {
   std::vector<double> endoEdges, epiEdges;
-  std::vector<char> onEndo(shell.points.size(), 0), onEpi(shell.points.size(), 0);
   for (std::size_t i = 0; i < shell.faces.size(); ++i)
   {
-    const FaceLabel label = shell.faceLabels[i];
-    if (label == FaceLabel::BaseRing)
+    if (shell.faceLabels[i] == FaceLabel::BaseRing)
     {
       continue;
     }
-    std::vector<double>& edges = label == FaceLabel::Endocardium ? endoEdges : epiEdges;
-    std::vector<char>& on = label == FaceLabel::Endocardium ? onEndo : onEpi;
+    std::vector<double>& edges = shell.faceLabels[i] == FaceLabel::Endocardium ? endoEdges : epiEdges;
     const Tri& f = shell.faces[i];
     for (int k = 0; k < 3; ++k)
     {
       const Vec3 &p = shell.points[f[k]], &q = shell.points[f[(k + 1) % 3]];
       edges.push_back(std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
         (p[2] - q[2]) * (p[2] - q[2])));
-      on[f[k]] = 1;
     }
   }
   const double edge = std::min(Median(endoEdges), Median(epiEdges));
@@ -52,25 +48,22 @@ double WallThicknessInEdges(const Shell& shell)
   {
     return 0.0;
   }
+  // Every shell point is on a face (preparation drops the unused ones): the endocardium's come
+  // first, then the epicardium's.
+  const auto endoCount = static_cast<std::size_t>(shell.numberOfEndocardialPoints);
   using Search = CGAL::Orthogonal_k_neighbor_search<CGAL::Search_traits_3<K>>;
   std::vector<K::Point_3> endo;
-  for (std::size_t v = 0; v < shell.points.size(); ++v)
+  for (std::size_t v = 0; v < endoCount; ++v)
   {
-    if (onEndo[v])
-    {
-      endo.emplace_back(shell.points[v][0], shell.points[v][1], shell.points[v][2]);
-    }
+    endo.emplace_back(shell.points[v][0], shell.points[v][1], shell.points[v][2]);
   }
   const Search::Tree tree(endo.begin(), endo.end());
   std::vector<double> distances;
-  for (std::size_t v = 0; v < shell.points.size(); ++v)
+  for (std::size_t v = endoCount; v < shell.points.size(); ++v)
   {
-    if (onEpi[v])
-    {
-      const Search search(tree, K::Point_3(shell.points[v][0], shell.points[v][1], shell.points[v][2]), 1);
-      // The search reports squared distances; the nearest one's value does not depend on ties.
-      distances.push_back(std::sqrt(search.begin()->second));
-    }
+    const Search search(tree, K::Point_3(shell.points[v][0], shell.points[v][1], shell.points[v][2]), 1);
+    // The search reports squared distances; the nearest one's value does not depend on ties.
+    distances.push_back(std::sqrt(search.begin()->second));
   }
   return Median(distances) / edge;
 }

@@ -405,38 +405,10 @@ void CheckPhantom()
 }
 }
 
-// A truncated ellipsoid of `rings` rings of `around` points, the rings not turned against each
-// other (every quad split along the same diagonal), its points moved in 3D by up to `fraction`
-// of their mean edge, pseudo-randomly from `seed` (splitmix64: the same on every machine).
-TriangleSurface MovedTruncatedEllipsoid(
-  double rs, double rl, double zBase, int around, int rings, double fraction, std::uint64_t seed)
+// The surface's points moved in 3D by up to `fraction` of their mean edge, pseudo-randomly from
+// `seed` (splitmix64: the same on every machine).
+TriangleSurface Moved(TriangleSurface s, double fraction, std::uint64_t seed)
 {
-  const double pi = std::acos(-1.0);
-  const double uBase = std::acos(zBase / rl);
-  TriangleSurface s;
-  s.points.push_back({ 0.0, 0.0, -rl });
-  for (int i = 1; i <= rings; ++i)
-  {
-    const double u = pi + (uBase - pi) * i / rings;
-    for (int j = 0; j < around; ++j)
-    {
-      const double v = 2.0 * pi * j / around;
-      s.points.push_back({ rs * std::sin(u) * std::cos(v), rs * std::sin(u) * std::sin(v), rl * std::cos(u) });
-    }
-  }
-  auto at = [around](int ring, int j) { return static_cast<Id>(1 + (ring - 1) * around + (j % around)); };
-  for (int j = 0; j < around; ++j)
-  {
-    s.triangles.push_back({ 0, at(1, j + 1), at(1, j) });
-  }
-  for (int i = 1; i < rings; ++i)
-  {
-    for (int j = 0; j < around; ++j)
-    {
-      s.triangles.push_back({ at(i, j), at(i + 1, j + 1), at(i + 1, j) });
-      s.triangles.push_back({ at(i, j), at(i, j + 1), at(i + 1, j + 1) });
-    }
-  }
   std::vector<double> sum(s.points.size(), 0.0), count(s.points.size(), 0.0);
   for (const Tri& t : s.triangles)
   {
@@ -470,8 +442,10 @@ void CheckMovedPoints(int around, int rings, double fraction, std::uint64_t seed
 {
   Shell shell;
   std::string error;
-  MYOMESH_CHECK(PrepareShell(MovedTruncatedEllipsoid(7, 17, 5, around, rings, fraction, 2 * seed),
-    MovedTruncatedEllipsoid(10, 20, 5, around, rings + 2, fraction, 2 * seed + 1), shell, error));
+  MYOMESH_CHECK(PrepareShell(
+    Moved(myomesh_test::TruncatedEllipsoid(7, 17, 5, around, rings, false), fraction, 2 * seed),
+    Moved(myomesh_test::TruncatedEllipsoid(10, 20, 5, around, rings + 2, false), fraction, 2 * seed + 1),
+    shell, error));
   RecoveredTriangulation recovered(shell.points, shell.faces);
   std::vector<Vec3> all;
   CheckRecovered(shell, recovered,

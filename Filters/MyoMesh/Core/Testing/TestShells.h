@@ -35,8 +35,10 @@ inline bool SmallLeftVentricleShell(myomesh::Shell& shell)
 }
 
 // Apex on the axis, then `rings` rings of `around` points from the apex to the base plane z =
-// zBase (equal steps of the ellipsoid angle), odd rings turned by half a step. Open at the base.
-inline myomesh::TriangleSurface StaggeredTruncatedEllipsoid(double rs, double rl, double zBase, int around, int rings)
+// zBase (equal steps of the ellipsoid angle). Open at the base. Staggered: odd rings turned by
+// half a step; otherwise the rings are aligned and every quad is split the same way.
+inline myomesh::TriangleSurface TruncatedEllipsoid(
+  double rs, double rl, double zBase, int around, int rings, bool staggered)
 {
   const double pi = std::acos(-1.0);
   const double uBase = std::acos(zBase / rl);
@@ -47,7 +49,7 @@ inline myomesh::TriangleSurface StaggeredTruncatedEllipsoid(double rs, double rl
     const double u = pi + (uBase - pi) * i / rings;
     for (int j = 0; j < around; ++j)
     {
-      const double v = 2.0 * pi * j / around + (i % 2 ? pi / around : 0.0);
+      const double v = 2.0 * pi * j / around + (staggered && i % 2 ? pi / around : 0.0);
       s.points.push_back({ rs * std::sin(u) * std::cos(v), rs * std::sin(u) * std::sin(v), rl * std::cos(u) });
     }
   }
@@ -60,9 +62,9 @@ inline myomesh::TriangleSurface StaggeredTruncatedEllipsoid(double rs, double rl
   {
     for (int j = 0; j < around; ++j)
     {
-      // Each quad between the rings split along the diagonal that leans the same way on every
-      // ring: the triangles are skewed, and neighbouring ones nearly coplanar.
-      if (i % 2)
+      // Staggered, each quad between the rings split along the diagonal that leans the same way
+      // on every ring: the triangles are skewed, and neighbouring ones nearly coplanar.
+      if (staggered && i % 2)
       {
         s.triangles.push_back({ at(i, j), at(i, j + 1), at(i + 1, j) });
         s.triangles.push_back({ at(i, j + 1), at(i + 1, j + 1), at(i + 1, j) });
@@ -75,5 +77,10 @@ inline myomesh::TriangleSurface StaggeredTruncatedEllipsoid(double rs, double rl
     }
   }
   return s;
+}
+
+inline myomesh::TriangleSurface StaggeredTruncatedEllipsoid(double rs, double rl, double zBase, int around, int rings)
+{
+  return TruncatedEllipsoid(rs, rl, zBase, around, rings, true);
 }
 }
