@@ -21,7 +21,12 @@
 //      two) among the part's vertices;
 //   4. where b-d's ring does not hold a and c (or none of the above fits), every tet that meets
 //      the two shell faces goes: the part inside the shell is filled as in 2 and 3 (growing by
-//      up to two layers), the part outside stays empty.
+//      up to two layers), the part outside stays empty;
+//   5. where the steps above leave a connected patch of shell faces missing (on segmentation
+//      surfaces, strips of three or four nearly coplanar triangles whose edges all cross the
+//      cells' edges, so that no ring holds a quad and the planar flips, which need exact
+//      coplanarity, do not apply), every tet that meets the patch goes, as in 4 for the whole
+//      patch at once; then the steps above run again around what it changed.
 // Measured on the shared cases: land-l needs 5 points for its 8085 missing edges, land-xl 100
 // for its 47100 (with the search taking up to 40 faces it missed 1: the part there has 42 once
 // grown past two near-degenerate faces of three consecutive ring points); ico-l none.
@@ -797,6 +802,9 @@ public:
   static constexpr int GrowthLevels = 2;
   static constexpr double FlatCone = 1e-6;
   static constexpr std::size_t MaximumCavity = 64;
+  static constexpr std::size_t MaximumPatchCavity = 256;
+  static constexpr std::size_t MaximumPatchFaces = 16;
+  static constexpr int MaximumPatchRounds = 4;
   static constexpr std::size_t MaximumPairTries = 12;
   static constexpr int MaximumPasses = 4;
 
@@ -861,6 +869,20 @@ private:
   // inside the shell is filled (from its own vertices, else from one new point), the part outside
   // is left empty.
   bool RecoverByCavity(Id face0, Id face1);
+  // Where the steps above leave a connected patch of missing shell faces (a strip of nearly
+  // coplanar triangles whose edges all cross the cells' edges): every tet that meets one of
+  // them goes, and the part of those inside the shell is filled as in RecoverByCavity.
+  bool RecoverPatch(const std::vector<Id>& patch);
+  // RecoverPatch on each connected patch of the faces among `candidates` still missing; true
+  // when one was recovered.
+  bool RecoverPatches(const std::vector<Id>& candidates);
+  // The tets `removed` (sorted), cut by the shell faces `patch` along their edges and `outline`:
+  // where the cut splits their faces cleanly into a side inside the shell and one outside, the
+  // inside side closed by the patch is filled (from its own vertices, else from new points,
+  // growing by up to two layers) and replaces them; the outside side stays empty. A face of
+  // patch vertices only is on the side `patchOnlySide`, or where 0, on its centre's.
+  bool ReplaceInsideOfCut(const std::vector<Tri>& patch, std::vector<Id> removed,
+    std::set<EdgeKey> outline, int patchOnlySide);
   // The live tets whose interior meets one of `faces` (sorted); false when there are more than
   // `limit`.
   bool Meeting(const std::vector<Tri>& faces, std::size_t limit, std::vector<Id>& found);
@@ -1223,6 +1245,7 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
   }
   // Passes while one recovers something: a recovery changes the rings of the edges near it.
   bool progress = true;
+  int patchRounds = 0;
   for (int pass = 0; progress && pass < MaximumPasses; ++pass)
   {
     progress = false;
@@ -1257,6 +1280,14 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
         progress = true;
       }
     }
+    // Only when the steps above are done (or have had their passes): a patch step removes more
+    // than any of them.
+    if ((!progress || pass + 1 == MaximumPasses) && patchRounds < MaximumPatchRounds)
+    {
+      ++patchRounds;
+      progress = this->RecoverPatches(unseen);
+      pass = progress ? -1 : pass; // the steps above again, around what the patches changed
+    }
   }
   this->Stats.recoveredEdges = this->Stats.missingEdges - missing();
   for (const Tri& f : this->Faces)
@@ -1264,6 +1295,72 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
     this->Stats.missingFaces += this->Mesh.Find(f[0], f[1], f[2]) < 0;
   }
   return true;
+}
+
+bool RecoveredTriangulation::Impl::RecoverPatches(const std::vector<Id>& candidates)
+{
+  // The missing faces among `candidates`, joined where they share an edge, in face order.
+  std::vector<Id> missing;
+  for (const Id i : candidates)
+  {
+    const Tri& f = this->Faces[i];
+    if (this->Mesh.Find(f[0], f[1], f[2]) < 0)
+    {
+      missing.push_back(i);
+    }
+  }
+  std::map<EdgeKey, std::vector<std::size_t>> byEdge;
+  for (std::size_t k = 0; k < missing.size(); ++k)
+  {
+    const Tri& f = this->Faces[missing[k]];
+    for (int e = 0; e < 3; ++e)
+    {
+      byEdge[MakeEdgeKey(f[e], f[(e + 1) % 3])].push_back(k);
+    }
+  }
+  std::vector<char> seen(missing.size(), 0);
+  bool progress = false;
+  for (std::size_t seed = 0; seed < missing.size(); ++seed)
+  {
+    if (seen[seed])
+    {
+      continue;
+    }
+    std::vector<Id> patch;
+    std::vector<std::size_t> stack{ seed };
+    seen[seed] = 1;
+    while (!stack.empty())
+    {
+      const std::size_t k = stack.back();
+      stack.pop_back();
+      patch.push_back(missing[k]);
+      const Tri& f = this->Faces[missing[k]];
+      for (int e = 0; e < 3; ++e)
+      {
+        for (std::size_t g : byEdge[MakeEdgeKey(f[e], f[(e + 1) % 3])])
+        {
+          if (!seen[g])
+          {
+            seen[g] = 1;
+            stack.push_back(g);
+          }
+        }
+      }
+    }
+    std::sort(patch.begin(), patch.end());
+    // An earlier patch's cavity may have taken this one's faces back (or lost none of them).
+    bool stillMissing = true;
+    for (Id i : patch)
+    {
+      const Tri& f = this->Faces[i];
+      stillMissing = stillMissing && this->Mesh.Find(f[0], f[1], f[2]) < 0;
+    }
+    if (stillMissing && patch.size() <= MaximumPatchFaces && this->RecoverPatch(patch))
+    {
+      progress = true;
+    }
+  }
+  return progress;
 }
 
 bool RecoveredTriangulation::Impl::MissingQuad(
@@ -1987,9 +2084,61 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
       return true;
     }
   }
-  // The cavity's faces (facing in), split into the two sides where they meet along the quad's
-  // outline; a shell face inside the cavity would be lost.
+  return this->ReplaceInsideOfCut({ quad[0], quad[1] }, removed, { MakeEdgeKey(b, d) }, sliverSide);
+}
+
+bool RecoveredTriangulation::Impl::RecoverPatch(const std::vector<Id>& patch)
+{
   std::vector<Tri> faces;
+  for (Id i : patch)
+  {
+    faces.push_back(this->Faces[i]);
+  }
+  std::vector<Id> removed;
+  if (!this->Meeting(faces, MaximumPatchCavity, removed) || removed.empty())
+  {
+    return false;
+  }
+  return this->ReplaceInsideOfCut(faces, removed, {}, 0);
+}
+
+bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
+  const std::vector<Tri>& patch, std::vector<Id> removed, std::set<EdgeKey> outline, int patchOnlySide)
+{
+  auto onPatch = [&](Id v) {
+    for (const Tri& q : patch)
+    {
+      if (std::find(q.begin(), q.end(), v) != q.end())
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // -1 inside the shell, +1 outside, 0 not clear: on the same side of every patch face's plane
+  // (or in it) and not in all of them.
+  auto sideOf = [&](const Vec3& p) {
+    bool below = false, above = false;
+    for (const Tri& q : patch)
+    {
+      const int o = exact::Orient3D(this->All[q[0]], this->All[q[1]], this->All[q[2]], p);
+      below = below || o < 0;
+      above = above || o > 0;
+    }
+    return below == above ? 0 : (below ? -1 : 1);
+  };
+  // The cavity's faces (facing in), split into the two sides where they meet along the patch's
+  // edges; a shell face inside the cavity would be lost.
+  std::vector<Tri> faces;
+  std::vector<FaceKey> patchKeys;
+  for (const Tri& q : patch)
+  {
+    patchKeys.push_back(FaceKey(q));
+    for (int k = 0; k < 3; ++k)
+    {
+      outline.insert(MakeEdgeKey(q[k], q[(k + 1) % 3]));
+    }
+  }
   for (Id r : removed)
   {
     for (int i = 0; i < 4; ++i)
@@ -1999,19 +2148,11 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
       {
         faces.push_back({ f[0], f[2], f[1] });
       }
-      else if (this->IsShellFace(FaceKey(f)) && !(FaceKey(f) == FaceKey(quad[0])) &&
-        !(FaceKey(f) == FaceKey(quad[1])))
+      else if (this->IsShellFace(FaceKey(f)) &&
+        std::find(patchKeys.begin(), patchKeys.end(), FaceKey(f)) == patchKeys.end())
       {
         return false;
       }
-    }
-  }
-  std::set<EdgeKey> outline{ MakeEdgeKey(b, d) };
-  for (const Tri& q : quad)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      outline.insert(MakeEdgeKey(q[k], q[(k + 1) % 3]));
     }
   }
   std::map<EdgeKey, std::vector<std::size_t>> byEdge;
@@ -2056,35 +2197,44 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
       }
     }
   }
+  auto cast = [&](int c, int sd) {
+    if (sd == 0)
+    {
+      return true;
+    }
+    if (vote[c] != 0 && vote[c] != sd)
+    {
+      return false; // a side of both kinds: not a clean cut
+    }
+    vote[c] = sd;
+    return true;
+  };
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    if (onQuad(faces[f][0]) && onQuad(faces[f][1]) && onQuad(faces[f][2]))
+    const Tri& g = faces[f];
+    if (onPatch(g[0]) && onPatch(g[1]) && onPatch(g[2]))
     {
-      if (vote[component[f]] != 0 && vote[component[f]] != sliverSide)
+      // A face of the patch's vertices only (over an edge crossing it): the side of its centre,
+      // unless the caller knows it (the quad's sliver).
+      Vec3 centre;
+      for (int k = 0; k < 3; ++k)
+      {
+        centre[k] = (this->All[g[0]][k] + this->All[g[1]][k] + this->All[g[2]][k]) / 3.0;
+      }
+      if (!cast(component[f], patchOnlySide != 0 ? patchOnlySide : sideOf(centre)))
       {
         return false;
       }
-      vote[component[f]] = sliverSide;
     }
-    for (Id v : faces[f])
+    for (Id v : g)
     {
-      if (onQuad(v))
+      if (!onPatch(v) && !cast(component[f], sideOf(this->All[v])))
       {
-        continue;
-      }
-      const int sd = side(v);
-      if (sd != 0)
-      {
-        const int c = component[f];
-        if (vote[c] != 0 && vote[c] != sd)
-        {
-          return false; // a side of both kinds: not a clean cut
-        }
-        vote[c] = sd;
+        return false;
       }
     }
   }
-  // The inside part: its faces and the two shell faces seen from it.
+  // The inside part: its faces and the patch seen from it.
   std::vector<Tri> inside;
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
@@ -2104,7 +2254,7 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
       }
     }
   }
-  for (const Tri& q : quad)
+  for (const Tri& q : patch)
   {
     inside.push_back({ q[0], q[2], q[1] });
   }
@@ -2147,7 +2297,7 @@ bool RecoveredTriangulation::Impl::RecoverByCavity(Id face0, Id face1)
         {
           return true;
         }
-        for (const Tri& q : quad)
+        for (const Tri& q : patch)
         {
           if (exact::Orient3D(this->All[q[0]], this->All[q[1]], this->All[q[2]], p) >= 0)
           {
@@ -2296,6 +2446,10 @@ bool RecoveredTriangulation::Impl::Inside(
     const bool inner =
       exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], this->All[this->Mesh.T[t][i]]) < 0;
     const Id in = inner ? t : other, out = inner ? other : t;
+    if (in < 0 && aroundMissing)
+    {
+      continue; // a hole on the inner side: the gap's, as above
+    }
     if (in < 0 || label[in] == 2 || (out >= 0 && label[out] == 1))
     {
       return false;
@@ -2327,6 +2481,13 @@ bool RecoveredTriangulation::Impl::Inside(
         continue;
       }
       const Id n = this->Mesh.N[t][i];
+      // A hole an earlier recovery left outside the shell has no cells; around a missing face
+      // it can reach in through the gap (a face whose neighbourhood outside was emptied, with
+      // one cell across it): it is the gap's, like the cells that meet the face.
+      if (n < 0 && aroundMissing)
+      {
+        continue;
+      }
       if (n < 0 || label[n] == 2)
       {
         return false;

@@ -1,7 +1,8 @@
 // The Delaunay tetrahedralization of the shell's points with the shell edges it misses put back
 // by edge removals (of the quad's other diagonal, else of an edge of the link of the edge's ends),
-// by the quad's sliver put into a hole left outside the shell, and by an interior point where
-// none of those does: the Delaunay start's cells.
+// by the quad's sliver put into a hole left outside the shell, by an interior point where
+// none of those does, and by re-filling the cells around a whole patch of missing faces: the
+// Delaunay start's cells.
 #pragma once
 
 #include "Types.h"
@@ -57,7 +58,9 @@ public:
   // into inside and outside: the inside cells (in id order) and true. Otherwise false.
   bool Inside(std::vector<Tet>& tets, std::vector<TetNeighbours>& neighbours);
   // With faces still missing: the inside cells but those that meet a missing face, and true when
-  // nothing reaches the outside through what is left (the gap left is around the missing faces).
+  // nothing reaches the outside through what is left (the gap left is around the missing faces,
+  // with any hole a recovery left there: a patch's cells removed outside the shell can reach
+  // in where one of its faces stayed missing).
   // `neighbours` gets their face adjacency among themselves (across the face opposite vertex i,
   // an index into `tets`, -1 where the cell beyond is not one of them).
   bool InsideAroundMissing(std::vector<Tet>& tets, std::vector<TetNeighbours>& neighbours);

@@ -480,6 +480,10 @@ int main()
   CheckCappedCylinders(40);
   CheckMovedPoints(8, 25, 0.03, 1);
   CheckMovedPoints(12, 40, 0.045, 1);
+  // Here the edge and face steps left 4 faces missing (measured at 2b055f1): strips whose edges
+  // all cross the cells' edges, which only the patch step puts back.
+  CheckMovedPoints(8, 35, 0.03, 2);
+  CheckMovedPoints(8, 40, 0.03, 2);
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
 }

@@ -3,12 +3,11 @@
 // labelled image to the two walls. Such surfaces have what the analytic cases lack: triangles
 // of every shape, pairs of faces meeting at nearly 180 degrees, points on grid planes.
 //
-// The case here (0.7 mm voxels, scripts/segmentation_cases.py's s5) was refused after 18 runs
-// before 2026-12-20: every recovered Delaunay start left a cavity of four faces over two nearly
-// coplanar epicardial triangles that only a tet of radius ratio 5e-7 closes. The cavity stage's
-// last resort now takes it, and the first Delaunay start meshes the pair. The surfaces come from
-// VTK's filters, whose exact output another VTK version may change: the test then says that the
-// last resort was not reached, rather than passing without covering it.
+// Two of scripts/segmentation_cases.py's cases, built the same way here: s5 (0.7 mm voxels), whose
+// nearly coplanar epicardial strips the boundary recovery's patch step puts back, and s4 (90 %
+// decimated), where the front's cavity stage needs its last resort. The surfaces come from VTK's
+// filters, whose exact output another VTK version may change: the test then says which case no
+// longer reaches the step it is for, rather than passing without covering it.
 #include "MyoMeshTestCases.h"
 #include "MyoMeshTestValidation.h"
 #include "vtkMyocardiumMesher.h"
@@ -69,7 +68,7 @@ vtkSmartPointer<vtkImageData> Mask(double spacing, double rs, double rl)
   return image;
 }
 
-vtkSmartPointer<vtkPolyData> Wall(vtkImageData* mask, double baseZ)
+vtkSmartPointer<vtkPolyData> Wall(vtkImageData* mask, double decimation, double baseZ)
 {
   vtkNew<vtkFlyingEdges3D> contour;
   contour->SetInputData(mask);
@@ -89,52 +88,93 @@ vtkSmartPointer<vtkPolyData> Wall(vtkImageData* mask, double baseZ)
   smooth->BoundarySmoothingOff();
   vtkNew<vtkQuadricDecimation> decimate;
   decimate->SetInputConnection(smooth->GetOutputPort());
-  decimate->SetTargetReduction(0.7);
+  decimate->SetTargetReduction(decimation);
   decimate->VolumePreservationOn();
   decimate->Update();
   return myomesh_test::ClippedBelow(decimate->GetOutput(), baseZ);
+}
+
+// scripts/segmentation_cases.py's case with this voxel size and decimation (base cut at 5 mm,
+// smoothed 20 times), meshed by the Delaunay start or by default; false when the generator made
+// fewer triangles than the case needs or the mesh is not valid.
+bool MeshCase(const char* name, double spacing, double decimation, bool delaunayStart,
+  vtkSmartPointer<vtkUnstructuredGrid>& mesh, myomesh_test::MeshCheck& check)
+{
+  vtkSmartPointer<vtkPolyData> endo = Wall(Mask(spacing, 22, 45), decimation, 5.0);
+  vtkSmartPointer<vtkPolyData> epi = Wall(Mask(spacing, 30, 52), decimation, 5.0);
+  std::cout << name << ": " << endo->GetNumberOfPolys() << " endocardial and "
+            << epi->GetNumberOfPolys() << " epicardial triangles\n";
+  if (endo->GetNumberOfPolys() < 1000 || epi->GetNumberOfPolys() < 1000)
+  {
+    std::cerr << name << ": the generator made fewer triangles than the case needs\n";
+    return false;
+  }
+  if (delaunayStart)
+  {
+    check = myomesh_test::MeshByDelaunayStart(endo, epi, mesh);
+  }
+  else
+  {
+    vtkNew<vtkMyocardiumMesher> mesher;
+    mesher->SetEndocardiumData(endo);
+    mesher->SetEpicardiumData(epi);
+    mesher->Update();
+    mesh = mesher->GetOutput();
+    check = myomesh_test::CheckMyocardiumMesh(endo, epi, mesh);
+  }
+  std::cout << name << ": " << myomesh_test::Summary(check) << "\n";
+  if (!check.valid)
+  {
+    std::cerr << name << ": invalid or empty mesh\n" << check.problems;
+    return false;
+  }
+  return true;
 }
 }
 
 int TestMyocardiumMesherSegmentation(int, char*[])
 {
-  const double spacing = 0.7;
-  vtkSmartPointer<vtkPolyData> endo = Wall(Mask(spacing, 22, 45), 5.0);
-  vtkSmartPointer<vtkPolyData> epi = Wall(Mask(spacing, 30, 52), 5.0);
-  std::cout << "segmentation surfaces: " << endo->GetNumberOfPolys() << " endocardial and "
-            << epi->GetNumberOfPolys() << " epicardial triangles\n";
   int failures = 0;
-  if (endo->GetNumberOfPolys() < 5000 || epi->GetNumberOfPolys() < 5000)
-  {
-    std::cerr << "the generator made fewer triangles than the case needs\n";
-    return 1;
-  }
+  // s5: two strips of nearly coplanar epicardial triangles (normals within 3 degrees) whose
+  // edges every Delaunay start missed. Before 2026-12-21 the recovery left two of them missing
+  // and the front closed the gap with the cavity stage's last resort; the patch step
+  // (BoundaryRecovery.cxx, RecoverPatch) now puts the strips back, so the first start's cells
+  // are the whole mesh.
   vtkSmartPointer<vtkUnstructuredGrid> mesh;
-  const myomesh_test::MeshCheck check = myomesh_test::MeshByDelaunayStart(endo, epi, mesh);
-  std::cout << "Delaunay start: " << myomesh_test::Summary(check) << "\n";
-  if (!check.valid)
+  myomesh_test::MeshCheck check;
+  if (!MeshCase("s5", 0.7, 0.7, true, mesh, check))
   {
-    std::cerr << "invalid or empty mesh\n" << check.problems;
     return 1;
   }
   const double attempts = FieldNumber(mesh, "MesherAttempts");
-  const double lastResort = FieldNumber(mesh, "CavityLastResortTetrahedra");
-  std::cout << "runs " << attempts << ", last-resort tets " << lastResort << "\n";
-  if (attempts != 1)
+  const double unrecovered = FieldNumber(mesh, "UnrecoveredShellEdges");
+  const double cavities = FieldNumber(mesh, "NumberOfCavities");
+  std::cout << "s5: runs " << attempts << ", unrecovered shell edges " << unrecovered
+            << ", cavities " << cavities << "\n";
+  if (attempts != 1 || unrecovered != 0 || cavities != 0)
   {
-    std::cerr << "meshed in run " << attempts << ", not the first\n";
+    std::cerr << "s5: the first Delaunay start's recovery is not complete\n";
     ++failures;
   }
+  // s4 (90 % decimated): meshed by default, the front's cavity stage needs its last resort on
+  // small cavities nothing else closes.
+  if (!MeshCase("s4", 1.0, 0.9, false, mesh, check))
+  {
+    return 1;
+  }
+  const double lastResort = FieldNumber(mesh, "CavityLastResortTetrahedra");
+  std::cout << "s4: last-resort tets " << lastResort << "\n";
   if (!(lastResort > 0))
   {
-    std::cerr << "the cavity stage's last resort was not used: the surfaces no longer make the "
-                 "case this test is for\n";
+    std::cerr << "s4: the cavity stage's last resort was not used: the surfaces no longer make "
+                 "the case this test is for\n";
     ++failures;
   }
   // The last resort's sliver must not survive: the sliver pass repairs it.
   if (!(check.radiusRatioMinimum > 1e-6))
   {
-    std::cerr << "a tet flatter than flatRadiusRatio is left: " << check.radiusRatioMinimum << "\n";
+    std::cerr << "s4: a tet flatter than flatRadiusRatio is left: " << check.radiusRatioMinimum
+              << "\n";
     ++failures;
   }
   return failures == 0 ? 0 : 1;
