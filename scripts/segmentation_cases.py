@@ -12,7 +12,7 @@ vtkCleanPolyData last. TestMyocardiumMesherSegmentation builds case s5 the same 
     /usr/bin/python3 scripts/segmentation_cases.py OUTDIR [CASE ...]
 
 Without CASE names it writes all 32 (README, Measured, "Segmentation surfaces"); r01, r02, r06, r11,
-r12 and r15, which the mesher still refuses (README, Status), only when named."""
+r12 and r15, which the mesher refused until the twelfth stop (README, Status), only when named."""
 import argparse
 import math
 import os
@@ -62,10 +62,10 @@ CASES = {
     "u6": dict(spacing=1.2, smooth=20, decimate=0.5, bumps=0.07, cut=True),
 }
 
-# Pairs with random parameters that every run of the mesher refuses (2026-12-21, eleventh stop:
-# 24 drawn with random.Random(20261221), README Status), kept to be meshed one day. Written only
-# when named.
-REFUSED = {
+# Pairs with random parameters that every run of the mesher refused at the eleventh stop (24 drawn
+# with random.Random(20261221), README Status) and that it meshes since the boundary recovery's
+# patch step (twelfth stop). Written only when named.
+FORMERLY_REFUSED = {
     "r01": dict(spacing=0.6, smooth=5, decimate=0.5, base=5.860131486857733, tilt=0.3, bumps=0.1,
                 sphere=40.0),
     "r02": dict(spacing=0.8, smooth=30, decimate=0.7, base=2.112217142290774, tilt=0.2, bumps=0.1,
@@ -173,7 +173,7 @@ def main():
     ap.add_argument("outdir")
     ap.add_argument("cases", nargs="*", help="case names (default: all but the refused ones)")
     args = ap.parse_args()
-    known = dict(CASES, **REFUSED)
+    known = dict(CASES, **FORMERLY_REFUSED)
     for name in args.cases or CASES:
         if name not in known:
             sys.exit("unknown case %s (known: %s)" % (name, " ".join(known)))

@@ -498,21 +498,26 @@ private:
   static constexpr Id Never = -1;
   using Table = std::vector<std::vector<Id>>;
 
-  Id Test(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f, Id v) const
+  // `above[k]`: Vertices[k] is strictly on the positive side of face f (the tet's base), which is
+  // the first of the four tests of its being inside the tet, the same for every apex.
+  Id Test(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
+    std::size_t apex, const std::vector<char>& above) const
   {
     const Tri& base = faces[f];
-    if (v == base[0] || v == base[1] || v == base[2] ||
-      exact::Orient3D(P[base[0]], P[base[1]], P[base[2]], P[v]) <= 0)
+    const Id v = this->Vertices[apex];
+    if (v == base[0] || v == base[1] || v == base[2] || !above[apex])
     {
       return Never;
     }
-    const Tet tet{ base[0], base[1], base[2], v };
-    for (Id w : this->Vertices)
+    const Vec3 &a = P[base[0]], &b = P[base[1]], &c = P[base[2]], &d = P[v];
+    for (std::size_t k = 0; k < this->Vertices.size(); ++k)
     {
-      if (w != tet[0] && w != tet[1] && w != tet[2] && w != tet[3] &&
-        exact::StrictlyInsideTet(P[tet[0]], P[tet[1]], P[tet[2]], P[tet[3]], P[w]))
+      const Id w = this->Vertices[k];
+      if (above[k] && w != base[0] && w != base[1] && w != base[2] && w != v &&
+        exact::Orient3D(a, d, b, P[w]) > 0 && exact::Orient3D(b, d, c, P[w]) > 0 &&
+        exact::Orient3D(a, c, d, P[w]) > 0)
       {
-        return Never;
+        return Never; // strictly inside the tet
       }
     }
     return this->Conflict(faces, keys, f, v, 0);
@@ -522,11 +527,19 @@ private:
   bool Row(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
     std::vector<Id>& row) const
   {
+    const Tri& base = faces[f];
+    std::vector<char> above(this->Vertices.size());
+    for (std::size_t k = 0; k < this->Vertices.size(); ++k)
+    {
+      const Id w = this->Vertices[k];
+      above[k] = w != base[0] && w != base[1] && w != base[2] &&
+        exact::Orient3D(P[base[0]], P[base[1]], P[base[2]], P[w]) > 0;
+    }
     row.resize(this->Vertices.size());
     bool any = false;
     for (std::size_t k = 0; k < this->Vertices.size(); ++k)
     {
-      row[k] = this->Test(faces, keys, f, this->Vertices[k]);
+      row[k] = this->Test(faces, keys, f, k, above);
       any = any || row[k] == Fits;
     }
     return any;

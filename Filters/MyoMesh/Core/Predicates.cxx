@@ -151,6 +151,31 @@ bool TrianglesConflict(const std::vector<Vec3>& points, const Tri& t, const Tri&
   {
     return false;
   }
+  // One triangle's vertices that are not shared strictly on one side of the other's plane: the
+  // triangles meet at most in the shared vertex (or not at all), which is no conflict. Exact
+  // (the plane of a degenerate triangle gives 0 for every point, so the test does not apply),
+  // and most pairs of faces near each other end here, before CGAL's intersection tests.
+  auto apart = [&X](const Tri& plane, const Tri& other, const int* otherShared) {
+    int side = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      if (otherShared[i])
+      {
+        continue;
+      }
+      const int o = Orient3D(X[plane[0]], X[plane[1]], X[plane[2]], X[other[i]]);
+      if (o == 0 || (side != 0 && o != side))
+      {
+        return false;
+      }
+      side = o;
+    }
+    return true;
+  };
+  if (shared != 2 && (apart(u, t, tShared) || apart(t, u, uShared)))
+  {
+    return false;
+  }
   if (shared == 0)
   {
     return TrianglesIntersect(X[t[0]], X[t[1]], X[t[2]], X[u[0]], X[u[1]], X[u[2]]);
