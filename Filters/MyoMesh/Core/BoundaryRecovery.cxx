@@ -442,6 +442,9 @@ private:
 class PolyhedronFiller
 {
 public:
+  // The shared land-xl needs 42 (a part grown past near-degenerate faces); 40 left it refused.
+  static constexpr std::size_t MaximumFaces = 64;
+
   // `extra` are more vertices to use, points inside the polyhedron.
   PolyhedronFiller(
     const std::vector<Vec3>& points, std::vector<Tri> faces, const std::vector<Id>& extra = {})
@@ -498,14 +501,15 @@ private:
   static constexpr Id Never = -1;
   using Table = std::vector<std::vector<Id>>;
 
-  // `above[k]`: Vertices[k] is strictly on the positive side of face f (the tet's base), which is
-  // the first of the four tests of its being inside the tet, the same for every apex.
+  // `above[k]`: Vertices[k] is strictly on the positive side of face f (the tet's base; false for
+  // the base's own vertices), the first of the four tests of its being inside the tet, the same
+  // for every apex.
   Id Test(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
     std::size_t apex, const std::vector<char>& above) const
   {
     const Tri& base = faces[f];
     const Id v = this->Vertices[apex];
-    if (v == base[0] || v == base[1] || v == base[2] || !above[apex])
+    if (!above[apex]) // also a vertex of the base
     {
       return Never;
     }
@@ -513,7 +517,7 @@ private:
     for (std::size_t k = 0; k < this->Vertices.size(); ++k)
     {
       const Id w = this->Vertices[k];
-      if (above[k] && w != base[0] && w != base[1] && w != base[2] && w != v &&
+      if (above[k] && w != v &&
         exact::Orient3D(a, d, b, P[w]) > 0 && exact::Orient3D(b, d, c, P[w]) > 0 &&
         exact::Orient3D(a, c, d, P[w]) > 0)
       {
@@ -695,8 +699,6 @@ private:
   }
 
   static constexpr int MaximumSteps = 100;
-  // The shared land-xl needs 42 (a part grown past near-degenerate faces); 40 left it refused.
-  static constexpr std::size_t MaximumFaces = 64;
   const std::vector<Vec3>& P;
   std::vector<Tri> Faces;
   std::vector<Id> Vertices;
@@ -888,7 +890,7 @@ private:
   bool RecoverPatch(const std::vector<Id>& patch);
   // RecoverPatch on each connected patch of the faces among `candidates` still missing; true
   // when one was recovered.
-  bool RecoverPatches(const std::vector<Id>& candidates);
+  bool RecoverPatches(const std::vector<Id>& candidates, const std::function<bool()>& abort);
   // The tets `removed` (sorted), cut by the shell faces `patch` along their edges and `outline`:
   // where the cut splits their faces cleanly into a side inside the shell and one outside, the
   // inside side closed by the patch is filled (from its own vertices, else from new points,
@@ -1244,9 +1246,10 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
     return count;
   };
   this->Stats.missingEdges = missing();
-  // The faces the cells miss now are the only ones the face step below can meet: no step
-  // removes a shell face the cells have (each keeps the faces on its outline and refuses a
-  // cavity with a shell face inside), so those are not looked up again in every pass.
+  // The faces the cells miss now are the only ones the face and patch steps below can meet: no
+  // step removes a shell face the cells have (each keeps the faces on its outline, refuses a
+  // cavity with a shell face inside, and grows a part only by tets that bring no shell face
+  // inside it), so those are not looked up again in every pass.
   std::vector<Id> unseen;
   for (Id i = 0; i < static_cast<Id>(this->Faces.size()); ++i)
   {
@@ -1298,7 +1301,7 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
     if ((!progress || pass + 1 == MaximumPasses) && patchRounds < MaximumPatchRounds)
     {
       ++patchRounds;
-      progress = this->RecoverPatches(unseen);
+      progress = this->RecoverPatches(unseen, abort);
       pass = progress ? -1 : pass; // the steps above again, around what the patches changed
     }
   }
@@ -1310,7 +1313,8 @@ bool RecoveredTriangulation::Impl::Recover(const std::function<bool()>& abort)
   return true;
 }
 
-bool RecoveredTriangulation::Impl::RecoverPatches(const std::vector<Id>& candidates)
+bool RecoveredTriangulation::Impl::RecoverPatches(
+  const std::vector<Id>& candidates, const std::function<bool()>& abort)
 {
   // The missing faces among `candidates`, joined where they share an edge, in face order.
   std::vector<Id> missing;
@@ -1361,7 +1365,12 @@ bool RecoveredTriangulation::Impl::RecoverPatches(const std::vector<Id>& candida
       }
     }
     std::sort(patch.begin(), patch.end());
-    // An earlier patch's cavity may have taken this one's faces back (or lost none of them).
+    if (abort && abort())
+    {
+      return progress;
+    }
+    // An earlier patch's cavity may have put some of this one's faces back: the patch waits for
+    // the next round, regrouped.
     bool stillMissing = true;
     for (Id i : patch)
     {
@@ -1370,6 +1379,7 @@ bool RecoveredTriangulation::Impl::RecoverPatches(const std::vector<Id>& candida
     }
     if (stillMissing && patch.size() <= MaximumPatchFaces && this->RecoverPatch(patch))
     {
+      ++this->Stats.recoveredPatches;
       progress = true;
     }
   }
@@ -2222,19 +2232,29 @@ bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
     vote[c] = sd;
     return true;
   };
+  std::vector<char> cut(vote.size(), 0); // the side reaches the patch's outline
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     const Tri& g = faces[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      cut[component[f]] = cut[component[f]] || outline.count(MakeEdgeKey(g[k], g[(k + 1) % 3]));
+    }
     if (onPatch(g[0]) && onPatch(g[1]) && onPatch(g[2]))
     {
       // A face of the patch's vertices only (over an edge crossing it): the side of its centre,
       // unless the caller knows it (the quad's sliver).
-      Vec3 centre;
-      for (int k = 0; k < 3; ++k)
+      int side = patchOnlySide;
+      if (side == 0)
       {
-        centre[k] = (this->All[g[0]][k] + this->All[g[1]][k] + this->All[g[2]][k]) / 3.0;
+        Vec3 centre;
+        for (int k = 0; k < 3; ++k)
+        {
+          centre[k] = (this->All[g[0]][k] + this->All[g[1]][k] + this->All[g[2]][k]) / 3.0;
+        }
+        side = sideOf(centre);
       }
-      if (!cast(component[f], patchOnlySide != 0 ? patchOnlySide : sideOf(centre)))
+      if (!cast(component[f], side))
       {
         return false;
       }
@@ -2247,11 +2267,13 @@ bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
       }
     }
   }
-  // The inside part: its faces and the patch seen from it.
+  // The inside part: its faces and the patch seen from it. A side that does not reach the
+  // outline is an island of kept tets the cavity surrounds, which only the quad's cut has been
+  // measured to vote right; for a patch it is refused.
   std::vector<Tri> inside;
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    if (vote[component[f]] == 0)
+    if (vote[component[f]] == 0 || (patchOnlySide == 0 && !cut[component[f]]))
     {
       return false;
     }
@@ -2300,7 +2322,7 @@ bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
     std::vector<Tet> added;
     bool filled = PolyhedronFiller(this->All, inside).Fill(added) ||
       this->ConeFromKernel(inside, added);
-    if (!filled)
+    if (!filled && inside.size() <= PolyhedronFiller::MaximumFaces) // else no search takes it
     {
       std::vector<Vec3> tries;
       this->AddCentroids(grown, tries);
@@ -2383,6 +2405,29 @@ bool RecoveredTriangulation::Impl::GrowPart(
                   return false;
                 }),
     layer.end());
+  // Nor may two tets of the layer share one: the later would take it inside.
+  std::vector<FaceKey> claimed;
+  std::vector<Id> kept;
+  for (Id g : layer)
+  {
+    std::vector<FaceKey> own;
+    bool shares = false;
+    for (int i = 0; i < 4; ++i)
+    {
+      const FaceKey key(OutwardFace(this->Mesh.T[g], i));
+      if (this->IsShellFace(key))
+      {
+        shares = shares || std::find(claimed.begin(), claimed.end(), key) != claimed.end();
+        own.push_back(key);
+      }
+    }
+    if (!shares)
+    {
+      claimed.insert(claimed.end(), own.begin(), own.end());
+      kept.push_back(g);
+    }
+  }
+  layer = kept;
   if (layer.empty())
   {
     return false;
@@ -2422,12 +2467,18 @@ bool RecoveredTriangulation::Impl::Inside(
   std::vector<char> label(this->Mesh.T.size(), 0); // 1 inside, 2 outside next to a shell face
   // Around a missing face the walls have a gap: every cell that meets one is left out (labelled
   // 3), so nothing reaches through it and what is left out is the gap the front closes.
+  // The vertices of the missing faces: a hole (no cell) next to one is the gap's too.
+  std::vector<char> nearGap(aroundMissing ? this->All.size() : 0, 0);
   if (aroundMissing)
   {
     for (const Tri& f : this->Faces)
     {
       if (this->Mesh.Find(f[0], f[1], f[2]) < 0)
       {
+        for (Id v : f)
+        {
+          nearGap[v] = 1;
+        }
         std::vector<Id> meeting;
         this->Meeting({ f }, this->Mesh.T.size(), meeting);
         for (Id t : meeting)
@@ -2459,17 +2510,22 @@ bool RecoveredTriangulation::Impl::Inside(
     const bool inner =
       exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], this->All[this->Mesh.T[t][i]]) < 0;
     const Id in = inner ? t : other, out = inner ? other : t;
-    if (in < 0 && aroundMissing)
-    {
-      continue; // a hole on the inner side: the gap's, as above
-    }
-    if (in < 0 || label[in] == 2 || (out >= 0 && label[out] == 1))
+    if ((in >= 0 && label[in] == 2) || (out >= 0 && label[out] == 1))
     {
       return false;
     }
     if (out >= 0 && label[out] != 3)
     {
       label[out] = 2;
+    }
+    if (in < 0)
+    {
+      // A hole on the inner side: the gap's (below) where the face touches a missing one.
+      if (aroundMissing && (nearGap[f[0]] || nearGap[f[1]] || nearGap[f[2]]))
+      {
+        continue;
+      }
+      return false;
     }
     if (label[in] == 0)
     {
@@ -2494,12 +2550,18 @@ bool RecoveredTriangulation::Impl::Inside(
         continue;
       }
       const Id n = this->Mesh.N[t][i];
-      // A hole an earlier recovery left outside the shell has no cells; around a missing face
-      // it can reach in through the gap (a face whose neighbourhood outside was emptied, with
-      // one cell across it): it is the gap's, like the cells that meet the face.
+      // A hole an earlier recovery left outside the shell has no cells; where a face stayed
+      // missing it can reach in through the gap (on r02 and r06 of scripts/
+      // segmentation_cases.py: one cell across the face, the rest of its neighbourhood
+      // emptied): next to a missing face's vertex it is the gap's, like the cells that meet
+      // the face. Anywhere else it is a hole inside the shell, and the cells are refused.
       if (n < 0 && aroundMissing)
       {
-        continue;
+        const Tri f = OutwardFace(this->Mesh.T[t], i);
+        if (nearGap[f[0]] || nearGap[f[1]] || nearGap[f[2]])
+        {
+          continue;
+        }
       }
       if (n < 0 || label[n] == 2)
       {

@@ -18,6 +18,7 @@ struct RecoveryStats
   Id missingEdges = 0;   // shell edges not in the Delaunay tetrahedralization
   Id recoveredEdges = 0; // of those, put back by an edge removal
   Id missingFaces = 0;   // shell faces not in the result
+  Id recoveredPatches = 0; // connected patches of missing faces put back at once (the patch step)
   Id steinerPoints = 0;  // interior points made where no edge removal recovers an edge (a later
                          // recovery may replace all tets of one; NewPoints has those still used)
 };
@@ -59,8 +60,8 @@ public:
   bool Inside(std::vector<Tet>& tets, std::vector<TetNeighbours>& neighbours);
   // With faces still missing: the inside cells but those that meet a missing face, and true when
   // nothing reaches the outside through what is left (the gap left is around the missing faces,
-  // with any hole a recovery left there: a patch's cells removed outside the shell can reach
-  // in where one of its faces stayed missing).
+  // with any hole a recovery left next to one: cells removed outside the shell can leave a hole
+  // that reaches in where a face stayed missing).
   // `neighbours` gets their face adjacency among themselves (across the face opposite vertex i,
   // an index into `tets`, -1 where the cell beyond is not one of them).
   bool InsideAroundMissing(std::vector<Tet>& tets, std::vector<TetNeighbours>& neighbours);

@@ -172,6 +172,12 @@ bool TrianglesConflict(const std::vector<Vec3>& points, const Tri& t, const Tri&
     }
     return true;
   };
+  if (shared == 0 &&
+    BoxesApart(std::array<const Vec3*, 3>{ &X[t[0]], &X[t[1]], &X[t[2]] },
+      std::array<const Vec3*, 3>{ &X[u[0]], &X[u[1]], &X[u[2]] }))
+  {
+    return false; // cheaper still, for triangles far apart
+  }
   if (shared != 2 && (apart(u, t, tShared) || apart(t, u, uShared)))
   {
     return false;

@@ -154,7 +154,8 @@ std::vector<Tet> CheckRecovered(const Shell& shell, RecoveredTriangulation& reco
   std::cout << label << ": " << stats.missingEdges
             << " shell edges missing from the Delaunay cells, " << stats.recoveredEdges
             << " recovered, " << stats.missingFaces << " faces missing, " << tets.size()
-            << " tets inside, " << recovered.NewPoints().size() << " new points\n";
+            << " tets inside, " << recovered.NewPoints().size() << " new points, "
+            << stats.recoveredPatches << " patches\n";
   MYOMESH_CHECK(stats.missingEdges > 0);
   MYOMESH_CHECK(stats.recoveredEdges == stats.missingEdges);
   MYOMESH_CHECK(stats.missingFaces == 0);
@@ -438,7 +439,7 @@ TriangleSurface Moved(TriangleSurface s, double fraction, std::uint64_t seed)
 // edges are there but not the face, each pierced by one edge of the cells (12 x 40 moved by
 // 4.5 %: 6 such faces until 2026-12-21, and the front then failed in the gap around them). The
 // face steps remove the piercing edge with the face imposed on its ring: nothing is left.
-void CheckMovedPoints(int around, int rings, double fraction, std::uint64_t seed)
+void CheckMovedPoints(int around, int rings, double fraction, std::uint64_t seed, bool needsPatches = false)
 {
   Shell shell;
   std::string error;
@@ -452,6 +453,8 @@ void CheckMovedPoints(int around, int rings, double fraction, std::uint64_t seed
     "LV " + std::to_string(around) + "x" + std::to_string(rings) + " moved by " +
       std::to_string(fraction) + " of the edge",
     all);
+  // The case is there for the patch step: without one it no longer covers it.
+  MYOMESH_CHECK(!needsPatches || recovered.Stats().recoveredPatches > 0);
   MesherOptions options;
   options.method = Method::DelaunayThenFront;
   MeshResult mesh;
@@ -482,8 +485,8 @@ int main()
   CheckMovedPoints(12, 40, 0.045, 1);
   // Here the edge and face steps left 4 faces missing (measured at 2b055f1): strips whose edges
   // all cross the cells' edges, which only the patch step puts back.
-  CheckMovedPoints(8, 35, 0.03, 2);
-  CheckMovedPoints(8, 40, 0.03, 2);
+  CheckMovedPoints(8, 35, 0.03, 2, true);
+  CheckMovedPoints(8, 40, 0.03, 2, true);
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
 }

@@ -4,10 +4,13 @@
 // of every shape, pairs of faces meeting at nearly 180 degrees, points on grid planes.
 //
 // Two of scripts/segmentation_cases.py's cases, built the same way here: s5 (0.7 mm voxels), whose
-// nearly coplanar epicardial strips the boundary recovery's patch step puts back, and s4 (90 %
-// decimated), where the front's cavity stage needs its last resort. The surfaces come from VTK's
-// filters, whose exact output another VTK version may change: the test then says which case no
-// longer reaches the step it is for, rather than passing without covering it.
+// nearly coplanar epicardial strips the boundary recovery's patch step puts back, so that the
+// first Delaunay start leaves nothing to the front (until 2026-12-21 it left two shell edges
+// missing, which this test would report), and s4 (90 % decimated), where the front's cavity
+// stage needs its last resort. The surfaces come from VTK's filters, whose exact output another
+// VTK version may change: for s4 the test then says that it no longer reaches the last resort,
+// rather than passing without covering it; the patch step itself is checked on fixed shells in
+// MyoMeshCore-TestBoundaryRecovery.
 #include "MyoMeshTestCases.h"
 #include "MyoMeshTestValidation.h"
 #include "vtkMyocardiumMesher.h"
