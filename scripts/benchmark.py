@@ -485,11 +485,24 @@ def score(case, p, t):
         A, B, C = coords[extra[:, 0]], coords[extra[:, 1]], coords[extra[:, 2]]
         ring = P[annulus(case)]
         zb = ring[:, :, 2].mean()
-        on_plane = np.all(np.abs(np.c_[A[:, 2], B[:, 2], C[:, 2]] - zb) <= 10 * tol, axis=1)
-        area = 0.5 * np.abs(np.cross(B - A, C - A)[:, 2]).sum()
-        ring_area = 0.5 * np.abs(np.cross(ring[:, 1] - ring[:, 0], ring[:, 2] - ring[:, 0])[:, 2]).sum()
-        out["base_area_err"] = float(abs(area - ring_area) / ring_area)
-        bad_extra = int(np.sum(~on_plane)) + (0 if out["base_area_err"] < 1e-6 else 1)
+        if np.all(np.abs(ring[:, :, 2] - zb) <= 10 * tol):
+            on_plane = np.all(np.abs(np.c_[A[:, 2], B[:, 2], C[:, 2]] - zb) <= 10 * tol, axis=1)
+            area = 0.5 * np.abs(np.cross(B - A, C - A)[:, 2]).sum()
+            ring_area = 0.5 * np.abs(np.cross(ring[:, 1] - ring[:, 0], ring[:, 2] - ring[:, 0])[:, 2]).sum()
+            out["base_area_err"] = float(abs(area - ring_area) / ring_area)
+            bad_extra = int(np.sum(~on_plane)) + (0 if out["base_area_err"] < 1e-6 else 1)
+        else:
+            # Base loops out of one plane (a tilted or curved cut, or each wall cut at its own
+            # height): no area to compare, so the extra faces must join the two loops' own points
+            # only and close the input surfaces into one surface, every edge in two faces.
+            ip, it = case["endo"]
+            ep, et = case["epi"]
+            loops = np.concatenate([base_loop(ip, it), base_loop(ep, et) + len(ip)])
+            off_loops = ~np.all(np.isin(extra, loops), axis=1)
+            surface = np.vstack([T, extra])
+            e = np.sort(np.vstack([surface[:, [0, 1]], surface[:, [1, 2]], surface[:, [2, 0]]]), axis=1)
+            _, uses = np.unique(e[:, 0] * n + e[:, 1], return_counts=True)
+            bad_extra = int(np.sum(off_loops)) + (0 if np.all(uses == 2) else 1)
     why = []
     if min(pos, neg) or np.any(vol == 0):
         why.append("%d inverted/flat" % out["inverted_or_flat"])
