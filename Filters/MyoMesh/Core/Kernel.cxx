@@ -8,10 +8,181 @@
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 namespace myomesh
 {
+namespace
+{
+// Every edge of the faces used once each way: a closed surface.
+bool Closed(const std::vector<Tri>& faces)
+{
+  std::vector<std::pair<Id, Id>> forward, backward;
+  for (const Tri& f : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      forward.emplace_back(f[k], f[(k + 1) % 3]);
+      backward.emplace_back(f[(k + 1) % 3], f[k]);
+    }
+  }
+  std::sort(forward.begin(), forward.end());
+  std::sort(backward.begin(), backward.end());
+  return std::adjacent_find(forward.begin(), forward.end()) == forward.end() && forward == backward;
+}
+}
+
+double DualDepthBound(const std::vector<std::array<double, 3>>& n, const std::vector<double>& b)
+{
+  // The dual: min { -b . y + y_cap : sum y_i n_i = 0, sum y_i + y_cap = 1, y >= 0 }, solved by
+  // a small simplex in doubles (two phases, Bland's rule); any y >= 0 bounds the depth from
+  // above (weak duality), and the residual of y's equations pays for its rounding.
+  const std::size_t m = n.size() + 1;      // the faces' y, then y_cap
+  const std::size_t cols = m + 4 + 1;      // + 4 artificials + right-hand side
+  std::vector<double> T(5 * cols, 0.0);    // rows 0-3: the equations, row 4: the objective
+  auto at = [&](std::size_t r, std::size_t c) -> double& { return T[r * cols + c]; };
+  for (std::size_t j = 0; j < m; ++j)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      at(k, j) = j + 1 < m ? n[j][k] : 0.0;
+    }
+    at(3, j) = 1.0;
+  }
+  at(3, cols - 1) = 1.0;
+  std::vector<std::size_t> basis(4);
+  for (std::size_t r = 0; r < 4; ++r)
+  {
+    at(r, m + r) = 1.0;
+    basis[r] = m + r;
+  }
+  auto pivot = [&](std::size_t r, std::size_t c) {
+    const double p = at(r, c);
+    for (std::size_t j = 0; j < cols; ++j)
+    {
+      at(r, j) /= p;
+    }
+    for (std::size_t i = 0; i < 5; ++i)
+    {
+      if (i != r && at(i, c) != 0.0)
+      {
+        const double f = at(i, c);
+        for (std::size_t j = 0; j < cols; ++j)
+        {
+          at(i, j) -= f * at(r, j);
+        }
+      }
+    }
+    basis[r] = c;
+  };
+  // Reduced costs in row 4 for cost vector `cost` over the columns usable (< `usable`).
+  auto price = [&](const std::vector<double>& cost) {
+    for (std::size_t j = 0; j < cols; ++j)
+    {
+      at(4, j) = j + 1 < cols ? cost[j] : 0.0;
+    }
+    for (std::size_t r = 0; r < 4; ++r)
+    {
+      const double cb = cost[basis[r]];
+      for (std::size_t j = 0; j < cols; ++j)
+      {
+        at(4, j) -= cb * at(r, j);
+      }
+    }
+  };
+  auto run = [&](std::size_t usable) {
+    constexpr double eps = 1e-12;
+    for (int step = 0; step < 500; ++step)
+    {
+      std::size_t enter = cols;
+      for (std::size_t j = 0; j < usable && enter == cols; ++j)
+      {
+        if (at(4, j) < -eps)
+        {
+          enter = j;
+        }
+      }
+      if (enter == cols)
+      {
+        return true;
+      }
+      std::size_t leave = 4;
+      double best = 0.0;
+      for (std::size_t r = 0; r < 4; ++r)
+      {
+        if (at(r, enter) > eps)
+        {
+          const double ratio = at(r, cols - 1) / at(r, enter);
+          if (leave == 4 || ratio < best || (ratio == best && basis[r] < basis[leave]))
+          {
+            leave = r;
+            best = ratio;
+          }
+        }
+      }
+      if (leave == 4)
+      {
+        return false; // unbounded: cannot be for these programs
+      }
+      pivot(leave, enter);
+    }
+    return false;
+  };
+  std::vector<double> cost(cols, 0.0);
+  for (std::size_t r = 0; r < 4; ++r)
+  {
+    cost[m + r] = 1.0;
+  }
+  price(cost);
+  if (!run(m + 4) || at(4, cols - 1) < -1e-9) // phase 1 left an artificial above zero
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  std::fill(cost.begin(), cost.end(), 0.0);
+  for (std::size_t j = 0; j + 1 < m; ++j)
+  {
+    cost[j] = -b[j];
+  }
+  cost[m - 1] = 1.0;
+  for (std::size_t r = 0; r < 4; ++r)
+  {
+    if (basis[r] >= m)
+    {
+      return std::numeric_limits<double>::infinity(); // a degenerate artificial left: give up
+    }
+  }
+  price(cost);
+  if (!run(m))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  // y from the basis, clipped at 0; the bound and the residual of its equations.
+  std::vector<double> y(m, 0.0);
+  for (std::size_t r = 0; r < 4; ++r)
+  {
+    y[basis[r]] = std::max(0.0, at(r, cols - 1));
+  }
+  double bound = y[m - 1], residual = 0.0;
+  double eq[4] = { 0.0, 0.0, 0.0, -1.0 };
+  for (std::size_t j = 0; j + 1 < m; ++j)
+  {
+    bound -= b[j] * y[j];
+    for (int k = 0; k < 3; ++k)
+    {
+      eq[k] += y[j] * n[j][k];
+    }
+    eq[3] += y[j];
+  }
+  eq[3] += y[m - 1];
+  for (double e : eq)
+  {
+    residual += std::abs(e);
+  }
+  return bound + residual;
+}
+
 bool KernelCentre(
   const std::vector<Vec3>& points, const std::vector<Tri>& faces, Vec3& centre, double minimumDepth)
 {
@@ -59,6 +230,8 @@ bool KernelCentre(
   using Program = CGAL::Quadratic_program<double>;
   Program lp(CGAL::LARGER, false, 0, false, 0);
   int row = 0;
+  std::vector<std::array<double, 3>> normals;
+  std::vector<double> offsets;
   for (const Tri& f : faces)
   {
     const Vec3 a = local(f[0]), b = local(f[1]), c = local(f[2]);
@@ -75,7 +248,18 @@ bool KernelCentre(
     }
     lp.set_a(3, row, -1.0);
     lp.set_b(row, Dot(n, a));
+    normals.push_back({ n[0], n[1], n[2] });
+    offsets.push_back(Dot(n, a));
     ++row;
+  }
+  // The exact LP is most of the sliver pass (26 % of the default run on the shared land-xl) and
+  // finds no point in more than half of its calls. Where the faces close a polyhedron, the
+  // kernel lies inside it, so |x| <= 1 in this frame, and a bound below half the depth asked
+  // for means the exact LP would find no kernel or one too thin: the same answer, sooner.
+  if (minimumDepth > 0.0 && Closed(faces) &&
+    DualDepthBound(normals, offsets) < 0.5 * minimumDepth)
+  {
+    return false;
   }
   lp.set_l(3, true, 0.0);
   lp.set_u(3, true, 1.0);

@@ -4,6 +4,9 @@
 
 #include "Types.h"
 
+#include <array>
+#include <vector>
+
 namespace myomesh
 {
 // The Chebyshev centre of the kernel (the point farthest from the nearest face plane), found by
@@ -13,4 +16,10 @@ namespace myomesh
 // rounded centre does not pass the exact test against every face.
 bool KernelCentre(const std::vector<Vec3>& points, const std::vector<Tri>& faces, Vec3& centre,
   double minimumDepth = 1e-3);
+
+// An upper bound, found in doubles, on the depth t* = max { t : n_i . x - t >= b_i, t <= 1 } over
+// x (unit normals n_i), good to the rounding of a small simplex times |(x*, t*)|; infinity where
+// that simplex does not finish. KernelCentre skips its exact LP where the bound is below half the
+// depth it asks for.
+double DualDepthBound(const std::vector<std::array<double, 3>>& normals, const std::vector<double>& offsets);
 }
