@@ -65,6 +65,54 @@ namespace
 using Kernel = delaunay::Kernel;
 using Delaunay = delaunay::Triangulation;
 
+// Labels the triangles by connected part, joined across shared edges that are not in `cuts`;
+// parts numbered in the order of their first triangle. Returns how many there are.
+int ConnectedParts(const std::vector<Tri>& triangles, const std::set<EdgeKey>& cuts, std::vector<int>& part)
+{
+  std::map<EdgeKey, std::vector<std::size_t>> byEdge;
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      byEdge[MakeEdgeKey(triangles[f][k], triangles[f][(k + 1) % 3])].push_back(f);
+    }
+  }
+  part.assign(triangles.size(), -1);
+  int count = 0;
+  for (std::size_t seed = 0; seed < triangles.size(); ++seed)
+  {
+    if (part[seed] >= 0)
+    {
+      continue;
+    }
+    std::vector<std::size_t> stack{ seed };
+    part[seed] = count;
+    while (!stack.empty())
+    {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const EdgeKey e = MakeEdgeKey(triangles[f][k], triangles[f][(k + 1) % 3]);
+        if (cuts.count(e))
+        {
+          continue;
+        }
+        for (std::size_t g : byEdge[e])
+        {
+          if (part[g] < 0)
+          {
+            part[g] = count;
+            stack.push_back(g);
+          }
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
 // Tets with face adjacency, the tets of each vertex, and the edits recovery needs.
 class RecoveryMesh
 {
@@ -1326,45 +1374,24 @@ bool RecoveredTriangulation::Impl::RecoverPatches(
       missing.push_back(i);
     }
   }
-  std::map<EdgeKey, std::vector<std::size_t>> byEdge;
-  for (std::size_t k = 0; k < missing.size(); ++k)
+  std::vector<Tri> faces;
+  for (const Id i : missing)
   {
-    const Tri& f = this->Faces[missing[k]];
-    for (int e = 0; e < 3; ++e)
-    {
-      byEdge[MakeEdgeKey(f[e], f[(e + 1) % 3])].push_back(k);
-    }
+    faces.push_back(this->Faces[i]);
   }
-  std::vector<char> seen(missing.size(), 0);
+  std::vector<int> part;
+  const int parts = ConnectedParts(faces, {}, part);
   bool progress = false;
-  for (std::size_t seed = 0; seed < missing.size(); ++seed)
+  for (int p = 0; p < parts; ++p)
   {
-    if (seen[seed])
-    {
-      continue;
-    }
     std::vector<Id> patch;
-    std::vector<std::size_t> stack{ seed };
-    seen[seed] = 1;
-    while (!stack.empty())
+    for (std::size_t k = 0; k < missing.size(); ++k)
     {
-      const std::size_t k = stack.back();
-      stack.pop_back();
-      patch.push_back(missing[k]);
-      const Tri& f = this->Faces[missing[k]];
-      for (int e = 0; e < 3; ++e)
+      if (part[k] == p)
       {
-        for (std::size_t g : byEdge[MakeEdgeKey(f[e], f[(e + 1) % 3])])
-        {
-          if (!seen[g])
-          {
-            seen[g] = 1;
-            stack.push_back(g);
-          }
-        }
+        patch.push_back(missing[k]);
       }
     }
-    std::sort(patch.begin(), patch.end());
     if (abort && abort())
     {
       return progress;
@@ -2178,48 +2205,8 @@ bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
       }
     }
   }
-  std::map<EdgeKey, std::vector<std::size_t>> byEdge;
-  for (std::size_t f = 0; f < faces.size(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      byEdge[MakeEdgeKey(faces[f][k], faces[f][(k + 1) % 3])].push_back(f);
-    }
-  }
-  std::vector<int> component(faces.size(), -1);
-  std::vector<int> vote;
-  for (std::size_t seed = 0; seed < faces.size(); ++seed)
-  {
-    if (component[seed] >= 0)
-    {
-      continue;
-    }
-    const int id = static_cast<int>(vote.size());
-    vote.push_back(0);
-    std::vector<std::size_t> stack{ seed };
-    component[seed] = id;
-    while (!stack.empty())
-    {
-      const std::size_t f = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-      {
-        const EdgeKey e = MakeEdgeKey(faces[f][k], faces[f][(k + 1) % 3]);
-        if (outline.count(e))
-        {
-          continue;
-        }
-        for (std::size_t g : byEdge[e])
-        {
-          if (component[g] < 0)
-          {
-            component[g] = id;
-            stack.push_back(g);
-          }
-        }
-      }
-    }
-  }
+  std::vector<int> component;
+  std::vector<int> vote(static_cast<std::size_t>(ConnectedParts(faces, outline, component)), 0);
   auto cast = [&](int c, int sd) {
     if (sd == 0)
     {
@@ -2293,22 +2280,9 @@ bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
   {
     inside.push_back({ q[0], q[2], q[1] });
   }
-  // Closed: every edge of the part twice, once each way.
-  std::map<std::pair<Id, Id>, int> directed;
-  for (const Tri& f : inside)
+  if (!ClosedSurface(inside))
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      ++directed[{ f[k], f[(k + 1) % 3] }];
-    }
-  }
-  for (const auto& e : directed)
-  {
-    const auto back = directed.find({ e.first.second, e.first.first });
-    if (e.second != 1 || back == directed.end() || back->second != 1)
-    {
-      return false;
-    }
+    return false;
   }
   // Filled as it is, else with the tets next to it inside (one layer, then two), as in
   // FillBeyondSliver.

@@ -8,33 +8,12 @@
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
 namespace myomesh
 {
-namespace
-{
-// Every edge of the faces used once each way: a closed surface.
-bool Closed(const std::vector<Tri>& faces)
-{
-  std::vector<std::pair<Id, Id>> forward, backward;
-  for (const Tri& f : faces)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      forward.emplace_back(f[k], f[(k + 1) % 3]);
-      backward.emplace_back(f[(k + 1) % 3], f[k]);
-    }
-  }
-  std::sort(forward.begin(), forward.end());
-  std::sort(backward.begin(), backward.end());
-  return std::adjacent_find(forward.begin(), forward.end()) == forward.end() && forward == backward;
-}
-}
-
-double DualDepthBound(const std::vector<std::array<double, 3>>& n, const std::vector<double>& b)
+double DualDepthBound(const std::vector<Vec3>& n, const std::vector<double>& b)
 {
   // The dual: min { -b . y + y_cap : sum y_i n_i = 0, sum y_i + y_cap = 1, y >= 0 }, solved by
   // a small simplex in doubles (two phases, Bland's rule); any y >= 0 bounds the depth from
@@ -230,7 +209,7 @@ bool KernelCentre(
   using Program = CGAL::Quadratic_program<double>;
   Program lp(CGAL::LARGER, false, 0, false, 0);
   int row = 0;
-  std::vector<std::array<double, 3>> normals;
+  std::vector<Vec3> normals;
   std::vector<double> offsets;
   for (const Tri& f : faces)
   {
@@ -248,7 +227,7 @@ bool KernelCentre(
     }
     lp.set_a(3, row, -1.0);
     lp.set_b(row, Dot(n, a));
-    normals.push_back({ n[0], n[1], n[2] });
+    normals.push_back(n);
     offsets.push_back(Dot(n, a));
     ++row;
   }
@@ -256,7 +235,7 @@ bool KernelCentre(
   // finds no point in more than half of its calls. Where the faces close a polyhedron, the
   // kernel lies inside it, so |x| <= 1 in this frame, and a bound below half the depth asked
   // for means the exact LP would find no kernel or one too thin: the same answer, sooner.
-  if (minimumDepth > 0.0 && Closed(faces) &&
+  if (minimumDepth > 0.0 && ClosedSurface(faces) &&
     DualDepthBound(normals, offsets) < 0.5 * minimumDepth)
   {
     return false;

@@ -4,7 +4,6 @@
 
 #include "Types.h"
 
-#include <array>
 #include <vector>
 
 namespace myomesh
@@ -21,5 +20,5 @@ bool KernelCentre(const std::vector<Vec3>& points, const std::vector<Tri>& faces
 // x (unit normals n_i), good to the rounding of a small simplex times |(x*, t*)|; infinity where
 // that simplex does not finish. KernelCentre skips its exact LP where the bound is below half the
 // depth it asks for.
-double DualDepthBound(const std::vector<std::array<double, 3>>& normals, const std::vector<double>& offsets);
+double DualDepthBound(const std::vector<Vec3>& normals, const std::vector<double>& offsets);
 }

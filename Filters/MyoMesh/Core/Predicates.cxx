@@ -117,6 +117,16 @@ bool SegmentTriangleIntersect(
     K::Segment_3(ToCGAL(p), ToCGAL(q)), K::Triangle_3(ToCGAL(a), ToCGAL(b), ToCGAL(c)));
 }
 
+namespace
+{
+bool TrianglesIntersectCGAL(
+  const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q, const Vec3& r)
+{
+  return CGAL::do_intersect(K::Triangle_3(ToCGAL(a), ToCGAL(b), ToCGAL(c)),
+    K::Triangle_3(ToCGAL(p), ToCGAL(q), ToCGAL(r)));
+}
+}
+
 bool TrianglesIntersect(
   const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, const Vec3& q, const Vec3& r)
 {
@@ -124,8 +134,7 @@ bool TrianglesIntersect(
   {
     return false;
   }
-  return CGAL::do_intersect(K::Triangle_3(ToCGAL(a), ToCGAL(b), ToCGAL(c)),
-    K::Triangle_3(ToCGAL(p), ToCGAL(q), ToCGAL(r)));
+  return TrianglesIntersectCGAL(a, b, c, p, q, r);
 }
 
 bool TrianglesConflict(const std::vector<Vec3>& points, const Tri& t, const Tri& u)
@@ -184,7 +193,7 @@ bool TrianglesConflict(const std::vector<Vec3>& points, const Tri& t, const Tri&
   }
   if (shared == 0)
   {
-    return TrianglesIntersect(X[t[0]], X[t[1]], X[t[2]], X[u[0]], X[u[1]], X[u[2]]);
+    return TrianglesIntersectCGAL(X[t[0]], X[t[1]], X[t[2]], X[u[0]], X[u[1]], X[u[2]]); // boxes tested
   }
   if (shared == 2)
   {

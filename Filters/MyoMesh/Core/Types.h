@@ -24,6 +24,10 @@ inline EdgeKey MakeEdgeKey(Id a, Id b)
   return (lo << 32) | hi;
 }
 
+// Every directed edge of the triangles once, and its reverse once: they close a surface,
+// consistently oriented.
+bool ClosedSurface(const std::vector<Tri>& triangles);
+
 // The axis-aligned box of the points with the given ids (a Tri, a Tet, ...).
 template <typename Ids>
 void BoundingBox(const std::vector<Vec3>& points, const Ids& ids, Vec3& lo, Vec3& hi)

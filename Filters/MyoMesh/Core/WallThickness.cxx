@@ -1,5 +1,7 @@
 #include "WallThickness.h"
 
+#include "VectorMath.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -38,9 +40,7 @@ double WallThicknessInEdges(const Shell& shell)
     const Tri& f = shell.faces[i];
     for (int k = 0; k < 3; ++k)
     {
-      const Vec3 &p = shell.points[f[k]], &q = shell.points[f[(k + 1) % 3]];
-      edges.push_back(std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-        (p[2] - q[2]) * (p[2] - q[2])));
+      edges.push_back(Norm(Sub(shell.points[f[k]], shell.points[f[(k + 1) % 3]])));
     }
   }
   const double edge = std::min(Median(endoEdges), Median(epiEdges));

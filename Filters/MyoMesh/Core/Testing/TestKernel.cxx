@@ -11,7 +11,7 @@ using namespace myomesh;
 
 namespace
 {
-void CheckBound(const char* what, const std::vector<std::array<double, 3>>& normals,
+void CheckBound(const char* what, const std::vector<Vec3>& normals,
   const std::vector<double>& offsets, double depth)
 {
   const double bound = DualDepthBound(normals, offsets);
@@ -20,7 +20,7 @@ void CheckBound(const char* what, const std::vector<std::array<double, 3>>& norm
   MYOMESH_CHECK(bound <= depth + 1e-9);
 }
 
-std::array<double, 3> Unit(double x, double y, double z)
+Vec3 Unit(double x, double y, double z)
 {
   const double n = std::sqrt(x * x + y * y + z * z);
   return { x / n, y / n, z / n };
@@ -31,10 +31,10 @@ int main()
 {
   // n . x - t >= b: the half-space n . x >= b + t; with b = -r around the origin the depth is r.
   // A cube of half side 0.4: the largest ball inside has radius 0.4.
-  std::vector<std::array<double, 3>> cube;
+  std::vector<Vec3> cube;
   for (int k = 0; k < 3; ++k)
   {
-    std::array<double, 3> n{ 0, 0, 0 };
+    Vec3 n{ 0, 0, 0 };
     n[k] = 1;
     cube.push_back(n);
     n[k] = -1;
@@ -42,7 +42,7 @@ int main()
   }
   CheckBound("cube", cube, std::vector<double>(6, -0.4), 0.4);
   // A regular tetrahedron with inradius 0.3 (inward normals towards the origin).
-  const std::vector<std::array<double, 3>> tet{ Unit(1, 1, 1), Unit(1, -1, -1), Unit(-1, 1, -1),
+  const std::vector<Vec3> tet{ Unit(1, 1, 1), Unit(1, -1, -1), Unit(-1, 1, -1),
     Unit(-1, -1, 1) };
   CheckBound("tetrahedron", tet, std::vector<double>(4, -0.3), 0.3);
   // The cap t <= 1 binds in a large box.
@@ -55,7 +55,7 @@ int main()
   }
   CheckBound("moved tetrahedron", tet, moved, 0.3);
   // No kernel: the slab x >= 0.25 and x <= -0.25 inside the cube; the best t is -0.25.
-  std::vector<std::array<double, 3>> slab = cube;
+  std::vector<Vec3> slab = cube;
   std::vector<double> offsets(6, -0.4);
   slab.push_back({ 1, 0, 0 });
   offsets.push_back(0.25);
@@ -63,7 +63,7 @@ int main()
   offsets.push_back(0.25);
   CheckBound("empty", slab, offsets, -0.25);
   // A thin wedge: two planes 1e-4 apart in y, so the depth is 5e-5, below any useful limit.
-  std::vector<std::array<double, 3>> thin = cube;
+  std::vector<Vec3> thin = cube;
   std::vector<double> thinOffsets(6, -0.4);
   thin.push_back({ 0, 1, 0 });
   thinOffsets.push_back(-5e-5);
