@@ -493,24 +493,37 @@ public:
   // The shared land-xl needs 42 (a part grown past near-degenerate faces); 40 left it refused.
   static constexpr std::size_t MaximumFaces = 64;
 
-  // `extra` are more vertices to use, points inside the polyhedron.
+  // `extra` are more vertices to use, points inside the polyhedron. The search runs on local
+  // ids, the vertices' ranks in id order (the same order, so the same choices), which index a
+  // small copy of their points.
   PolyhedronFiller(
     const std::vector<Vec3>& points, std::vector<Tri> faces, const std::vector<Id>& extra = {})
-    : P(points)
-    , Faces(std::move(faces))
-    , Vertices(extra)
+    : Faces(std::move(faces))
+    , Global(extra)
   {
     for (const Tri& f : this->Faces)
     {
       for (Id v : f)
       {
-        if (std::find(this->Vertices.begin(), this->Vertices.end(), v) == this->Vertices.end())
+        if (std::find(this->Global.begin(), this->Global.end(), v) == this->Global.end())
         {
-          this->Vertices.push_back(v);
+          this->Global.push_back(v);
         }
       }
     }
-    std::sort(this->Vertices.begin(), this->Vertices.end());
+    std::sort(this->Global.begin(), this->Global.end());
+    for (std::size_t k = 0; k < this->Global.size(); ++k)
+    {
+      this->P.push_back(points[this->Global[k]]);
+      this->Vertices.push_back(static_cast<Id>(k));
+    }
+    for (Tri& f : this->Faces)
+    {
+      for (Id& v : f)
+      {
+        v = this->Local(v);
+      }
+    }
   }
 
   bool Fill(std::vector<Tet>& out)
@@ -520,6 +533,26 @@ public:
     {
       return false;
     }
+    const bool filled = this->SearchAll(out);
+    for (Tet& t : out)
+    {
+      for (Id& v : t)
+      {
+        v = this->Global[static_cast<std::size_t>(v)];
+      }
+    }
+    return filled;
+  }
+
+private:
+  Id Local(Id global) const
+  {
+    return static_cast<Id>(
+      std::lower_bound(this->Global.begin(), this->Global.end(), global) - this->Global.begin());
+  }
+
+  bool SearchAll(std::vector<Tet>& out)
+  {
     std::vector<FaceKey> keys;
     for (const Tri& face : this->Faces)
     {
@@ -538,7 +571,6 @@ public:
     return this->Search(this->Faces, keys, table, out);
   }
 
-private:
   // What is known of the tet on face f with apex k at one step of the search: it fits, it never
   // can (apex behind the face or a vertex inside: fixed by the face and the apex), or it
   // conflicts with face g of that step. A child step has its parent's faces minus those the new
@@ -549,59 +581,65 @@ private:
   static constexpr Id Never = -1;
   using Table = std::vector<std::vector<Id>>;
 
-  // `above[k]`: Vertices[k] is strictly on the positive side of face f (the tet's base; false for
-  // the base's own vertices), the first of the four tests of its being inside the tet, the same
-  // for every apex.
+  // `base[k]`: the side of face f (the tet's base) Vertices[k] is on, 0 for the base's own
+  // vertices; the first of the four tests of its being inside the tet, the same for every apex.
   Id Test(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
-    std::size_t apex, const std::vector<char>& above) const
+    std::size_t apex, const std::vector<signed char>& base) const
   {
-    const Tri& base = faces[f];
-    const Id v = this->Vertices[apex];
-    if (!above[apex]) // also a vertex of the base
+    if (base[apex] <= 0) // behind the face, or a vertex of it
     {
       return Never;
     }
-    const Vec3 &a = P[base[0]], &b = P[base[1]], &c = P[base[2]], &d = P[v];
+    this->Planes.Start(faces[f], this->Vertices[apex], &base);
     for (std::size_t k = 0; k < this->Vertices.size(); ++k)
     {
-      const Id w = this->Vertices[k];
-      if (above[k] && w != v &&
-        exact::Orient3D(a, d, b, P[w]) > 0 && exact::Orient3D(b, d, c, P[w]) > 0 &&
-        exact::Orient3D(a, c, d, P[w]) > 0)
+      if (k != apex && base[k] > 0 && this->Planes.Sign(1, k) > 0 && this->Planes.Sign(2, k) > 0 &&
+        this->Planes.Sign(3, k) > 0)
       {
         return Never; // strictly inside the tet
       }
     }
-    return this->Conflict(faces, keys, f, v, 0);
+    return this->Conflict(faces, keys, f, this->Vertices[apex], 0, true);
   }
 
   // Face f's tests against every vertex; false when none fits.
   bool Row(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
     std::vector<Id>& row) const
   {
-    const Tri& base = faces[f];
-    std::vector<char> above(this->Vertices.size());
+    const Tri& face = faces[f];
+    std::vector<signed char> base(this->Vertices.size());
     for (std::size_t k = 0; k < this->Vertices.size(); ++k)
     {
       const Id w = this->Vertices[k];
-      above[k] = w != base[0] && w != base[1] && w != base[2] &&
-        exact::Orient3D(P[base[0]], P[base[1]], P[base[2]], P[w]) > 0;
+      base[k] = (w == face[0] || w == face[1] || w == face[2])
+        ? 0
+        : static_cast<signed char>(exact::Orient3D(P[face[0]], P[face[1]], P[face[2]], P[w]));
     }
     row.resize(this->Vertices.size());
     bool any = false;
     for (std::size_t k = 0; k < this->Vertices.size(); ++k)
     {
-      row[k] = this->Test(faces, keys, f, k, above);
+      row[k] = this->Test(faces, keys, f, k, base);
       any = any || row[k] == Fits;
     }
     return any;
   }
 
-  // The first of faces[first..] the tet on face f with apex v conflicts with, or Fits.
+  // The first of faces[first..] the tet on face f with apex v conflicts with, or Fits. With
+  // `planesReady` the tet's planes are already this tet's (`Test` started them): the many faces a
+  // first row tests are mostly strictly beyond one of the tet's planes, which its vertices' signs,
+  // computed once, show without a triangle test.
   Id Conflict(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f, Id v,
-    std::size_t first) const
+    std::size_t first, bool planesReady = false) const
   {
     const Tet tet{ faces[f][0], faces[f][1], faces[f][2], v };
+    const bool usePlanes = faces.size() - first > SeparationWorthFaces;
+    if (usePlanes && !planesReady)
+    {
+      this->Planes.Start(faces[f], v, nullptr);
+    }
+    std::vector<signed char>& apart = this->Apart;
+    apart.assign(faces.size(), -1);
     for (int i = 0; i < 3; ++i)
     {
       const Tri side = OutwardFace(tet, i);
@@ -620,6 +658,17 @@ private:
           }
           continue; // closes it
         }
+        if (usePlanes)
+        {
+          if (apart[g] < 0)
+          {
+            apart[g] = this->Planes.Apart(faces[g]) ? 1 : 0;
+          }
+          if (apart[g])
+          {
+            continue;
+          }
+        }
         if (exact::TrianglesConflict(P, side, faces[g]))
         {
           return static_cast<Id>(g);
@@ -628,6 +677,93 @@ private:
     }
     return Fits;
   }
+
+  // The signs of the polyhedron's vertices against the four planes of one tet (a, b, c, d),
+  // positive on the tet's side, each computed when first asked. Plane 0 is the base (a, b, c),
+  // 1 (a, d, b), 2 (b, d, c), 3 (a, c, d).
+  class TetPlanes
+  {
+  public:
+    TetPlanes(const std::vector<Vec3>& points, const std::vector<Id>& vertices)
+      : P(points)
+      , Vertices(vertices)
+    {
+    }
+
+    void Start(const Tri& face, Id apex, const std::vector<signed char>* base)
+    {
+      this->T = { face[0], face[1], face[2], apex };
+      this->Base = base;
+      this->Signs.assign(4 * this->Vertices.size(), Unknown);
+    }
+
+    int Sign(int plane, std::size_t k)
+    {
+      if (plane == 0 && this->Base)
+      {
+        return (*this->Base)[k];
+      }
+      signed char& s = this->Signs[4 * k + static_cast<std::size_t>(plane)];
+      if (s == Unknown)
+      {
+        static constexpr int corners[4][3] = { { 0, 1, 2 }, { 0, 3, 1 }, { 1, 3, 2 }, { 0, 2, 3 } };
+        const int* c = corners[plane];
+        s = static_cast<signed char>(exact::Orient3D(
+          P[this->T[c[0]]], P[this->T[c[1]]], P[this->T[c[2]]], P[this->Vertices[k]]));
+      }
+      return s;
+    }
+
+    // Face g strictly beyond one plane of the tet but for vertices it shares with the tet in that
+    // plane: it meets the tet at most in their hull, a vertex or an edge of the tet, which is no
+    // conflict with any of its faces.
+    bool Apart(const Tri& g)
+    {
+      static constexpr int opposite[4] = { 3, 2, 0, 1 }; // the corner of T not in each plane
+      for (int plane = 0; plane < 4; ++plane)
+      {
+        bool beyond = true;
+        for (int j = 0; j < 3 && beyond; ++j)
+        {
+          const Id w = g[j];
+          const int corner = Corner(w);
+          if (corner >= 0)
+          {
+            beyond = corner != opposite[plane];
+          }
+          else
+          {
+            beyond = this->Sign(plane, static_cast<std::size_t>(w)) < 0;
+          }
+        }
+        if (beyond)
+        {
+          return true;
+        }
+      }
+      return false;
+    }
+
+  private:
+    int Corner(Id w) const
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if (this->T[i] == w)
+        {
+          return i;
+        }
+      }
+      return -1;
+    }
+
+    static constexpr signed char Unknown = 2;
+    const std::vector<Vec3>& P;
+    const std::vector<Id>& Vertices;
+    Tet T{};
+    const std::vector<signed char>* Base = nullptr;
+    std::vector<signed char> Signs;
+  };
 
   bool Search(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Table& table,
     std::vector<Tet>& out)
@@ -747,10 +883,15 @@ private:
   }
 
   static constexpr int MaximumSteps = 100;
-  const std::vector<Vec3>& P;
+  // Below this many faces to test the triangle tests cost less than the signs.
+  static constexpr std::size_t SeparationWorthFaces = 3;
+  std::vector<Vec3> P;
   std::vector<Tri> Faces;
-  std::vector<Id> Vertices;
+  std::vector<Id> Global;   // local id -> id in the caller's points
+  std::vector<Id> Vertices; // the local ids, 0, 1, ...
   int Steps = 0;
+  mutable TetPlanes Planes{ P, Vertices };
+  mutable std::vector<signed char> Apart;
 };
 }
 
