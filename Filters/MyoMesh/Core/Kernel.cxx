@@ -13,7 +13,7 @@
 
 namespace myomesh
 {
-double DualDepthBound(const std::vector<Vec3>& n, const std::vector<double>& b)
+double DualDepthBound(const std::vector<Vec3>& n, const std::vector<double>& b, double* primal)
 {
   // The dual: min { -b . y + y_cap : sum y_i n_i = 0, sum y_i + y_cap = 1, y >= 0 }, solved by
   // a small simplex in doubles (two phases, Bland's rule); any y >= 0 bounds the depth from
@@ -137,6 +137,16 @@ double DualDepthBound(const std::vector<Vec3>& n, const std::vector<double>& b)
   {
     return std::numeric_limits<double>::infinity();
   }
+  // The simplex multipliers of the four equations, the reduced costs of the artificials' columns
+  // negated, solve the dual of this program: the primal, x = -pi_xyz and t = pi_4.
+  if (primal)
+  {
+    for (std::size_t r = 0; r < 3; ++r)
+    {
+      primal[r] = at(4, m + r);
+    }
+    primal[3] = -at(4, m + 3);
+  }
   // y from the basis, clipped at 0; the bound and the residual of its equations.
   std::vector<double> y(m, 0.0);
   for (std::size_t r = 0; r < 4; ++r)
@@ -160,6 +170,55 @@ double DualDepthBound(const std::vector<Vec3>& n, const std::vector<double>& b)
     residual += std::abs(e);
   }
   return bound + residual;
+}
+
+namespace
+{
+// The centre x of the local frame back in the input's, and the exact test that decides, since
+// it was rounded: strictly on the inner side of every face.
+bool Inside(const std::vector<Vec3>& points, const std::vector<Tri>& faces, const Vec3& origin,
+  double scale, const double* x, Vec3& centre)
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    centre[d] = origin[d] + scale * x[d];
+  }
+  for (const Tri& f : faces)
+  {
+    if (exact::Orient3D(points[f[0]], points[f[1]], points[f[2]], centre) <= 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+// From an optimum x (depth t), towards the vertices' centroid (the frame's origin) as far as the
+// depth stays at least `keep` * t. The optimum is a vertex of the set of optima, which is often
+// a flat polygon or segment, so the optimum lies next to a face and the cone from it has a flat
+// tet there; measured on 101 default runs (see the README), keeping 90 % of the depth gave a
+// higher mean radius ratio on 77 and fewer tets under 10 degrees on 71 (worse on 11 and 7).
+constexpr double KeptDepth = 0.9;
+
+void TowardsCentroid(const std::vector<Vec3>& n, const std::vector<double>& b, double* x, double keep)
+{
+  const double t = x[3];
+  double lambda = 1.0;
+  for (std::size_t i = 0; i < n.size(); ++i)
+  {
+    // depth_i(l) = n . (1 - l) x - b = d0 - l * s, which must stay >= keep * t.
+    const double d0 = n[i][0] * x[0] + n[i][1] * x[1] + n[i][2] * x[2] - b[i];
+    const double s = n[i][0] * x[0] + n[i][1] * x[1] + n[i][2] * x[2];
+    if (s > 0.0)
+    {
+      lambda = std::min(lambda, std::max(0.0, (d0 - keep * t) / s));
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    x[k] *= 1.0 - lambda;
+  }
 }
 
 bool KernelCentre(
@@ -231,14 +290,29 @@ bool KernelCentre(
     offsets.push_back(Dot(n, a));
     ++row;
   }
-  // The exact LP is most of the sliver pass (26 % of the default run on the shared land-xl) and
-  // finds no point in more than half of its calls. Where the faces close a polyhedron, the
-  // kernel lies inside it, so |x| <= 1 in this frame, and a bound below half the depth asked
-  // for means the exact LP would find no kernel or one too thin: the same answer, sooner.
-  if (minimumDepth > 0.0 && ClosedSurface(faces) &&
-    DualDepthBound(normals, offsets) < 0.5 * minimumDepth)
+  // The exact LP was most of the sliver pass (26 % of the default run on the shared land-xl).
+  // Where the faces close a polyhedron, the kernel lies inside it, so |x| <= 1 in this frame,
+  // and the doubles' simplex on the LP's dual bounds the depth (to the rounding of the bound's
+  // own sum, far below the margin here): a bound below the depth asked for means the exact LP
+  // would find no kernel or one too thin, the same answer, sooner. The same simplex gives the
+  // primal's centre to the rounding of a few pivots; where that centre is deep enough and
+  // passes the exact test below, it is as good an answer as the exact LP's (rounded to doubles
+  // as well, and tested the same way). The exact LP runs only where neither decides.
+  const bool closed = ClosedSurface(faces);
+  double primal[4] = { 0.0, 0.0, 0.0, -1.0 };
+  const double bound =
+    closed ? DualDepthBound(normals, offsets, primal) : std::numeric_limits<double>::infinity();
+  if (minimumDepth > 0.0 && bound < (1.0 - 1e-6) * minimumDepth)
   {
     return false;
+  }
+  if (std::isfinite(bound) && primal[3] > minimumDepth)
+  {
+    TowardsCentroid(normals, offsets, primal, std::max(KeptDepth, minimumDepth / primal[3]));
+    if (Inside(points, faces, origin, scale, primal, centre))
+    {
+      return true;
+    }
   }
   lp.set_l(3, true, 0.0);
   lp.set_u(3, true, 1.0);
@@ -260,18 +334,7 @@ bool KernelCentre(
   {
     return false;
   }
-  for (int d = 0; d < 3; ++d)
-  {
-    centre[d] = origin[d] + scale * x[d];
-  }
-  // The centre was rounded: only the exact test decides.
-  for (const Tri& f : faces)
-  {
-    if (exact::Orient3D(points[f[0]], points[f[1]], points[f[2]], centre) <= 0)
-    {
-      return false;
-    }
-  }
-  return true;
+  TowardsCentroid(normals, offsets, x, std::max(KeptDepth, minimumDepth / x[3]));
+  return Inside(points, faces, origin, scale, x, centre);
 }
 }

@@ -8,8 +8,11 @@
 
 namespace myomesh
 {
-// The Chebyshev centre of the kernel (the point farthest from the nearest face plane), found by
-// a small LP solved exactly, in a frame centred and scaled on the faces' vertices. Each face
+// A point deep in the kernel: the Chebyshev centre (the point farthest from the nearest face
+// plane), found by a small LP in a frame centred and scaled on the faces' vertices, then moved
+// towards the vertices' centroid while it keeps 90 % of that depth. The LP is solved in doubles
+// where that answer passes the exact test, else exactly; a bound in doubles skips both where the
+// kernel is surely too thin. Each face
 // (a, b, c) has the polyhedron on its positive side: Orient3D(a, b, c, inside) > 0. False when
 // the kernel is empty, or thinner than `minimumDepth` times the polyhedron's half extent, or the
 // rounded centre does not pass the exact test against every face.
@@ -18,7 +21,9 @@ bool KernelCentre(const std::vector<Vec3>& points, const std::vector<Tri>& faces
 
 // An upper bound, found in doubles, on the depth t* = max { t : n_i . x - t >= b_i, t <= 1 } over
 // x (unit normals n_i), good to the rounding of a small simplex times |(x*, t*)|; infinity where
-// that simplex does not finish. KernelCentre skips its exact LP where the bound is below half the
-// depth it asks for.
-double DualDepthBound(const std::vector<Vec3>& normals, const std::vector<double>& offsets);
+// that simplex does not finish. KernelCentre skips its exact LP where the bound is below the depth
+// it asks for. With `primal`, also the simplex's (x, t) there, (x[0], x[1], x[2], t): an
+// optimum up to that rounding, where the bound is finite.
+double DualDepthBound(
+  const std::vector<Vec3>& normals, const std::vector<double>& offsets, double* primal = nullptr);
 }
