@@ -560,10 +560,10 @@ private:
     }
     // A face without an apex ends the search at its first step (most calls: the part cannot be
     // filled from its own vertices), so the rows after it are not needed.
-    Table table(this->Faces.size());
+    Table table(this->Faces.size() * this->Vertices.size());
     for (std::size_t f = 0; f < this->Faces.size(); ++f)
     {
-      if (!this->Row(this->Faces, keys, f, table[f]))
+      if (!this->Row(this->Faces, keys, f, &table[f * this->Vertices.size()]))
       {
         return false;
       }
@@ -579,7 +579,7 @@ private:
   // every pair at every step afresh was nearly all of the recovery's time on the shared land-l.
   static constexpr Id Fits = -2;
   static constexpr Id Never = -1;
-  using Table = std::vector<std::vector<Id>>;
+  using Table = std::vector<Id>; // a row of Vertices.size() entries per face
 
   // `base[k]`: the side of face f (the tet's base) Vertices[k] is on, 0 for the base's own
   // vertices; the first of the four tests of its being inside the tet, the same for every apex.
@@ -604,10 +604,11 @@ private:
 
   // Face f's tests against every vertex; false when none fits.
   bool Row(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
-    std::vector<Id>& row) const
+    Id* row) const
   {
     const Tri& face = faces[f];
-    std::vector<signed char> base(this->Vertices.size());
+    std::vector<signed char>& base = this->Base; // no Row runs inside another
+    base.resize(this->Vertices.size());
     for (std::size_t k = 0; k < this->Vertices.size(); ++k)
     {
       const Id w = this->Vertices[k];
@@ -615,7 +616,6 @@ private:
         ? 0
         : static_cast<signed char>(exact::Orient3D(P[face[0]], P[face[1]], P[face[2]], P[w]));
     }
-    row.resize(this->Vertices.size());
     bool any = false;
     for (std::size_t k = 0; k < this->Vertices.size(); ++k)
     {
@@ -633,8 +633,7 @@ private:
     std::size_t first, bool planesReady = false) const
   {
     const Tet tet{ faces[f][0], faces[f][1], faces[f][2], v };
-    const bool usePlanes = faces.size() - first > SeparationWorthFaces;
-    if (usePlanes && !planesReady)
+    if (!planesReady)
     {
       this->Planes.Start(faces[f], v, nullptr);
     }
@@ -658,16 +657,13 @@ private:
           }
           continue; // closes it
         }
-        if (usePlanes)
+        if (apart[g] < 0)
         {
-          if (apart[g] < 0)
-          {
-            apart[g] = this->Planes.Apart(faces[g]) ? 1 : 0;
-          }
-          if (apart[g])
-          {
-            continue;
-          }
+          apart[g] = this->Planes.Apart(faces[g]) ? 1 : 0;
+        }
+        if (apart[g])
+        {
+          continue;
         }
         if (exact::TrianglesConflict(P, side, faces[g]))
         {
@@ -772,6 +768,7 @@ private:
     {
       return true;
     }
+    const std::size_t V = this->Vertices.size();
     if (++this->Steps > MaximumSteps)
     {
       return false;
@@ -780,7 +777,8 @@ private:
     std::size_t best = 0, fewest = 0;
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      const std::size_t count = static_cast<std::size_t>(std::count(table[f].begin(), table[f].end(), Fits));
+      const auto rowBegin = table.begin() + static_cast<std::ptrdiff_t>(f * V);
+      const std::size_t count = static_cast<std::size_t>(std::count(rowBegin, rowBegin + static_cast<std::ptrdiff_t>(V), Fits));
       if (count == 0)
       {
         return false;
@@ -793,7 +791,7 @@ private:
     }
     for (std::size_t a = 0; a < this->Vertices.size(); ++a)
     {
-      if (table[best][a] != Fits)
+      if (table[best * V + a] != Fits)
       {
         continue;
       }
@@ -832,11 +830,11 @@ private:
         }
       }
       // The new faces first: one without an apex fails the child at its first step.
-      Table nextTable(next.size());
+      Table nextTable(next.size() * V);
       bool open = true;
       for (std::size_t c = firstNew; c < next.size() && open; ++c)
       {
-        open = this->Row(next, nextKeys, c, nextTable[c]);
+        open = this->Row(next, nextKeys, c, &nextTable[c * V]);
       }
       if (!open)
       {
@@ -853,9 +851,9 @@ private:
           continue;
         }
         const std::size_t c = static_cast<std::size_t>(moved[g]);
-        std::vector<Id>& row = nextTable[c];
-        row = table[g];
-        for (std::size_t k = 0; k < row.size(); ++k)
+        Id* row = &nextTable[c * V];
+        std::copy_n(&table[g * V], V, row);
+        for (std::size_t k = 0; k < V; ++k)
         {
           if (row[k] == Fits)
           {
@@ -883,15 +881,13 @@ private:
   }
 
   static constexpr int MaximumSteps = 100;
-  // Below this many faces to test the triangle tests cost less than the signs.
-  static constexpr std::size_t SeparationWorthFaces = 3;
   std::vector<Vec3> P;
   std::vector<Tri> Faces;
   std::vector<Id> Global;   // local id -> id in the caller's points
   std::vector<Id> Vertices; // the local ids, 0, 1, ...
   int Steps = 0;
   mutable TetPlanes Planes{ P, Vertices };
-  mutable std::vector<signed char> Apart;
+  mutable std::vector<signed char> Apart, Base;
 };
 }
 
