@@ -615,7 +615,7 @@ bool FrontMesher::TooClose(const Tet& tet, const std::array<bool, 4>& newFace, d
 }
 
 bool FrontMesher::Blocks(const Frontier& front, Id slot, const Tet& tet, const Tri* faces,
-  int count, const Vec3& lo, const Vec3& hi) const
+  int count, const Vec3& lo, const Vec3& hi, const exact::TetSeparation& separation) const
 {
   // The grid cells hold faces near the box, not in it: most are culled by their own box.
   const Vec3& glo = front.BoxLow(slot);
@@ -628,6 +628,12 @@ bool FrontMesher::Blocks(const Frontier& front, Id slot, const Tet& tet, const T
     }
   }
   const Tri& g = front.Face(slot).tri;
+  // Most faces near a candidate lie behind one of its planes (the active face's, mostly): the
+  // same answer as the tests below, in a few orientations.
+  if (separation.Apart(g))
+  {
+    return false;
+  }
   for (int i = 0; i < count; ++i)
   {
     if (exact::TrianglesConflict(this->Points, faces[i], g))
@@ -672,6 +678,7 @@ bool FrontMesher::IntersectsAny(
       faces[count++] = OutwardFace(tet, i);
     }
   }
+  const exact::TetSeparation separation(this->Points, tet, &this->SeparationSigns);
   // The candidates of one active face are mostly refused by the same few frontier faces, so
   // the faces that refused recent candidates are asked first. Only the order of the tests
   // changes, not their outcome: the mesh is the same, found sooner.
@@ -680,14 +687,14 @@ bool FrontMesher::IntersectsAny(
     const Blocker& recent = this->RecentBlockers[k];
     const FrontFace& face = front.Face(recent.slot);
     if (face.alive && face.serial == recent.serial &&
-      this->Blocks(front, recent.slot, tet, faces, count, lo, hi))
+      this->Blocks(front, recent.slot, tet, faces, count, lo, hi, separation))
     {
       return true;
     }
   }
   Id blocker = -1;
   front.Query(lo, hi, [&](Id slot) {
-    if (blocker < 0 && this->Blocks(front, slot, tet, faces, count, lo, hi))
+    if (blocker < 0 && this->Blocks(front, slot, tet, faces, count, lo, hi, separation))
     {
       blocker = slot;
     }

@@ -5,6 +5,7 @@
 #include "BoundaryRecovery.h"
 #include "Frontier.h"
 #include "Mesher.h"
+#include "Predicates.h"
 #include "TetComplex.h"
 
 #include <cmath>
@@ -78,7 +79,7 @@ private:
   bool Intersects(const Tet& tet, const std::array<bool, 4>& newFace);
   // Whether frontier face `slot` conflicts with the new faces of `tet` or has a vertex inside it.
   bool Blocks(const Frontier& front, Id slot, const Tet& tet, const Tri* faces, int count,
-    const Vec3& lo, const Vec3& hi) const;
+    const Vec3& lo, const Vec3& hi, const exact::TetSeparation& separation) const;
   // The same test against the faces of any frontier-like set; on the main frontier the blocker
   // found is kept for the next test.
   bool IntersectsAny(Frontier& front, const Tet& tet, const std::array<bool, 4>& newFace);
@@ -175,6 +176,7 @@ private:
   };
   static constexpr std::size_t RecentBlockerCount = 8;
   std::vector<Blocker> RecentBlockers; // frontier faces that refused recent candidates
+  exact::TetSeparation::Cache SeparationSigns; // the frontier vertices' signs, per candidate
   std::size_t NextBlocker = 0;
   std::uint32_t NextPointMark();
   void CollectOnce(Id v, std::uint32_t mark, std::vector<Id>& out)

@@ -252,5 +252,82 @@ bool StrictlyInsideTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
   return Orient3D(a, b, c, p) > 0 && Orient3D(a, d, b, p) > 0 && Orient3D(b, d, c, p) > 0 &&
     Orient3D(a, c, d, p) > 0;
 }
+
+namespace
+{
+// The corners of face plane i of a tet: the three others, in any fixed order.
+constexpr int PlaneCorners[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+}
+
+TetSeparation::TetSeparation(const std::vector<Vec3>& points, const Tet& tet, Cache* cache)
+  : P(points)
+  , T(tet)
+  , Kept(cache)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    const int* c = PlaneCorners[i];
+    this->Inner[i] = Orient3D(P[T[c[0]]], P[T[c[1]]], P[T[c[2]]], P[T[i]]);
+  }
+  if (cache)
+  {
+    cache->Stamp.resize(points.size(), 0);
+    cache->Signs.resize(points.size());
+    if (++cache->Current == 0) // wrapped: forget every stamp
+    {
+      std::fill(cache->Stamp.begin(), cache->Stamp.end(), 0);
+      cache->Current = 1;
+    }
+  }
+}
+
+int TetSeparation::Side(int plane, Id w) const
+{
+  const int* c = PlaneCorners[plane];
+  if (!this->Kept)
+  {
+    return Orient3D(P[T[c[0]]], P[T[c[1]]], P[T[c[2]]], P[w]);
+  }
+  const std::size_t k = static_cast<std::size_t>(w);
+  std::array<signed char, 4>& signs = this->Kept->Signs[k];
+  if (this->Kept->Stamp[k] != this->Kept->Current)
+  {
+    this->Kept->Stamp[k] = this->Kept->Current;
+    signs = { 2, 2, 2, 2 };
+  }
+  if (signs[plane] == 2)
+  {
+    signs[plane] = static_cast<signed char>(Orient3D(P[T[c[0]]], P[T[c[1]]], P[T[c[2]]], P[w]));
+  }
+  return signs[plane];
+}
+
+bool TetSeparation::Apart(const Tri& triangle) const
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    if (this->Inner[i] == 0)
+    {
+      return false; // a flat tet: its planes separate nothing for sure
+    }
+    bool beyond = true;
+    for (int j = 0; j < 3 && beyond; ++j)
+    {
+      const Id w = triangle[j];
+      int corner = -1;
+      for (int k = 0; k < 4; ++k)
+      {
+        corner = this->T[k] == w ? k : corner;
+      }
+      beyond = corner >= 0 ? corner != i // in the plane
+                           : this->Side(i, w) == -this->Inner[i];
+    }
+    if (beyond)
+    {
+      return true;
+    }
+  }
+  return false;
+}
 }
 }

@@ -4,6 +4,10 @@
 
 #include "Types.h"
 
+#include <array>
+#include <cstdint>
+#include <vector>
+
 namespace myomesh
 {
 namespace exact
@@ -32,5 +36,34 @@ bool TrianglesConflict(const std::vector<Vec3>& points, const Tri& t, const Tri&
 
 // Strictly inside the tetrahedron (a,b,c,d), which must be positively oriented.
 bool StrictlyInsideTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& p);
+
+// A cheap exact test that a triangle cannot touch a tetrahedron beyond what they share: the
+// triangle's vertices strictly beyond one of the tet's face planes, except vertices of the tet
+// in that plane. The triangle then meets the closed tet at most in the hull of those shared
+// vertices (a vertex or an edge of both), so it conflicts with no face of the tet
+// (TrianglesConflict) and has no vertex inside it. False says nothing.
+class TetSeparation
+{
+public:
+  // Where many triangles around one tet are asked about, their shared vertices' signs can be
+  // kept: one Cache outlives many TetSeparations, each of which starts it afresh.
+  struct Cache
+  {
+    std::vector<std::uint32_t> Stamp; // per point: the TetSeparation its signs are for
+    std::vector<std::array<signed char, 4>> Signs;
+    std::uint32_t Current = 0;
+  };
+
+  TetSeparation(const std::vector<Vec3>& points, const Tet& tet, Cache* cache = nullptr);
+  bool Apart(const Tri& triangle) const;
+
+private:
+  int Side(int plane, Id w) const;
+
+  const std::vector<Vec3>& P;
+  Tet T;
+  int Inner[4]; // the side of face plane i (opposite corner i) the tet is on; 0: a flat tet
+  Cache* Kept;
+};
 }
 }
