@@ -512,6 +512,7 @@ public:
       }
     }
     std::sort(this->Global.begin(), this->Global.end());
+    this->Global.erase(std::unique(this->Global.begin(), this->Global.end()), this->Global.end());
     for (std::size_t k = 0; k < this->Global.size(); ++k)
     {
       this->P.push_back(points[this->Global[k]]);
@@ -525,6 +526,10 @@ public:
       }
     }
   }
+
+  // Its planes refer to its own points and vertices.
+  PolyhedronFiller(const PolyhedronFiller&) = delete;
+  PolyhedronFiller& operator=(const PolyhedronFiller&) = delete;
 
   bool Fill(std::vector<Tet>& out)
   {
@@ -710,49 +715,15 @@ private:
       return s;
     }
 
-    // Face g strictly beyond one plane of the tet but for vertices it shares with the tet in that
-    // plane: it meets the tet at most in their hull, a vertex or an edge of the tet, which is no
-    // conflict with any of its faces.
+    // exact::TriangleApartFromTet with these planes' signs.
     bool Apart(const Tri& g)
     {
       static constexpr int opposite[4] = { 3, 2, 0, 1 }; // the corner of T not in each plane
-      for (int plane = 0; plane < 4; ++plane)
-      {
-        bool beyond = true;
-        for (int j = 0; j < 3 && beyond; ++j)
-        {
-          const Id w = g[j];
-          const int corner = Corner(w);
-          if (corner >= 0)
-          {
-            beyond = corner != opposite[plane];
-          }
-          else
-          {
-            beyond = this->Sign(plane, static_cast<std::size_t>(w)) < 0;
-          }
-        }
-        if (beyond)
-        {
-          return true;
-        }
-      }
-      return false;
+      return exact::TriangleApartFromTet(this->T, g, opposite,
+        [this](int plane, Id w) { return this->Sign(plane, static_cast<std::size_t>(w)) < 0; });
     }
 
   private:
-    int Corner(Id w) const
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        if (this->T[i] == w)
-        {
-          return i;
-        }
-      }
-      return -1;
-    }
-
     static constexpr signed char Unknown = 2;
     const std::vector<Vec3>& P;
     const std::vector<Id>& Vertices;

@@ -192,7 +192,6 @@ bool Inside(const std::vector<Vec3>& points, const std::vector<Tri>& faces, cons
   }
   return true;
 }
-}
 
 // From an optimum x (depth t), towards the vertices' centroid (the frame's origin) as far as the
 // depth stays at least `keep` * t. The optimum is a vertex of the set of optima, which is often
@@ -200,6 +199,17 @@ bool Inside(const std::vector<Vec3>& points, const std::vector<Tri>& faces, cons
 // tet there; measured on 101 default runs (see the README), keeping 90 % of the depth gave a
 // higher mean radius ratio on 77 and fewer tets under 10 degrees on 71 (worse on 11 and 7).
 constexpr double KeptDepth = 0.9;
+
+// The depth of x, the distance to its nearest face plane in the frame (negative outside).
+double Depth(const std::vector<Vec3>& n, const std::vector<double>& b, const double* x)
+{
+  double depth = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n.size(); ++i)
+  {
+    depth = std::min(depth, n[i][0] * x[0] + n[i][1] * x[1] + n[i][2] * x[2] - b[i]);
+  }
+  return depth;
+}
 
 void TowardsCentroid(const std::vector<Vec3>& n, const std::vector<double>& b, double* x, double keep)
 {
@@ -219,6 +229,19 @@ void TowardsCentroid(const std::vector<Vec3>& n, const std::vector<double>& b, d
   {
     x[k] *= 1.0 - lambda;
   }
+}
+
+// The optimum x (depth x[3] > 0) moved towards the centroid, or where that point fails the exact
+// test, x itself: the centre, if either passes.
+bool CentreFrom(const std::vector<Vec3>& points, const std::vector<Tri>& faces,
+  const Vec3& origin, double scale, const std::vector<Vec3>& normals,
+  const std::vector<double>& offsets, const double* x, double minimumDepth, Vec3& centre)
+{
+  double moved[4] = { x[0], x[1], x[2], x[3] };
+  TowardsCentroid(normals, offsets, moved, std::max(KeptDepth, minimumDepth / x[3]));
+  return Inside(points, faces, origin, scale, moved, centre) ||
+    Inside(points, faces, origin, scale, x, centre);
+}
 }
 
 bool KernelCentre(
@@ -294,10 +317,10 @@ bool KernelCentre(
   // Where the faces close a polyhedron, the kernel lies inside it, so |x| <= 1 in this frame,
   // and the doubles' simplex on the LP's dual bounds the depth (to the rounding of the bound's
   // own sum, far below the margin here): a bound below the depth asked for means the exact LP
-  // would find no kernel or one too thin, the same answer, sooner. The same simplex gives the
-  // primal's centre to the rounding of a few pivots; where that centre is deep enough and
-  // passes the exact test below, it is as good an answer as the exact LP's (rounded to doubles
-  // as well, and tested the same way). The exact LP runs only where neither decides.
+  // would find no kernel or one too thin, the same answer, sooner. The same simplex gives a
+  // primal centre; where that centre is deep enough and passes the exact test below, it is as
+  // good an answer as the exact LP's (rounded to doubles as well, and tested the same way). The
+  // exact LP runs only where neither decides.
   const bool closed = ClosedSurface(faces);
   double primal[4] = { 0.0, 0.0, 0.0, -1.0 };
   const double bound =
@@ -306,10 +329,14 @@ bool KernelCentre(
   {
     return false;
   }
-  if (std::isfinite(bound) && primal[3] > minimumDepth)
+  // The simplex's own t is not trusted: on degenerate programs (faces in one plane) a pivot on
+  // a rounded zero leaves x off by far more than its t says (a review found centres at half the
+  // depth claimed). The depth of x itself, from the faces, is what is asked for.
+  if (std::isfinite(bound))
   {
-    TowardsCentroid(normals, offsets, primal, std::max(KeptDepth, minimumDepth / primal[3]));
-    if (Inside(points, faces, origin, scale, primal, centre))
+    primal[3] = Depth(normals, offsets, primal);
+    if (primal[3] > minimumDepth && CentreFrom(points, faces, origin, scale, normals,
+                                      offsets, primal, minimumDepth, centre))
     {
       return true;
     }
@@ -334,7 +361,7 @@ bool KernelCentre(
   {
     return false;
   }
-  TowardsCentroid(normals, offsets, x, std::max(KeptDepth, minimumDepth / x[3]));
-  return Inside(points, faces, origin, scale, x, centre);
+  return CentreFrom(
+    points, faces, origin, scale, normals, offsets, x, minimumDepth, centre);
 }
 }

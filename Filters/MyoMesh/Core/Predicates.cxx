@@ -304,30 +304,16 @@ int TetSeparation::Side(int plane, Id w) const
 
 bool TetSeparation::Apart(const Tri& triangle) const
 {
-  for (int i = 0; i < 4; ++i)
+  for (int i : this->Inner)
   {
-    if (this->Inner[i] == 0)
+    if (i == 0)
     {
       return false; // a flat tet: its planes separate nothing for sure
     }
-    bool beyond = true;
-    for (int j = 0; j < 3 && beyond; ++j)
-    {
-      const Id w = triangle[j];
-      int corner = -1;
-      for (int k = 0; k < 4; ++k)
-      {
-        corner = this->T[k] == w ? k : corner;
-      }
-      beyond = corner >= 0 ? corner != i // in the plane
-                           : this->Side(i, w) == -this->Inner[i];
-    }
-    if (beyond)
-    {
-      return true;
-    }
   }
-  return false;
+  static constexpr int opposite[4] = { 0, 1, 2, 3 }; // plane i is the face opposite corner i
+  return TriangleApartFromTet(this->T, triangle, opposite,
+    [this](int plane, Id w) { return this->Side(plane, w) == -this->Inner[plane]; });
 }
 }
 }

@@ -41,7 +41,34 @@ bool StrictlyInsideTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 // triangle's vertices strictly beyond one of the tet's face planes, except vertices of the tet
 // in that plane. The triangle then meets the closed tet at most in the hull of those shared
 // vertices (a vertex or an edge of both), so it conflicts with no face of the tet
-// (TrianglesConflict) and has no vertex inside it. False says nothing.
+// (TrianglesConflict) and has no vertex inside it. False says nothing. `opposite[p]` is the
+// corner of the tet not in plane p; `beyond(p, w)` tells, exactly, that vertex w (not a corner)
+// is strictly on the far side of plane p from the tet.
+template <class Beyond>
+bool TriangleApartFromTet(const Tet& tet, const Tri& triangle, const int (&opposite)[4], Beyond&& beyond)
+{
+  for (int p = 0; p < 4; ++p)
+  {
+    bool apart = true;
+    for (int j = 0; j < 3 && apart; ++j)
+    {
+      const Id w = triangle[j];
+      int corner = -1;
+      for (int k = 0; k < 4; ++k)
+      {
+        corner = tet[k] == w ? k : corner;
+      }
+      apart = corner >= 0 ? corner != opposite[p] : beyond(p, w);
+    }
+    if (apart)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// TriangleApartFromTet over one tet's planes, each vertex's sign computed when first asked.
 class TetSeparation
 {
 public:
