@@ -715,7 +715,7 @@ private:
       return s;
     }
 
-    // exact::TriangleApartFromTet with these planes' signs.
+    // exact::TriangleApartFromTet with these planes' signs (a local id is its vertex's index).
     bool Apart(const Tri& g)
     {
       static constexpr int opposite[4] = { 3, 2, 0, 1 }; // the corner of T not in each plane
@@ -749,7 +749,8 @@ private:
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
       const auto rowBegin = table.begin() + static_cast<std::ptrdiff_t>(f * V);
-      const std::size_t count = static_cast<std::size_t>(std::count(rowBegin, rowBegin + static_cast<std::ptrdiff_t>(V), Fits));
+      const std::size_t count = static_cast<std::size_t>(
+        std::count(rowBegin, rowBegin + static_cast<std::ptrdiff_t>(V), Fits));
       if (count == 0)
       {
         return false;

@@ -211,7 +211,8 @@ double Depth(const std::vector<Vec3>& n, const std::vector<double>& b, const dou
   return depth;
 }
 
-void TowardsCentroid(const std::vector<Vec3>& n, const std::vector<double>& b, double* x, double keep)
+void TowardsCentroid(
+  const std::vector<Vec3>& n, const std::vector<double>& b, double* x, double keep)
 {
   const double t = x[3];
   double lambda = 1.0;

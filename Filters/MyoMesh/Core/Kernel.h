@@ -22,10 +22,10 @@ bool KernelCentre(const std::vector<Vec3>& points, const std::vector<Tri>& faces
 // An upper bound, found in doubles, on the depth t* = max { t : n_i . x - t >= b_i, t <= 1 } over
 // x (unit normals n_i), good to the rounding of a small simplex times |(x*, t*)| (so a bound
 // where |x*| <= 1, as for a kernel point of a closed polyhedron in KernelCentre's frame, and
-// t* >= 0); infinity where that simplex does not finish. KernelCentre skips its exact LP where the bound is below the depth
-// it asks for. With `primal`, also the simplex's (x, t) there, (x[0], x[1], x[2], t): an
-// optimum up to that rounding where the program is well posed; on degenerate ones x can be
-// much shallower than t, so a caller measures x's depth itself.
+// t* >= 0); infinity where that simplex does not finish. KernelCentre skips its exact LP where
+// the bound is below the depth it asks for. With `primal`, also the simplex's (x, t) there,
+// (x[0], x[1], x[2], t): an optimum up to that rounding where the program is well posed; on
+// degenerate ones x can be much shallower than t, so a caller measures x's depth itself.
 double DualDepthBound(
   const std::vector<Vec3>& normals, const std::vector<double>& offsets, double* primal = nullptr);
 }

@@ -45,7 +45,8 @@ bool StrictlyInsideTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 // corner of the tet not in plane p; `beyond(p, w)` tells, exactly, that vertex w (not a corner)
 // is strictly on the far side of plane p from the tet.
 template <class Beyond>
-bool TriangleApartFromTet(const Tet& tet, const Tri& triangle, const int (&opposite)[4], Beyond&& beyond)
+bool TriangleApartFromTet(
+  const Tet& tet, const Tri& triangle, const int (&opposite)[4], Beyond&& beyond)
 {
   for (int p = 0; p < 4; ++p)
   {

@@ -79,7 +79,8 @@ int main()
             g[j] = t[next() % 4];
           }
         }
-        if (g[0] == g[1] || g[1] == g[2] || g[0] == g[2] || exact::Collinear(L[g[0]], L[g[1]], L[g[2]]))
+        if (g[0] == g[1] || g[1] == g[2] || g[0] == g[2] ||
+          exact::Collinear(L[g[0]], L[g[1]], L[g[2]]))
         {
           continue;
         }
