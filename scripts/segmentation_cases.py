@@ -171,7 +171,7 @@ def write_case(directory, spacing=1.0, smooth=20, decimate=0.7, base=5.0, tilt=0
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir")
-    ap.add_argument("cases", nargs="*", help="case names (default: all but the refused ones)")
+    ap.add_argument("cases", nargs="*", help="case names (default: all but the formerly refused ones)")
     args = ap.parse_args()
     known = dict(CASES, **FORMERLY_REFUSED)
     for name in args.cases or CASES:

@@ -516,7 +516,6 @@ public:
     for (std::size_t k = 0; k < this->Global.size(); ++k)
     {
       this->P.push_back(points[this->Global[k]]);
-      this->Vertices.push_back(static_cast<Id>(k));
     }
     for (Tri& f : this->Faces)
     {
@@ -565,10 +564,10 @@ private:
     }
     // A face without an apex ends the search at its first step (most calls: the part cannot be
     // filled from its own vertices), so the rows after it are not needed.
-    Table table(this->Faces.size() * this->Vertices.size());
+    Table table(this->Faces.size() * this->P.size());
     for (std::size_t f = 0; f < this->Faces.size(); ++f)
     {
-      if (!this->Row(this->Faces, keys, f, &table[f * this->Vertices.size()]))
+      if (!this->Row(this->Faces, keys, f, &table[f * this->P.size()]))
       {
         return false;
       }
@@ -584,9 +583,9 @@ private:
   // every pair at every step afresh was nearly all of the recovery's time on the shared land-l.
   static constexpr Id Fits = -2;
   static constexpr Id Never = -1;
-  using Table = std::vector<Id>; // a row of Vertices.size() entries per face
+  using Table = std::vector<Id>; // a row of P.size() entries (one per vertex) per face
 
-  // `base[k]`: the side of face f (the tet's base) Vertices[k] is on, 0 for the base's own
+  // `base[k]`: the side of face f (the tet's base) vertex k is on, 0 for the base's own
   // vertices; the first of the four tests of its being inside the tet, the same for every apex.
   Id Test(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
     std::size_t apex, const std::vector<signed char>& base) const
@@ -595,8 +594,8 @@ private:
     {
       return Never;
     }
-    this->Planes.Start(faces[f], this->Vertices[apex], &base);
-    for (std::size_t k = 0; k < this->Vertices.size(); ++k)
+    this->Planes.Start(faces[f], static_cast<Id>(apex), &base);
+    for (std::size_t k = 0; k < this->P.size(); ++k)
     {
       if (k != apex && base[k] > 0 && this->Planes.Sign(1, k) > 0 && this->Planes.Sign(2, k) > 0 &&
         this->Planes.Sign(3, k) > 0)
@@ -604,7 +603,7 @@ private:
         return Never; // strictly inside the tet
       }
     }
-    return this->Conflict(faces, keys, f, this->Vertices[apex], 0, true);
+    return this->Conflict(faces, keys, f, static_cast<Id>(apex), 0, true);
   }
 
   // Face f's tests against every vertex; false when none fits.
@@ -613,16 +612,16 @@ private:
   {
     const Tri& face = faces[f];
     std::vector<signed char>& base = this->Base; // no Row runs inside another
-    base.resize(this->Vertices.size());
-    for (std::size_t k = 0; k < this->Vertices.size(); ++k)
+    base.resize(this->P.size());
+    for (std::size_t k = 0; k < this->P.size(); ++k)
     {
-      const Id w = this->Vertices[k];
+      const Id w = static_cast<Id>(k);
       base[k] = (w == face[0] || w == face[1] || w == face[2])
         ? 0
         : static_cast<signed char>(exact::Orient3D(P[face[0]], P[face[1]], P[face[2]], P[w]));
     }
     bool any = false;
-    for (std::size_t k = 0; k < this->Vertices.size(); ++k)
+    for (std::size_t k = 0; k < this->P.size(); ++k)
     {
       row[k] = this->Test(faces, keys, f, k, base);
       any = any || row[k] == Fits;
@@ -685,9 +684,8 @@ private:
   class TetPlanes
   {
   public:
-    TetPlanes(const std::vector<Vec3>& points, const std::vector<Id>& vertices)
+    explicit TetPlanes(const std::vector<Vec3>& points)
       : P(points)
-      , Vertices(vertices)
     {
     }
 
@@ -695,7 +693,7 @@ private:
     {
       this->T = { face[0], face[1], face[2], apex };
       this->Base = base;
-      this->Signs.assign(4 * this->Vertices.size(), Unknown);
+      this->Signs.assign(4 * this->P.size(), Unknown);
     }
 
     int Sign(int plane, std::size_t k)
@@ -710,12 +708,12 @@ private:
         static constexpr int corners[4][3] = { { 0, 1, 2 }, { 0, 3, 1 }, { 1, 3, 2 }, { 0, 2, 3 } };
         const int* c = corners[plane];
         s = static_cast<signed char>(exact::Orient3D(
-          P[this->T[c[0]]], P[this->T[c[1]]], P[this->T[c[2]]], P[this->Vertices[k]]));
+          P[this->T[c[0]]], P[this->T[c[1]]], P[this->T[c[2]]], P[k]));
       }
       return s;
     }
 
-    // exact::TriangleApartFromTet with these planes' signs (a local id is its vertex's index).
+    // exact::TriangleApartFromTet with these planes' signs (a local id indexes P).
     bool Apart(const Tri& g)
     {
       static constexpr int opposite[4] = { 3, 2, 0, 1 }; // the corner of T not in each plane
@@ -726,7 +724,6 @@ private:
   private:
     static constexpr signed char Unknown = 2;
     const std::vector<Vec3>& P;
-    const std::vector<Id>& Vertices;
     Tet T{};
     const std::vector<signed char>* Base = nullptr;
     std::vector<signed char> Signs;
@@ -739,7 +736,7 @@ private:
     {
       return true;
     }
-    const std::size_t V = this->Vertices.size();
+    const std::size_t V = this->P.size();
     if (++this->Steps > MaximumSteps)
     {
       return false;
@@ -761,13 +758,13 @@ private:
         fewest = count;
       }
     }
-    for (std::size_t a = 0; a < this->Vertices.size(); ++a)
+    for (std::size_t a = 0; a < this->P.size(); ++a)
     {
       if (table[best * V + a] != Fits)
       {
         continue;
       }
-      const Tet tet{ faces[best][0], faces[best][1], faces[best][2], this->Vertices[a] };
+      const Tet tet{ faces[best][0], faces[best][1], faces[best][2], static_cast<Id>(a) };
       const std::array<FaceKey, 3> sides{ FaceKey(OutwardFace(tet, 0)), FaceKey(OutwardFace(tet, 1)),
         FaceKey(OutwardFace(tet, 2)) };
       std::vector<Tri> next;
@@ -829,12 +826,12 @@ private:
         {
           if (row[k] == Fits)
           {
-            row[k] = this->Conflict(next, nextKeys, c, this->Vertices[k], firstNew);
+            row[k] = this->Conflict(next, nextKeys, c, static_cast<Id>(k), firstNew);
           }
           else if (row[k] >= 0)
           {
             const Id blamed = moved[row[k]];
-            row[k] = blamed >= 0 ? blamed : this->Conflict(next, nextKeys, c, this->Vertices[k], 0);
+            row[k] = blamed >= 0 ? blamed : this->Conflict(next, nextKeys, c, static_cast<Id>(k), 0);
           }
         }
       }
@@ -853,12 +850,11 @@ private:
   }
 
   static constexpr int MaximumSteps = 100;
-  std::vector<Vec3> P;
+  std::vector<Vec3> P; // by local id
   std::vector<Tri> Faces;
-  std::vector<Id> Global;   // local id -> id in the caller's points
-  std::vector<Id> Vertices; // the local ids, 0, 1, ...
+  std::vector<Id> Global; // local id -> id in the caller's points
   int Steps = 0;
-  mutable TetPlanes Planes{ P, Vertices };
+  mutable TetPlanes Planes{ P };
   mutable std::vector<signed char> Apart, Base;
 };
 }
@@ -1489,18 +1485,14 @@ bool RecoveredTriangulation::Impl::RecoverPatches(
     faces.push_back(this->Faces[i]);
   }
   std::vector<int> part;
-  const int parts = ConnectedParts(faces, {}, part);
-  bool progress = false;
-  for (int p = 0; p < parts; ++p)
+  std::vector<std::vector<Id>> patches(static_cast<std::size_t>(ConnectedParts(faces, {}, part)));
+  for (std::size_t k = 0; k < missing.size(); ++k)
   {
-    std::vector<Id> patch;
-    for (std::size_t k = 0; k < missing.size(); ++k)
-    {
-      if (part[k] == p)
-      {
-        patch.push_back(missing[k]);
-      }
-    }
+    patches[static_cast<std::size_t>(part[k])].push_back(missing[k]);
+  }
+  bool progress = false;
+  for (const std::vector<Id>& patch : patches)
+  {
     if (abort && abort())
     {
       return progress;

@@ -194,8 +194,8 @@ bool Inside(const std::vector<Vec3>& points, const std::vector<Tri>& faces, cons
 }
 
 // From an optimum x (depth t), towards the vertices' centroid (the frame's origin) as far as the
-// depth stays at least `keep` * t. The optimum is a vertex of the set of optima, which is often
-// a flat polygon or segment, so the optimum lies next to a face and the cone from it has a flat
+// depth stays at least `keep` * t. The optimum is a vertex of the set of optima, which can be
+// a flat polygon or segment (a flat box's), so the optimum lies next to a face and the cone from it has a flat
 // tet there; measured on 101 default runs (see the README), keeping 90 % of the depth gave a
 // higher mean radius ratio on 77 and fewer tets under 10 degrees on 71 (worse on 11 and 7).
 constexpr double KeptDepth = 0.9;
@@ -218,12 +218,11 @@ void TowardsCentroid(
   double lambda = 1.0;
   for (std::size_t i = 0; i < n.size(); ++i)
   {
-    // depth_i(l) = n . (1 - l) x - b = d0 - l * s, which must stay >= keep * t.
-    const double d0 = n[i][0] * x[0] + n[i][1] * x[1] + n[i][2] * x[2] - b[i];
+    // depth_i(l) = n . (1 - l) x - b = (s - b) - l s, which must stay >= keep * t.
     const double s = n[i][0] * x[0] + n[i][1] * x[1] + n[i][2] * x[2];
     if (s > 0.0)
     {
-      lambda = std::min(lambda, std::max(0.0, (d0 - keep * t) / s));
+      lambda = std::min(lambda, std::max(0.0, (s - b[i] - keep * t) / s));
     }
   }
   for (int k = 0; k < 3; ++k)
@@ -289,9 +288,6 @@ bool KernelCentre(
     }
     return q;
   };
-  using Program = CGAL::Quadratic_program<double>;
-  Program lp(CGAL::LARGER, false, 0, false, 0);
-  int row = 0;
   std::vector<Vec3> normals;
   std::vector<double> offsets;
   for (const Tri& f : faces)
@@ -306,13 +302,9 @@ bool KernelCentre(
     for (int k = 0; k < 3; ++k)
     {
       n[k] /= len;
-      lp.set_a(k, row, n[k]);
     }
-    lp.set_a(3, row, -1.0);
-    lp.set_b(row, Dot(n, a));
     normals.push_back(n);
     offsets.push_back(Dot(n, a));
-    ++row;
   }
   // The exact LP was most of the sliver pass (26 % of the default run on the shared land-xl).
   // Where the faces close a polyhedron, the kernel lies inside it, so |x| <= 1 in this frame,
@@ -341,6 +333,18 @@ bool KernelCentre(
     {
       return true;
     }
+  }
+  // The same program, exactly (built only here: it is run on a few calls in ten thousand).
+  CGAL::Quadratic_program<double> lp(CGAL::LARGER, false, 0, false, 0);
+  for (std::size_t i = 0; i < normals.size(); ++i)
+  {
+    const int row = static_cast<int>(i);
+    for (int k = 0; k < 3; ++k)
+    {
+      lp.set_a(k, row, normals[i][k]);
+    }
+    lp.set_a(3, row, -1.0);
+    lp.set_b(row, offsets[i]);
   }
   lp.set_l(3, true, 0.0);
   lp.set_u(3, true, 1.0);

@@ -268,6 +268,7 @@ TetSeparation::TetSeparation(const std::vector<Vec3>& points, const Tet& tet, Ca
   {
     const int* c = PlaneCorners[i];
     this->Inner[i] = Orient3D(P[T[c[0]]], P[T[c[1]]], P[T[c[2]]], P[T[i]]);
+    this->Flat = this->Flat || this->Inner[i] == 0;
   }
   if (cache)
   {
@@ -304,12 +305,9 @@ int TetSeparation::Side(int plane, Id w) const
 
 bool TetSeparation::Apart(const Tri& triangle) const
 {
-  for (int i : this->Inner)
+  if (this->Flat)
   {
-    if (i == 0)
-    {
-      return false; // a flat tet: its planes separate nothing for sure
-    }
+    return false; // its planes separate nothing for sure
   }
   static constexpr int opposite[4] = { 0, 1, 2, 3 }; // plane i is the face opposite corner i
   return TriangleApartFromTet(this->T, triangle, opposite,

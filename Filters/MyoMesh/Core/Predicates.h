@@ -91,6 +91,7 @@ private:
   const std::vector<Vec3>& P;
   Tet T;
   int Inner[4]; // the side of face plane i (opposite corner i) the tet is on; 0: a flat tet
+  bool Flat = false;
   Cache* Kept;
 };
 }

@@ -439,7 +439,8 @@ TriangleSurface Moved(TriangleSurface s, double fraction, std::uint64_t seed)
 // edges are there but not the face, each pierced by one edge of the cells (12 x 40 moved by
 // 4.5 %: 6 such faces until 2026-12-21, and the front then failed in the gap around them). The
 // face steps remove the piercing edge with the face imposed on its ring: nothing is left.
-void CheckMovedPoints(int around, int rings, double fraction, std::uint64_t seed, bool needsPatches = false)
+void CheckMovedPoints(
+  int around, int rings, double fraction, std::uint64_t seed, bool needsPatches = false)
 {
   Shell shell;
   std::string error;
