@@ -483,6 +483,76 @@ private:
   Id B, D;
 };
 
+// A polyhedron (`faces` facing in, a closed surface: every edge in two faces) that is
+// star-shaped from one of its own vertices v, every face without v strictly facing v, is filled
+// by the cone from v: positive tets whose count at any point is the surface's winding number
+// there (1 inside, 0 outside), so they cover it once, and meet face to face, since a face's
+// neighbour across an edge faces v too or has v. Of such vertices, the one whose cone's worst
+// radius ratio is highest (the lower id on a tie). One orientation per face and vertex: much
+// cheaper than the search, which it spares where it succeeds. False when no vertex will do.
+bool FillAsStar(const std::vector<Vec3>& points, const std::vector<Tri>& faces, std::vector<Tet>& out)
+{
+  std::vector<EdgeKey> edges;
+  std::vector<Id> vertices;
+  for (const Tri& f : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.push_back(MakeEdgeKey(f[k], f[(k + 1) % 3]));
+      vertices.push_back(f[k]);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t k = 0; k < edges.size(); k += 2)
+  {
+    if (k + 1 == edges.size() || edges[k] != edges[k + 1] ||
+      (k + 2 < edges.size() && edges[k + 2] == edges[k]))
+    {
+      return false;
+    }
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  Id best = -1;
+  double bestWorst = 0.0;
+  for (Id v : vertices)
+  {
+    double worst = 1.0;
+    for (const Tri& f : faces)
+    {
+      if (f[0] == v || f[1] == v || f[2] == v)
+      {
+        continue;
+      }
+      const Vec3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
+      if (exact::Orient3D(a, b, c, points[v]) <= 0)
+      {
+        worst = -1.0;
+        break;
+      }
+      worst = std::min(worst, RadiusRatio(a, b, c, points[v]));
+    }
+    if (worst > bestWorst)
+    {
+      best = v;
+      bestWorst = worst;
+    }
+  }
+  if (best < 0)
+  {
+    return false;
+  }
+  out.clear();
+  for (const Tri& f : faces)
+  {
+    if (f[0] != best && f[1] != best && f[2] != best)
+    {
+      out.push_back(Tet{ f[0], f[1], f[2], best });
+    }
+  }
+  return true;
+}
+
 // Any tetrahedralization of a small polyhedron (a few dozen faces) from its own vertices, by
 // depth-first search: the face with the fewest valid apexes first, each valid apex in turn, a
 // bounded number of steps. A tet is valid when it is positive on its face, crosses no face left
@@ -1096,9 +1166,12 @@ private:
     {
       partFaces.push_back(this->PartFaces(part, sliver));
     }
+    // A star first: on the shared land-xl 274 of the 9 125 parts are one as they are, 3 612 with
+    // a level grown, and there the search took most of the recovery's time.
     for (std::size_t level = 0; level < levels.size(); ++level)
     {
-      if (PolyhedronFiller(this->All, partFaces[level]).Fill(out))
+      if (FillAsStar(this->All, partFaces[level], out) ||
+        PolyhedronFiller(this->All, partFaces[level]).Fill(out))
       {
         removed = levels[level];
         return true;

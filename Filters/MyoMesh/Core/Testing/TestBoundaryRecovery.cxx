@@ -220,11 +220,11 @@ void CheckComplete(
 // mesher's front fills around them.
 void CheckPartial()
 {
-  const Shell shell = TwistedShell(0.4, 6, 4, 16, 10);
+  const Shell shell = TwistedShell(0.4, 6, 4, 20, 12);
   RecoveredTriangulation recovered(shell.points, shell.faces);
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
-  std::cout << "twisted ellipsoids (0.4) 6x4 / 16x10: " << stats.missingEdges << " missing, "
+  std::cout << "twisted ellipsoids (0.4) 6x4 / 20x12: " << stats.missingEdges << " missing, "
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
   MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
   std::vector<Tet> tets;
