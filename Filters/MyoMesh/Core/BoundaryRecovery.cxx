@@ -152,12 +152,27 @@ public:
     {
       c->info() = -1;
     }
+    // Sized once: growing these cell by cell, and each vertex's list of tets tet by tet, was
+    // about a twelfth of the shared ico-xl's run; with room for the tets the recovery adds.
+    const std::size_t cells = dt.number_of_finite_cells();
+    this->T.reserve(cells + cells / 4);
+    std::vector<std::uint32_t> degree(this->P.size(), 0);
     for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
     {
       c->info() = static_cast<Id>(this->T.size());
       this->T.push_back(
         { c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info() });
+      for (Id v : this->T.back())
+      {
+        ++degree[v];
+      }
     }
+    for (std::size_t v = 0; v < this->P.size(); ++v)
+    {
+      this->Incident[v].reserve(degree[v] + degree[v] / 2);
+    }
+    this->N.reserve(this->T.capacity());
+    this->Alive.reserve(this->T.capacity());
     this->N.assign(this->T.size(), { -1, -1, -1, -1 });
     this->Alive.assign(this->T.size(), 1);
     for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
