@@ -36,13 +36,18 @@
 // and the front meshes the rest.
 //
 // Eight corners of a box around the points are added to the Delaunay input, so every edge
-// between shell points is interior (closed ring) and no cell of interest is infinite.
+// between shell points is interior (closed ring) and no cell of interest is infinite; so are up
+// to seven points outside the shell near its middle (OutsidePoints), which spare CGAL the tie
+// of a cospherical blood pool (the shared ico-xl in a driver of CGAL alone: 705 148 cells in
+// 0.97 s; with one point at the centre 492 782 in 0.60 s, with ten 409 958 in 0.49 s). No
+// result keeps any of them.
 #include "BoundaryRecovery.h"
 
 #include "DelaunayTypes.h"
 
 #include "Frontier.h"
 #include "Kernel.h"
+#include "OutsidePoints.h"
 #include "MeshValidation.h"
 #include "Predicates.h"
 #include "Quality.h"
@@ -948,7 +953,7 @@ class RecoveredTriangulation::Impl
 {
 public:
   Impl(const std::vector<Vec3>& points, const std::vector<Tri>& faces,
-    const std::function<bool()>& abort, int axes)
+    const std::function<bool()>& abort, int axes, bool withOutsidePoints)
     : All(points)
     , Faces(faces)
     , ShellPoints(static_cast<Id>(points.size()))
@@ -981,6 +986,14 @@ public:
       }
       this->All.push_back(p);
     }
+    if (withOutsidePoints)
+    {
+      for (const Vec3& p : OutsidePoints(points, faces))
+      {
+        this->All.push_back(p);
+      }
+    }
+    this->Extras = static_cast<Id>(this->All.size()) - this->ShellPoints;
     this->Mesh.Incident.assign(this->All.size(), {});
     this->Ok = this->Mesh.Build(axes) && this->Recover(abort);
   }
@@ -1023,14 +1036,20 @@ public:
 
   bool Inside(std::vector<Tet>& tets, bool aroundMissing, std::vector<TetNeighbours>* neighbours);
 
-  bool Corner(Id v) const { return v >= this->ShellPoints && v < this->ShellPoints + 8; }
-  // Cells' ids outside: a box corner is -1, the new points follow the shell's; and back.
-  Id Outside(Id v) const { return v < this->ShellPoints ? v : (this->Corner(v) ? -1 : v - 8); }
-  Id Inward(Id v) const { return v < this->ShellPoints ? v : v + 8; }
+  // A box corner or one of the points outside the shell (OutsidePoints): never in the result.
+  bool Corner(Id v) const { return v >= this->ShellPoints && v < this->ShellPoints + this->Extras; }
+  // Cells' ids outside: a corner is -1, the new points follow the shell's; and back.
+  Id Outside(Id v) const
+  {
+    return v < this->ShellPoints ? v : (this->Corner(v) ? -1 : v - this->Extras);
+  }
+  Id Inward(Id v) const { return v < this->ShellPoints ? v : v + this->Extras; }
 
-  std::vector<Vec3> All; // the shell's points, the box corners, then the new points
+  // The shell's points, the box corners, the points outside the shell, then the new points.
+  std::vector<Vec3> All;
   const std::vector<Tri>& Faces;
   const Id ShellPoints;
+  Id Extras = 8;
   RecoveryMesh Mesh;
   RecoveryStats Stats;
   // Sorted, searched only where an edge or face is missing: hash sets of them were a twentieth
@@ -2785,9 +2804,17 @@ bool RecoveredTriangulation::Impl::Inside(
 }
 
 RecoveredTriangulation::RecoveredTriangulation(const std::vector<Vec3>& points,
-  const std::vector<Tri>& faces, const std::function<bool()>& abort, int axes)
-  : P(std::make_unique<Impl>(points, faces, abort, axes))
+  const std::vector<Tri>& faces, const std::function<bool()>& abort, int axes, bool outsidePoints)
+  : P(std::make_unique<Impl>(points, faces, abort, axes, outsidePoints))
 {
+  // The points outside change the cells wherever their circumspheres reach that far (flat cells
+  // on cocircular points), and on symmetric shells they can leave faces missing that the plain
+  // cells give (capped cylinders with 40 points per ring): there the plain start is taken, as
+  // if they had never been added.
+  if (this->P->Extras > 8 && (!this->P->Ok || this->P->Stats.missingFaces > 0))
+  {
+    this->P = std::make_unique<Impl>(points, faces, abort, axes, false);
+  }
 }
 
 RecoveredTriangulation::~RecoveredTriangulation() = default;
@@ -2819,7 +2846,7 @@ Tet RecoveredTriangulation::Cell(Id cell) const
 
 std::vector<Vec3> RecoveredTriangulation::NewPoints() const
 {
-  const auto first = static_cast<std::size_t>(this->P->ShellPoints + 8);
+  const auto first = static_cast<std::size_t>(this->P->ShellPoints + this->P->Extras);
   if (this->P->All.size() <= first)
   {
     return {};

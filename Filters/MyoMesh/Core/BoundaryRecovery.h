@@ -34,8 +34,11 @@ public:
   // tie by their lexicographic order, which this changes. A different tetrahedralization misses
   // other shell edges, and one a recovery cannot finish from one start it may finish from
   // another.
+  // `outsidePoints`: up to seven points outside the shell join the input (OutsidePoints.h) and
+  // the result never keeps them; where the recovery then leaves a face missing, or fails, it is
+  // done again without them.
   RecoveredTriangulation(const std::vector<Vec3>& points, const std::vector<Tri>& faces,
-    const std::function<bool()>& abort = {}, int axes = 0);
+    const std::function<bool()>& abort = {}, int axes = 0, bool outsidePoints = true);
   ~RecoveredTriangulation();
 
   // False when there is no 3D triangulation (fewer than four points not in one plane, or

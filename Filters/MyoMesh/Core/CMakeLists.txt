@@ -9,6 +9,7 @@ add_library(MyoMeshCore STATIC
   Frontier.cxx
   Improvement.cxx
   Kernel.cxx
+  OutsidePoints.cxx
   LeftVentricleGeometry.cxx
   MeshValidation.cxx
   PerfusionPhantom.cxx

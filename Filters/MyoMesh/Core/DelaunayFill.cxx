@@ -43,7 +43,8 @@ using Delaunay = delaunay::Triangulation;
 bool FrontMesher::RecoverShell()
 {
   this->Recovery = std::make_unique<RecoveredTriangulation>(this->Points, this->Input.faces,
-    [this]() { return this->Aborted(); }, this->Options.delaunayAxes);
+    [this]() { return this->Aborted(); }, this->Options.delaunayAxes,
+    this->Options.delaunayOutsidePoints);
   if (!this->Recovery->Valid())
   {
     this->Recovery.reset();

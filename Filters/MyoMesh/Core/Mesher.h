@@ -97,6 +97,10 @@ struct MesherOptions
   // other signs (0-47; RecoveredTriangulation): the same geometry, other ties broken. The last
   // retry variants use the five other orders of the axes, with its signs.
   int delaunayAxes = 0;
+  // The recovered Delaunay start adds points outside the shell near its middle to its input
+  // (OutsidePoints.h; none is kept), and takes the plain input where the recovery then leaves a
+  // face missing. False: the plain input only, as before 2026-12-21.
+  bool delaunayOutsidePoints = true;
 };
 
 struct MesherStats

@@ -11,68 +11,11 @@
 #include <map>
 
 using namespace myomesh;
+using myomesh_test::Icosphere;
+using myomesh_test::Scaled;
 
 namespace
 {
-// Unit icosphere, outward triangles.
-TriangleSurface Icosphere(int level)
-{
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  TriangleSurface s;
-  s.points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t },
-    { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
-  s.triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 },
-    { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 },
-    { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
-  auto normalise = [](Vec3 p) {
-    const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    return Vec3{ p[0] / n, p[1] / n, p[2] / n };
-  };
-  for (auto& p : s.points)
-  {
-    p = normalise(p);
-  }
-  for (int l = 0; l < level; ++l)
-  {
-    std::map<std::pair<Id, Id>, Id> mid;
-    auto m = [&](Id a, Id b) {
-      auto key = std::make_pair(std::min(a, b), std::max(a, b));
-      auto it = mid.find(key);
-      if (it != mid.end())
-      {
-        return it->second;
-      }
-      const Vec3& p = s.points[a];
-      const Vec3& q = s.points[b];
-      s.points.push_back(normalise({ p[0] + q[0], p[1] + q[1], p[2] + q[2] }));
-      return mid[key] = static_cast<Id>(s.points.size()) - 1;
-    };
-    std::vector<Tri> next;
-    for (const Tri& f : s.triangles)
-    {
-      const Id ab = m(f[0], f[1]), bc = m(f[1], f[2]), ca = m(f[2], f[0]);
-      next.push_back({ f[0], ab, ca });
-      next.push_back({ f[1], bc, ab });
-      next.push_back({ f[2], ca, bc });
-      next.push_back({ ab, bc, ca });
-    }
-    s.triangles = next;
-  }
-  return s;
-}
-
-TriangleSurface Scaled(TriangleSurface s, Vec3 radii, Vec3 offset = { 0, 0, 0 })
-{
-  for (auto& p : s.points)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = p[k] * radii[k] + offset[k];
-    }
-  }
-  return s;
-}
-
 // Both surfaces closed and outward: the shell is the endocardium reversed plus the epicardium.
 Shell HandShell(const TriangleSurface& endo, const TriangleSurface& epi)
 {

@@ -180,7 +180,7 @@ void CheckComplete(
 {
   const Shell shell = TwistedShell(twist, endoAround, endoRings, epiAround, epiRings);
   std::string error;
-  RecoveredTriangulation recovered(shell.points, shell.faces);
+  RecoveredTriangulation recovered(shell.points, shell.faces, {}, 0, false);
   std::vector<Vec3> all;
   const std::vector<Tet> tets = CheckRecovered(shell, recovered,
     "twisted ellipsoids (" + std::to_string(twist) + ") " + std::to_string(endoAround) + "x" +
@@ -204,6 +204,7 @@ void CheckComplete(
   // but the recovery's.
   MesherOptions options;
   options.method = Method::DelaunayThenFront;
+  options.delaunayOutsidePoints = false;
   options.improveQuality = false;
   MeshResult mesh;
   MYOMESH_CHECK(MeshShell(shell, options, mesh, error));
@@ -221,7 +222,7 @@ void CheckComplete(
 void CheckPartial()
 {
   const Shell shell = TwistedShell(0.4, 6, 4, 20, 12);
-  RecoveredTriangulation recovered(shell.points, shell.faces);
+  RecoveredTriangulation recovered(shell.points, shell.faces, {}, 0, false);
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
   std::cout << "twisted ellipsoids (0.4) 6x4 / 20x12: " << stats.missingEdges << " missing, "
@@ -253,6 +254,7 @@ void CheckPartial()
   CheckTriangulation(shell, recovered);
   MesherOptions options;
   options.method = Method::DelaunayThenFront;
+  options.delaunayOutsidePoints = false;
   MeshResult mesh;
   std::string error;
   MYOMESH_CHECK(MeshShell(shell, options, mesh, error));
@@ -289,29 +291,36 @@ void CheckStaggered(int around, int rings)
   MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
 }
 
-// A staggered LV with 8 points per ring and 24 rings: the recovered Delaunay start leaves 2 shell
-// edges missing and fails, and so does every variant of the mesher's first sequence. On the
-// coordinates in another order (an exact symmetry: the same geometry, other ties broken where
-// points are cospherical) the recovery puts every edge back, and the mesher's last variants
-// use that: it meshes, valid.
+// A staggered LV with 8 points per ring and 24 rings: on the plain input (no points outside) the
+// recovered Delaunay start leaves 2 shell edges missing and fails, and so did every variant of
+// the mesher's first sequence. On the coordinates in another order (an exact symmetry: the same
+// geometry, other ties broken where points are cospherical) the recovery puts every edge back,
+// and the mesher's last variants use that: it meshes, valid. The points outside break the ties
+// otherwise, and recover it all at once.
 void CheckTurnedAxes()
 {
   Shell shell;
   std::string error;
   MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, 24),
     myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, 26), shell, error));
-  RecoveredTriangulation plain(shell.points, shell.faces);
-  RecoveredTriangulation turned(shell.points, shell.faces, {}, 1);
+  RecoveredTriangulation plain(shell.points, shell.faces, {}, 0, false);
+  RecoveredTriangulation turned(shell.points, shell.faces, {}, 1, false);
+  RecoveredTriangulation outside(shell.points, shell.faces);
   const RecoveryStats& p = plain.Stats();
   const RecoveryStats& q = turned.Stats();
+  const RecoveryStats& o = outside.Stats();
   std::cout << "staggered LV 8x24 / 8x26: " << p.missingEdges - p.recoveredEdges
             << " shell edges left missing, " << q.missingEdges - q.recoveredEdges
-            << " on the turned coordinates\n";
-  MYOMESH_CHECK(plain.Valid() && turned.Valid());
+            << " on the turned coordinates, " << o.missingEdges - o.recoveredEdges
+            << " with the points outside\n";
+  MYOMESH_CHECK(plain.Valid() && turned.Valid() && outside.Valid());
   MYOMESH_CHECK(p.missingEdges > p.recoveredEdges && q.missingEdges == q.recoveredEdges);
+  // The points outside change the cells' ties too (OutsidePoints.h): every edge is recovered.
+  MYOMESH_CHECK(o.missingEdges == o.recoveredEdges && o.missingFaces == 0);
   MesherOptions one;
   one.method = Method::DelaunayThenFront;
   one.retryFailedRuns = false;
+  one.delaunayOutsidePoints = false;
   MeshResult mesh;
   MYOMESH_CHECK(!MeshShell(shell, one, mesh, error));
   one.delaunayAxes = 1;
