@@ -1571,6 +1571,9 @@ Seeded SeedWall(const Shell& shell, const MesherOptions& options,
   MesherOptions o = options;
   o.method = Method::DelaunayThenFront;
   o.recoverBoundary = true;
+  // Not here: on the benchmark's land-xl they changed 37 of the recovered edges, and the
+  // refinement after it then added 21 586 points instead of 3 147 (63 s instead of 32 s).
+  o.delaunayOutsidePoints = false;
   MesherCallbacks run = callbacks;
   if (callbacks.progress)
   {
