@@ -503,7 +503,8 @@ private:
   Id B, D;
 };
 
-// A polyhedron (`faces` facing in, a closed surface: every edge in two faces) that is
+// A polyhedron (`faces` facing in, a closed oriented surface: every edge in two faces, once
+// each way) that is
 // star-shaped from one of its own vertices v, every face without v strictly facing v, is filled
 // by the cone from v: positive tets whose count at any point is the surface's winding number
 // there (1 inside, 0 outside), so they cover it once, and meet face to face, since a face's
@@ -512,21 +513,24 @@ private:
 // cheaper than the search, which it spares where it succeeds. False when no vertex will do.
 bool FillAsStar(const std::vector<Vec3>& points, const std::vector<Tri>& faces, std::vector<Tet>& out)
 {
-  std::vector<EdgeKey> edges;
+  // Closed and oriented: every directed edge once, and its reverse once. (Only counting each
+  // edge twice lets a part with a face turned the wrong way through, and its cone overlaps:
+  // found by a review's fuzzing, with the sliver taken on the wrong side.)
+  std::vector<std::pair<Id, Id>> edges;
   std::vector<Id> vertices;
   for (const Tri& f : faces)
   {
     for (int k = 0; k < 3; ++k)
     {
-      edges.push_back(MakeEdgeKey(f[k], f[(k + 1) % 3]));
+      edges.emplace_back(f[k], f[(k + 1) % 3]);
       vertices.push_back(f[k]);
     }
   }
   std::sort(edges.begin(), edges.end());
-  for (std::size_t k = 0; k < edges.size(); k += 2)
+  for (std::size_t k = 0; k < edges.size(); ++k)
   {
-    if (k + 1 == edges.size() || edges[k] != edges[k + 1] ||
-      (k + 2 < edges.size() && edges[k + 2] == edges[k]))
+    if ((k + 1 < edges.size() && edges[k + 1] == edges[k]) ||
+      !std::binary_search(edges.begin(), edges.end(), std::make_pair(edges[k].second, edges[k].first)))
     {
       return false;
     }
@@ -2811,8 +2815,13 @@ RecoveredTriangulation::RecoveredTriangulation(const std::vector<Vec3>& points,
   // on cocircular points), and on symmetric shells they can leave faces missing that the plain
   // cells give (capped cylinders with 40 points per ring): there the plain start is taken, as
   // if they had never been added.
-  if (this->P->Extras > 8 && (!this->P->Ok || this->P->Stats.missingFaces > 0))
+  // The plain start is taken as it comes, as before the points outside existed (the retry
+  // variants after it were measured on it), not compared with the one it replaces. The old one
+  // goes first, so the peak holds one of them.
+  if (this->P->Extras > 8 && (!this->P->Ok || this->P->Stats.missingFaces > 0) &&
+    !(abort && abort()))
   {
+    this->P.reset();
     this->P = std::make_unique<Impl>(points, faces, abort, axes, false);
   }
 }
