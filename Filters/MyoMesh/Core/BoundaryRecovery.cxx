@@ -511,7 +511,8 @@ private:
 // neighbour across an edge faces v too or has v. Of such vertices, the one whose cone's worst
 // radius ratio is highest (the lower id on a tie). One orientation per face and vertex: much
 // cheaper than the search, which it spares where it succeeds. False when no vertex will do.
-bool FillAsStar(const std::vector<Vec3>& points, const std::vector<Tri>& faces, std::vector<Tet>& out)
+bool FillAsStar(
+  const std::vector<Vec3>& points, const std::vector<Tri>& faces, std::vector<Tet>& out)
 {
   // Closed and oriented: every directed edge once, and its reverse once. (Only counting each
   // edge twice lets a part with a face turned the wrong way through, and its cone overlaps:
@@ -529,8 +530,9 @@ bool FillAsStar(const std::vector<Vec3>& points, const std::vector<Tri>& faces, 
   std::sort(edges.begin(), edges.end());
   for (std::size_t k = 0; k < edges.size(); ++k)
   {
+    const std::pair<Id, Id> reverse{ edges[k].second, edges[k].first };
     if ((k + 1 < edges.size() && edges[k + 1] == edges[k]) ||
-      !std::binary_search(edges.begin(), edges.end(), std::make_pair(edges[k].second, edges[k].first)))
+      !std::binary_search(edges.begin(), edges.end(), reverse))
     {
       return false;
     }

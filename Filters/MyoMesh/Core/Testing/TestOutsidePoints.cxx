@@ -44,7 +44,8 @@ void CheckMesh(const char* what, const Shell& shell)
 // where the segment along +x crosses the epicardium once, and must be refused.
 void CheckConcentric()
 {
-  const Shell shell = Prepared(Scaled(Icosphere(3), { 10, 10, 10 }), Scaled(Icosphere(3), { 20, 20, 20 }));
+  const Shell shell =
+    Prepared(Scaled(Icosphere(3), { 10, 10, 10 }), Scaled(Icosphere(3), { 20, 20, 20 }));
   const std::vector<Vec3> points = OutsidePoints(shell.points, shell.faces);
   std::cout << "concentric spheres: " << points.size() << " outside points\n";
   MYOMESH_CHECK(points.size() == 3);
@@ -61,7 +62,8 @@ void CheckConcentric()
 void CheckOffCentre()
 {
   const Vec3 centre{ 12, 0, 0 };
-  const Shell shell = Prepared(Scaled(Icosphere(2), { 3, 3, 3 }, centre), Scaled(Icosphere(3), { 20, 20, 20 }));
+  const Shell shell =
+    Prepared(Scaled(Icosphere(2), { 3, 3, 3 }, centre), Scaled(Icosphere(3), { 20, 20, 20 }));
   const std::vector<Vec3> points = OutsidePoints(shell.points, shell.faces);
   std::cout << "off-centre endocardium: " << points.size() << " outside points\n";
   for (const Vec3& p : points)

@@ -5,8 +5,8 @@
 #include "ShellPreparation.h"
 
 #include <cmath>
-#include <map>
 #include <iostream>
+#include <map>
 #include <string>
 
 namespace myomesh_test
@@ -58,7 +58,8 @@ inline myomesh::TriangleSurface Icosphere(int level)
   return s;
 }
 
-inline myomesh::TriangleSurface Scaled(myomesh::TriangleSurface s, myomesh::Vec3 radii, myomesh::Vec3 offset = { 0, 0, 0 })
+inline myomesh::TriangleSurface Scaled(
+  myomesh::TriangleSurface s, myomesh::Vec3 radii, myomesh::Vec3 offset = { 0, 0, 0 })
 {
   for (auto& p : s.points)
   {
