@@ -509,10 +509,10 @@ private:
 // by the cone from v: positive tets whose count at any point is the surface's winding number
 // there (1 inside, 0 outside), so they cover it once, and meet face to face, since a face's
 // neighbour across an edge faces v too or has v. Of such vertices, the one whose cone's worst
-// radius ratio is highest (the lower id on a tie). One orientation per face and vertex: much
+// radius ratio is highest (the lower id on a tie), if that is at least `flattest`. One orientation per face and vertex: much
 // cheaper than the search, which it spares where it succeeds. False when no vertex will do.
-bool FillAsStar(
-  const std::vector<Vec3>& points, const std::vector<Tri>& faces, std::vector<Tet>& out)
+bool FillAsStar(const std::vector<Vec3>& points, const std::vector<Tri>& faces, double flattest,
+  std::vector<Tet>& out)
 {
   // Closed and oriented: every directed edge once, and its reverse once. (Only counting each
   // edge twice lets a part with a face turned the wrong way through, and its cone overlaps:
@@ -564,7 +564,7 @@ bool FillAsStar(
       bestWorst = worst;
     }
   }
-  if (best < 0)
+  if (best < 0 || bestWorst < flattest)
   {
     return false;
   }
@@ -1210,7 +1210,7 @@ private:
     // a level grown, and there the search took most of the recovery's time.
     for (std::size_t level = 0; level < levels.size(); ++level)
     {
-      if (FillAsStar(this->All, partFaces[level], out) ||
+      if (FillAsStar(this->All, partFaces[level], FlatCone, out) ||
         PolyhedronFiller(this->All, partFaces[level]).Fill(out))
       {
         removed = levels[level];
@@ -2833,6 +2833,11 @@ RecoveredTriangulation::~RecoveredTriangulation() = default;
 bool RecoveredTriangulation::Valid() const
 {
   return this->P->Ok;
+}
+
+bool RecoveredTriangulation::WithOutsidePoints() const
+{
+  return this->P->Extras > 8;
 }
 
 const RecoveryStats& RecoveredTriangulation::Stats() const

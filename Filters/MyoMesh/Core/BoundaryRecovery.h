@@ -45,6 +45,9 @@ public:
   // duplicates) or the run was aborted; nothing below is meaningful then.
   bool Valid() const;
   const RecoveryStats& Stats() const;
+  // Whether the cells are those with the points outside (false: the plain input, asked for or
+  // fallen back to).
+  bool WithOutsidePoints() const;
 
   // Cells by id, positively oriented; some ids are not cells of the result (removed by a
   // recovery, or with a vertex of the enclosing box) and are never returned by CellsOf.

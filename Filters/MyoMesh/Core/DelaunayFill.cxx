@@ -45,6 +45,7 @@ bool FrontMesher::RecoverShell()
   this->Recovery = std::make_unique<RecoveredTriangulation>(this->Points, this->Input.faces,
     [this]() { return this->Aborted(); }, this->Options.delaunayAxes,
     this->Options.delaunayOutsidePoints);
+  this->OutsidePointsUsed = this->Recovery->WithOutsidePoints();
   if (!this->Recovery->Valid())
   {
     this->Recovery.reset();

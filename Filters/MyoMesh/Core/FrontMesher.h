@@ -45,6 +45,8 @@ public:
   void AddInteriorPoints(const std::vector<Vec3>& points);
   // After Run: whether it stopped because its budget of candidate tests was spent or it stalled.
   bool WorkLimitReached() const { return this->Exhausted; }
+  // After Run: whether its Delaunay start's cells had the points outside the shell.
+  bool UsedOutsidePoints() const { return this->OutsidePointsUsed; }
 
 private:
   friend class CavityCloser;
@@ -148,6 +150,7 @@ private:
   std::vector<Tet> Recovered;
   std::vector<TetNeighbours> RecoveredNeighbours;
   std::unique_ptr<RecoveredTriangulation> Recovery;
+  bool OutsidePointsUsed = false;
   bool BoundaryAdded = false;
   std::unique_ptr<Frontier> Front;
   std::vector<std::vector<Id>> Skirt; // sorted neighbours of each point
