@@ -1903,6 +1903,12 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     // Where the recovery with them fell back to the plain input, it does on every later variant
     // on the same axes (its input is the same): those go to the plain input at once (the
     // staggered 8 x 31-40 LVs were refused after 37-93 s instead of 24-55 s without this).
+    // The last variants, the other orders of the axes, break the plain input's ties (that is
+    // what they were added for): without the points outside, as before them.
+    if (variants[k].axes != 0)
+    {
+      o.delaunayOutsidePoints = false;
+    }
     const bool recovers = o.recoverBoundary && o.method == Method::DelaunayThenFront;
     if (recovers && std::find(plainAxes.begin(), plainAxes.end(), o.delaunayAxes) != plainAxes.end())
     {
