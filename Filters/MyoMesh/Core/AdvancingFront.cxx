@@ -1849,7 +1849,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // remaining variants of that kind (method, flat-tet acceptance, recovery and axes) are skipped (land-m: 127 s
   // -> 47 s, the same mesh).
   std::vector<std::tuple<Method, bool, bool, int>> exhausted;
-  std::vector<int> plainAxes; // see the runs below
+  bool outsideFellBack = false; // see the runs below
   // The front starts from one tet across the wall and grows along it, so where the wall is many
   // triangles thick its faces span the wall while the surfaces beside them are fine, and it
   // stalls. Measured on 108 pairs (the shared and benchmark cases, 47 made with VTK's sources, 32
@@ -1896,39 +1896,21 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       run.progress = meshing;
     }
-    // A run whose cells had the points outside the shell and that fails goes again on the
-    // plain input, so every variant that meshed without them still does (the sweep of
-    // 2026-12-21: staggered 8 x 25 LVs moved, scaled or perturbed took 9-12 runs instead of 2-7
-    // without this). RecoveredTriangulation itself falls back only where faces stay missing.
-    // Where the recovery with them fell back to the plain input, it does on every later variant
-    // on the same axes (its input is the same): those go to the plain input at once (the
-    // staggered 8 x 31-40 LVs were refused after 37-93 s instead of 24-55 s without this).
-    // The last variants, the other orders of the axes, break the plain input's ties (that is
-    // what they were added for): without the points outside, as before them.
-    if (variants[k].axes != 0)
+    // The points outside the shell (OutsidePoints.h) go with the first order of the axes only:
+    // the other orders, the last variants, were added to break the plain input's ties. Where
+    // the recovery with them fell back to the plain input (faces left missing), it does on every
+    // later variant, whose input is the same, so those start plain instead of building both
+    // starts again.
+    if (variants[k].axes != 0 || outsideFellBack)
     {
       o.delaunayOutsidePoints = false;
     }
-    const bool recovers = o.recoverBoundary && o.method == Method::DelaunayThenFront;
-    if (recovers && std::find(plainAxes.begin(), plainAxes.end(), o.delaunayAxes) != plainAxes.end())
+    FrontMesher mesher(shell, o, run);
+    const bool meshed = mesher.Run(result, error);
+    if (o.recoverBoundary && o.method == Method::DelaunayThenFront && o.delaunayOutsidePoints &&
+      !mesher.UsedOutsidePoints())
     {
-      o.delaunayOutsidePoints = false;
-    }
-    std::unique_ptr<FrontMesher> mesher = std::make_unique<FrontMesher>(shell, o, run);
-    bool meshed = mesher->Run(result, error);
-    if (recovers && o.delaunayOutsidePoints && !mesher->UsedOutsidePoints())
-    {
-      plainAxes.push_back(o.delaunayAxes);
-    }
-    if (!meshed && mesher->UsedOutsidePoints() && error != "aborted" &&
-      !(callbacks.abort && callbacks.abort()))
-    {
-      ++runs;
-      o.delaunayOutsidePoints = false;
-      mesher.reset();
-      result = MeshResult();
-      mesher = std::make_unique<FrontMesher>(shell, o, run);
-      meshed = mesher->Run(result, error);
+      outsideFellBack = true;
     }
     if (meshed)
     {
@@ -1942,7 +1924,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       return false;
     }
-    if (mesher->WorkLimitReached())
+    if (mesher.WorkLimitReached())
     {
       exhausted.push_back(kind);
     }

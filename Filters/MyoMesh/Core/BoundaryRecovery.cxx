@@ -47,8 +47,8 @@
 
 #include "Frontier.h"
 #include "Kernel.h"
-#include "OutsidePoints.h"
 #include "MeshValidation.h"
+#include "OutsidePoints.h"
 #include "Predicates.h"
 #include "Quality.h"
 #include "VectorMath.h"
@@ -503,14 +503,14 @@ private:
   Id B, D;
 };
 
-// A polyhedron (`faces` facing in, a closed oriented surface: every edge in two faces, once
-// each way) that is
-// star-shaped from one of its own vertices v, every face without v strictly facing v, is filled
-// by the cone from v: positive tets whose count at any point is the surface's winding number
-// there (1 inside, 0 outside), so they cover it once, and meet face to face, since a face's
-// neighbour across an edge faces v too or has v. Of such vertices, the one whose cone's worst
-// radius ratio is highest (the lower id on a tie), if that is at least `flattest`. One orientation per face and vertex: much
-// cheaper than the search, which it spares where it succeeds. False when no vertex will do.
+// A polyhedron (`faces` facing in, a closed oriented surface: every edge in two faces, once each
+// way) that is star-shaped from one of its own vertices v, every face without v strictly facing
+// v, is filled by the cone from v: positive tets whose count at any point is the surface's
+// winding number there (1 inside, 0 outside), so they cover it once, and meet face to face,
+// since a face's neighbour across an edge faces v too or has v. Of such vertices, the one whose
+// cone's worst radius ratio is highest (the lower id on a tie), if that is at least `flattest`.
+// One orientation per face and vertex: much cheaper than the search, which it spares where it
+// succeeds. False when no vertex will do.
 bool FillAsStar(const std::vector<Vec3>& points, const std::vector<Tri>& faces, double flattest,
   std::vector<Tet>& out)
 {
@@ -543,21 +543,7 @@ bool FillAsStar(const std::vector<Vec3>& points, const std::vector<Tri>& faces, 
   double bestWorst = 0.0;
   for (Id v : vertices)
   {
-    double worst = 1.0;
-    for (const Tri& f : faces)
-    {
-      if (f[0] == v || f[1] == v || f[2] == v)
-      {
-        continue;
-      }
-      const Vec3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
-      if (exact::Orient3D(a, b, c, points[v]) <= 0)
-      {
-        worst = -1.0;
-        break;
-      }
-      worst = std::min(worst, RadiusRatio(a, b, c, points[v]));
-    }
+    const double worst = ConeQuality(points, faces, points[v], v);
     if (worst > bestWorst)
     {
       best = v;
@@ -927,7 +913,8 @@ private:
           else if (row[k] >= 0)
           {
             const Id blamed = moved[row[k]];
-            row[k] = blamed >= 0 ? blamed : this->Conflict(next, nextKeys, c, static_cast<Id>(k), 0);
+            row[k] =
+              blamed >= 0 ? blamed : this->Conflict(next, nextKeys, c, static_cast<Id>(k), 0);
           }
         }
       }
@@ -983,7 +970,7 @@ public:
     {
       size = std::max(size, hi[k] - lo[k]);
     }
-    for (int corner = 0; corner < 8; ++corner)
+    for (int corner = 0; corner < BoxCorners; ++corner)
     {
       Vec3 p;
       for (int k = 0; k < 3; ++k)
@@ -1055,7 +1042,9 @@ public:
   std::vector<Vec3> All;
   const std::vector<Tri>& Faces;
   const Id ShellPoints;
-  Id Extras = 8;
+  static constexpr Id BoxCorners = 8;
+  Id Extras = BoxCorners; // the box corners and the points outside
+  bool WithOutsidePoints() const { return this->Extras > BoxCorners; }
   RecoveryMesh Mesh;
   RecoveryStats Stats;
   // Sorted, searched only where an edge or face is missing: hash sets of them were a twentieth
@@ -2815,12 +2804,10 @@ RecoveredTriangulation::RecoveredTriangulation(const std::vector<Vec3>& points,
 {
   // The points outside change the cells wherever their circumspheres reach that far (flat cells
   // on cocircular points), and on symmetric shells they can leave faces missing that the plain
-  // cells give (capped cylinders with 40 points per ring): there the plain start is taken, as
-  // if they had never been added.
-  // The plain start is taken as it comes, as before the points outside existed (the retry
-  // variants after it were measured on it), not compared with the one it replaces. The old one
-  // goes first, so the peak holds one of them.
-  if (this->P->Extras > 8 && (!this->P->Ok || this->P->Stats.missingFaces > 0) &&
+  // cells give (capped cylinders with 40 points per ring): there the plain start is taken, as it
+  // comes (the retry variants after it were measured on it), not compared with the one it
+  // replaces. The old one goes first, so the peak holds one of them.
+  if (this->P->WithOutsidePoints() && (!this->P->Ok || this->P->Stats.missingFaces > 0) &&
     !(abort && abort()))
   {
     this->P.reset();
@@ -2837,7 +2824,7 @@ bool RecoveredTriangulation::Valid() const
 
 bool RecoveredTriangulation::WithOutsidePoints() const
 {
-  return this->P->Extras > 8;
+  return this->P->WithOutsidePoints();
 }
 
 const RecoveryStats& RecoveredTriangulation::Stats() const

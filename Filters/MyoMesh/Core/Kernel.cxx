@@ -1,6 +1,7 @@
 #include "Kernel.h"
 
 #include "Predicates.h"
+#include "Quality.h"
 #include "VectorMath.h"
 
 #include <CGAL/Gmpzf.h>
@@ -195,8 +196,8 @@ bool Inside(const std::vector<Vec3>& points, const std::vector<Tri>& faces, cons
 
 // From an optimum x (depth t), towards the vertices' centroid (the frame's origin) as far as the
 // depth stays at least `keep` * t. The optimum is a vertex of the set of optima, which can be
-// a flat polygon or segment (a flat box's), so the optimum lies next to a face and the cone from it has a flat
-// tet there; measured on 101 default runs (see the README), keeping 90 % of the depth gave a
+// a flat polygon or segment (a flat box's), so the optimum lies next to a face and the cone
+// from it has a flat tet there; measured on 101 default runs (see the README), keeping 90 % of the depth gave a
 // higher mean radius ratio on 77 and fewer tets under 10 degrees on 71 (worse on 11 and 7).
 constexpr double KeptDepth = 0.9;
 
@@ -368,5 +369,25 @@ bool KernelCentre(
   }
   return CentreFrom(
     points, faces, origin, scale, normals, offsets, x, minimumDepth, centre);
+}
+
+double ConeQuality(
+  const std::vector<Vec3>& points, const std::vector<Tri>& faces, const Vec3& apex, Id skip)
+{
+  double worst = 1.0;
+  for (const Tri& f : faces)
+  {
+    if (f[0] == skip || f[1] == skip || f[2] == skip)
+    {
+      continue;
+    }
+    const Vec3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
+    if (exact::Orient3D(a, b, c, apex) <= 0)
+    {
+      return -1.0;
+    }
+    worst = std::min(worst, RadiusRatio(a, b, c, apex));
+  }
+  return worst;
 }
 }

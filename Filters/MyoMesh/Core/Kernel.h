@@ -19,6 +19,12 @@ namespace myomesh
 bool KernelCentre(const std::vector<Vec3>& points, const std::vector<Tri>& faces, Vec3& centre,
   double minimumDepth = 1e-3);
 
+// The worst radius ratio of the cone from `apex` over `faces` (facing in), -1 when one of its
+// tets would not be strictly positive (exact). Faces with vertex `skip` are left out: the cone
+// from one of the polyhedron's own vertices, where those would be flat.
+double ConeQuality(
+  const std::vector<Vec3>& points, const std::vector<Tri>& faces, const Vec3& apex, Id skip = -1);
+
 // An upper bound, found in doubles, on the depth t* = max { t : n_i . x - t >= b_i, t <= 1 } over
 // x (unit normals n_i), good to the rounding of a small simplex times |(x*, t*)| (so a bound
 // where |x*| <= 1, as for a kernel point of a closed polyhedron in KernelCentre's frame, and

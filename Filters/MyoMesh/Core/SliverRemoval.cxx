@@ -60,22 +60,12 @@ public:
   }
 
 private:
-  // The smallest radius ratio of the cone from `point` over `faces`, -1 when a tet would not be
-  // positive. With the point seeing every face, the cone covers the cavity exactly once (the
-  // faces' solid angles add up to a whole sphere at most once, the cavity being a union of tets).
+  // With the point seeing every face (ConeQuality > 0), the cone covers the cavity exactly once
+  // (the faces' solid angles add up to a whole sphere at most once, the cavity being a union of
+  // tets).
   double ConeQuality(const std::vector<Tri>& faces, const Vec3& point) const
   {
-    double worst = 1.0;
-    for (const Tri& f : faces)
-    {
-      const Vec3 &a = this->P[f[0]], &b = this->P[f[1]], &c = this->P[f[2]];
-      if (exact::Orient3D(a, b, c, point) <= 0)
-      {
-        return -1.0;
-      }
-      worst = std::min(worst, RadiusRatio(a, b, c, point));
-    }
-    return worst;
+    return myomesh::ConeQuality(this->P, faces, point);
   }
 
   double WorstOf(const std::vector<Id>& cavity) const
