@@ -755,6 +755,9 @@ void WriteData(vtkDataObject* data, const std::string& path, bool unstructured)
     // zlib's fastest level: the default (5) spent 6 % of the shared ico-xl's whole run
     // compressing, for files only a few percent smaller.
     xml->SetCompressionLevel(1);
+    // Raw appended data, as ParaView writes it: base64 made the shared ico-xl's file a third
+    // larger (8.5 MB against 6.4) and its writing a quarter slower.
+    xml->EncodeAppendedDataOff();
     write = [xml]() { return xml->Write(); };
     writer = xml;
   }

@@ -650,9 +650,12 @@ def ratios(by, mine):
     if m and t and m["status"] == "ok" and t["status"] == "ok" and m.get("tets") and t.get("tets"):
         ratio = lambda a, b: a / b if b else float("inf")  # noqa: E731
         lines.append("")
-        lines.append(label + " / TetGen -pY: RR p01 %.3gx (goal >= 5x), RR mean %.3f vs %.3f (%s), tets/s %.3gx "
+        # A radius ratio is at most 1 (the regular tet), so where TetGen's p01 is above 0.2 no
+        # mesh of any kind reaches 5x it; the line says so rather than leave it as a miss.
+        p01_goal = "goal >= 5x" if 5 * t["rr_p01"] <= 1 else "goal >= 5x: unattainable, 5 x %.3f > 1" % t["rr_p01"]
+        lines.append(label + " / TetGen -pY: RR p01 %.3gx (%s), RR mean %.3f vs %.3f (%s), tets/s %.3gx "
                      "(goal >= 3x), peak memory %.2fx (goal <= 1)" % (
-                         ratio(m["rr_p01"], t["rr_p01"]), m["rr_mean"], t["rr_mean"],
+                         ratio(m["rr_p01"], t["rr_p01"]), p01_goal, m["rr_mean"], t["rr_mean"],
                          "above" if m["rr_mean"] > t["rr_mean"] else "NOT above",
                          ratio(m["tets"] / m["seconds"], t["tets"] / t["seconds"]), ratio(m["peak_mb"], t["peak_mb"])))
         if "seconds" in m.get("myomesh_json", {}):
