@@ -116,6 +116,7 @@ def staggered_lv(rs, rl, z_base, around, rings):
     from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
     u_base = math.acos(z_base / rl)
     points = vtkPoints()
+    points.SetDataTypeToDouble()
     points.InsertNextPoint(0.0, 0.0, -rl)
     for i in range(1, rings + 1):
         u = math.pi + (u_base - math.pi) * i / rings
@@ -140,6 +141,30 @@ def staggered_lv(rs, rl, z_base, around, rings):
     surface.SetPoints(points)
     surface.SetPolys(cells)
     return surface
+
+
+def moved(surface, fraction, seed):
+    """The surface with every point moved at random, in each coordinate by up to `fraction` of
+    the mean length of the edges it starts (in its triangles' order), in doubles."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    p = vtk_to_numpy(surface.GetPoints().GetData()).astype(float)
+    t = vtk_to_numpy(surface.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    total, count = np.zeros(len(p)), np.zeros(len(p))
+    for triangle in t:
+        for k in range(3):
+            total[triangle[k]] += np.linalg.norm(p[triangle[k]] - p[triangle[(k + 1) % 3]])
+            count[triangle[k]] += 1
+    step = fraction * (total / np.maximum(count, 1))
+    p = p + np.random.default_rng(seed).uniform(-1, 1, p.shape) * step[:, None]
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(p), deep=True))
+    result = vtkPolyData()
+    result.SetPoints(points)
+    result.SetPolys(surface.GetPolys())
+    return result
 
 
 def sphere(radius, center=(0.0, 0.0, 0.0), theta=16, phi=10):
@@ -371,12 +396,14 @@ def mode_phantom_default(myomesh, workdir):
               "the Delaunay start")
         check(summary.get("UnrecoveredShellEdges") == 0, "the phantom left shell edges unrecovered")
     # A work budget too small for any run that needs the front: a staggered LV with 8 points
-    # per ring, whose Delaunay cells miss shell edges the recovery does not put back, also on the
-    # turned coordinates of the last variants (UV spheres served here until the recovery learnt
-    # to flip in the plane of their rings): every variant fails, the tool says why, and no mesh.
+    # per ring and 25 rings, moved at random by up to 3 % of its edges, whose Delaunay cells miss
+    # shell edges the recovery does not put back, also on the turned coordinates of the last
+    # variants (UV spheres served here until the recovery learnt to flip in the plane of their
+    # rings, the unmoved staggered 8 x 31 until it learnt to cone a pinched patch): every variant
+    # fails, the tool says why, and no mesh.
     endo, epi = os.path.join(workdir, "budget-endo.vtp"), os.path.join(workdir, "budget-epi.vtp")
-    write_polydata(staggered_lv(7.0, 17.0, 5.0, 8, 31), endo)
-    write_polydata(staggered_lv(10.0, 20.0, 5.0, 8, 33), epi)
+    write_polydata(moved(staggered_lv(7.0, 17.0, 5.0, 8, 25), 0.03, 1), endo)
+    write_polydata(moved(staggered_lv(10.0, 20.0, 5.0, 8, 27), 0.03, 2), epi)
     output = os.path.join(workdir, "budget.vtu")
     result = run(myomesh, ["--endo", endo, "--epi", epi, "--max-tests-per-face", "1", "-o", output],
                  workdir)

@@ -51,6 +51,7 @@
 #include "OutsidePoints.h"
 #include "Predicates.h"
 #include "Quality.h"
+#include "ShellParity.h"
 #include "VectorMath.h"
 #include "TetComplex.h"
 #include "TetReplacement.h"
@@ -1050,6 +1051,26 @@ public:
   // Sorted, searched only where an edge or face is missing: hash sets of them were a twentieth
   // of the Delaunay start on land-xl, nearly all of it in filling them.
   std::vector<FaceKey> ShellFaces;
+  // Made at the first call of Sides (few recoveries need them): the sides of the shell, and the
+  // shell faces' ids in the order of their keys (ShellFaceTurnedOver).
+  std::unique_ptr<ShellParity> Parity;
+  std::vector<Id> ShellFaceIds;
+  const ShellParity& Sides()
+  {
+    if (!this->Parity)
+    {
+      this->Parity =
+        std::make_unique<ShellParity>(this->All, static_cast<std::size_t>(this->ShellPoints), this->Faces);
+      this->ShellFaceIds.resize(this->Faces.size());
+      for (std::size_t f = 0; f < this->Faces.size(); ++f)
+      {
+        this->ShellFaceIds[f] = static_cast<Id>(f);
+      }
+      std::sort(this->ShellFaceIds.begin(), this->ShellFaceIds.end(),
+        [this](Id f, Id g) { return FaceKey(this->Faces[f]) < FaceKey(this->Faces[g]); });
+    }
+    return *this->Parity;
+  }
   std::vector<EdgeKey> ShellEdges;
   bool IsShellFace(const FaceKey& key) const
   {
@@ -1072,6 +1093,9 @@ public:
   static constexpr std::size_t MaximumPatchCavity = 256;
   static constexpr std::size_t MaximumPatchFaces = 16;
   static constexpr int MaximumPatchRounds = 4;
+  static constexpr int MaximumPinchRounds = 4;
+  static constexpr std::size_t MaximumStarTries = 16;
+  static constexpr std::size_t MaximumStarGrowth = 256;
   static constexpr std::size_t MaximumPairTries = 12;
   static constexpr int MaximumPasses = 4;
 
@@ -1150,6 +1174,26 @@ private:
   // patch vertices only is on the side `patchOnlySide`, or where 0, on its centre's.
   bool ReplaceInsideOfCut(const std::vector<Tri>& patch, std::vector<Id> removed,
     std::set<EdgeKey> outline, int patchOnlySide);
+  // Where the cut does not split the patch's cavity cleanly (on the staggered 8 x 31 LV its
+  // tets met kept ones along an edge, and the sides by their vertices' planes did not agree):
+  // its faces sorted by the exact parity test (ShellParity), the tets around an edge where the
+  // cavity is pinched added to it (a few rounds), and the inside side filled as above.
+  bool ReplaceInsideBySides(const std::vector<Tri>& patch, std::vector<Id> removed);
+  // The closed surface `inside` (the patch's side in the shell, facing in) filled from its own
+  // vertices, else from new points, growing by up to two layers, and put in place of `removed`.
+  bool FillInside(const std::vector<Tri>& patch, std::vector<Tri>& inside, std::vector<Id>& removed);
+  // Whether g (a shell face) is one of the shell's faces turned over.
+  bool ShellFaceTurnedOver(const Tri& g);
+  // The closed surface `inside` (facing in) coned from one new point inside the shell, once the
+  // kept tets beyond each face it does not see have joined the part (never across a shell face,
+  // at most MaximumStarGrowth of them); it and they replace `removed`. The cone covers the part
+  // once: every face faces the point, and the part is a union of tets.
+  bool GrowToStar(const std::vector<Tri>& inside, const std::vector<Id>& removed);
+  // The live tets, not in `region` (sorted), around an edge that `surface` (the region's, facing
+  // in) does not use once each way: where the region is pinched, or would be.
+  std::vector<Id> AroundPinches(const std::vector<Tri>& surface, const std::vector<Id>& region);
+  // The live tet with face f that is not in `region` (sorted), or -1.
+  Id Beyond(const Tri& f, const std::vector<Id>& region);
   // The live tets whose interior meets one of `faces` (sorted); false when there are more than
   // `limit`.
   bool Meeting(const std::vector<Tri>& faces, std::size_t limit, std::vector<Id>& found);
@@ -2352,7 +2396,7 @@ bool RecoveredTriangulation::Impl::RecoverPatch(const std::vector<Id>& patch)
   {
     return false;
   }
-  return this->ReplaceInsideOfCut(faces, removed, {}, 0);
+  return this->ReplaceInsideOfCut(faces, removed, {}, 0) || this->ReplaceInsideBySides(faces, removed);
 }
 
 bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
@@ -2487,6 +2531,13 @@ bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
   {
     return false;
   }
+  return this->FillInside(patch, inside, removed);
+}
+
+bool RecoveredTriangulation::Impl::FillInside(
+  const std::vector<Tri>& patch, std::vector<Tri>& inside, std::vector<Id>& removed)
+{
+  const std::vector<Tri> start = inside;
   // Filled as it is, else with the tets next to it inside (one layer, then two), as in
   // FillBeyondSliver.
   std::vector<Id> grown;
@@ -2527,7 +2578,310 @@ bool RecoveredTriangulation::Impl::ReplaceInsideOfCut(
       return true;
     }
   }
+  // None of that: one new point, and the kept tets (inside the shell) beyond every face it does
+  // not see join the part until it sees them all.
+  return this->GrowToStar(start, removed);
+}
+
+bool RecoveredTriangulation::Impl::ReplaceInsideBySides(
+  const std::vector<Tri>& patch, std::vector<Id> removed)
+{
+  std::vector<FaceKey> patchKeys;
+  for (const Tri& q : patch)
+  {
+    patchKeys.push_back(FaceKey(q));
+  }
+  for (int round = 0; round <= MaximumPinchRounds; ++round)
+  {
+    // The cavity's faces, facing in, each on one side of the shell: a face of a kept tet lies
+    // wholly on one side (only the patch's faces are missing here, and no kept tet meets them),
+    // so three points of it must agree; a face at a hole is outside; a shell face is inside when
+    // it faces the cavity against its own orientation (out of the shell).
+    std::vector<Tri> inside;
+    for (Id r : removed)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const Tri f = OutwardFace(this->Mesh.T[r], i);
+        const Id n = this->Mesh.N[r][i];
+        const FaceKey key(f);
+        const bool shell = this->IsShellFace(key);
+        if (std::binary_search(removed.begin(), removed.end(), n))
+        {
+          if (shell && std::find(patchKeys.begin(), patchKeys.end(), key) == patchKeys.end())
+          {
+            return false;
+          }
+          continue;
+        }
+        const Tri g{ f[0], f[2], f[1] };
+        int side = 0;
+        if (shell)
+        {
+          side = this->ShellFaceTurnedOver(g) ? -1 : 1;
+        }
+        else if (n < 0)
+        {
+          side = 1;
+        }
+        else
+        {
+          for (const Vec3& w : { Vec3{ 1.0 / 3, 1.0 / 3, 1.0 / 3 }, Vec3{ 0.6, 0.3, 0.1 }, Vec3{ 0.1, 0.6, 0.3 } })
+          {
+            Vec3 p;
+            for (int k = 0; k < 3; ++k)
+            {
+              p[k] = w[0] * this->All[g[0]][k] + w[1] * this->All[g[1]][k] + w[2] * this->All[g[2]][k];
+            }
+            const int s = this->Sides().Side(p);
+            if (s == 0 || (side != 0 && s != side))
+            {
+              return false;
+            }
+            side = s;
+          }
+        }
+        if (side < 0)
+        {
+          for (Id v : g)
+          {
+            if (this->Corner(v))
+            {
+              return false;
+            }
+          }
+          inside.push_back(g);
+        }
+      }
+    }
+    for (const Tri& q : patch)
+    {
+      inside.push_back({ q[0], q[2], q[1] });
+    }
+    // Where the removed tets meet the kept ones only along an edge (the cavity pinched there),
+    // that edge has two pairs of faces: the tets around it join the cavity.
+    const std::vector<Id> more = this->AroundPinches(inside, removed);
+    if (more.empty())
+    {
+      return ClosedSurface(inside) && this->FillInside(patch, inside, removed);
+    }
+    removed.insert(removed.end(), more.begin(), more.end());
+    std::sort(removed.begin(), removed.end());
+    removed.erase(std::unique(removed.begin(), removed.end()), removed.end());
+    if (removed.size() > MaximumPatchCavity)
+    {
+      return false;
+    }
+  }
   return false;
+}
+
+bool RecoveredTriangulation::Impl::GrowToStar(const std::vector<Tri>& inside, const std::vector<Id>& removed)
+{
+  auto fixed = [this](const Tri& f) { return this->IsShellFace(FaceKey(f)); };
+  auto centroid = [this](Id t) {
+    const Tet& k = this->Mesh.T[t];
+    Vec3 p;
+    for (int i = 0; i < 3; ++i)
+    {
+      p[i] = (this->All[k[0]][i] + this->All[k[1]][i] + this->All[k[2]][i] + this->All[k[3]][i]) / 4.0;
+    }
+    return p;
+  };
+  auto sees = [this](const Tri& f, const Vec3& p) {
+    return exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], p) > 0;
+  };
+  // Points to try: the removed tets' centroids and those of the tets beyond the part's faces,
+  // each inside the shell and seeing every shell face of the part (those cannot move).
+  std::vector<Id> from = removed;
+  for (const Tri& f : inside)
+  {
+    if (!fixed(f))
+    {
+      const Id t = this->Beyond(f, removed);
+      if (t >= 0)
+      {
+        from.push_back(t);
+      }
+    }
+  }
+  std::vector<Vec3> tries;
+  for (Id t : from)
+  {
+    const Vec3 p = centroid(t);
+    bool ok = true;
+    for (const Tri& f : inside)
+    {
+      ok = ok && (!fixed(f) || sees(f, p));
+    }
+    if (ok && this->Sides().Side(p) < 0)
+    {
+      tries.push_back(p);
+    }
+    if (tries.size() == MaximumStarTries)
+    {
+      break;
+    }
+  }
+  for (const Vec3& p : tries)
+  {
+    std::vector<Tri> surface = inside;
+    std::vector<Id> region = removed;
+    std::vector<Id> added; // the tets that joined, in order
+    bool failed = false;
+    for (;;)
+    {
+      // A shell face p does not see stays: the kernel of the grown part may still be there.
+      const auto blind = std::find_if(
+        surface.begin(), surface.end(), [&](const Tri& f) { return !fixed(f) && !sees(f, p); });
+      std::vector<Id> join;
+      if (blind == surface.end())
+      {
+        // Seen all round; where the part is pinched at an edge, its tets there join too (they
+        // may bring faces p does not see).
+        join = this->AroundPinches(surface, region);
+        if (join.empty())
+        {
+          break;
+        }
+      }
+      else
+      {
+        join.push_back(this->Beyond(*blind, region));
+      }
+      for (Id t : join)
+      {
+        // Only tets inside the shell: one at a pinch may lie beyond it, touching along the edge.
+        if (t < 0 || added.size() == MaximumStarGrowth || !this->Usable(t) ||
+          this->Sides().Side(centroid(t)) >= 0)
+        {
+          failed = true;
+          break;
+        }
+        // t's faces facing into t: one the part has (facing out of t) closes, the others open.
+        for (int i = 0; i < 4 && !failed; ++i)
+        {
+          const Tri out = OutwardFace(this->Mesh.T[t], i);
+          const Tri in{ out[0], out[2], out[1] };
+          const auto there = std::find_if(surface.begin(), surface.end(),
+            [&](const Tri& g) { return FaceKey(g) == FaceKey(out); });
+          if (there != surface.end())
+          {
+            surface.erase(there);
+          }
+          else
+          {
+            failed = this->Corner(in[0]) || this->Corner(in[1]) || this->Corner(in[2]) ||
+              (this->IsShellFace(FaceKey(in)) && !this->ShellFaceTurnedOver(in));
+            surface.push_back(in);
+          }
+        }
+        region.push_back(t);
+        std::sort(region.begin(), region.end());
+        added.push_back(t);
+      }
+      if (failed)
+      {
+        break;
+      }
+    }
+    if (failed || !ClosedSurface(surface))
+    {
+      continue;
+    }
+    Vec3 apex = p;
+    if (!std::all_of(surface.begin(), surface.end(), [&](const Tri& f) { return sees(f, p); }) &&
+      !KernelCentre(this->All, surface, apex))
+    {
+      continue;
+    }
+    const Id s = static_cast<Id>(this->All.size());
+    std::vector<Tet> cone;
+    for (const Tri& f : surface)
+    {
+      if (RadiusRatio(this->All[f[0]], this->All[f[1]], this->All[f[2]], apex) < FlatCone)
+      {
+        failed = true;
+        break;
+      }
+      cone.push_back(Tet{ f[0], f[1], f[2], s });
+    }
+    if (failed)
+    {
+      continue;
+    }
+    this->All.push_back(apex);
+    this->Mesh.Incident.emplace_back();
+    ++this->Stats.steinerPoints;
+    this->Mesh.Replace(region, cone);
+    return true;
+  }
+  return false;
+}
+
+Id RecoveredTriangulation::Impl::Beyond(const Tri& f, const std::vector<Id>& region)
+{
+  const Id t = this->Mesh.Find(f[0], f[1], f[2]);
+  if (t < 0)
+  {
+    return -1;
+  }
+  const Id n = this->Mesh.N[t][FaceIndexOf(this->Mesh.T[t], FaceKey(f))];
+  for (Id u : { t, n })
+  {
+    if (u >= 0 && !std::binary_search(region.begin(), region.end(), u))
+    {
+      return u;
+    }
+  }
+  return -1;
+}
+
+std::vector<Id> RecoveredTriangulation::Impl::AroundPinches(
+  const std::vector<Tri>& surface, const std::vector<Id>& region)
+{
+  std::map<std::pair<Id, Id>, int> uses;
+  for (const Tri& g : surface)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++uses[{ g[k], g[(k + 1) % 3] }];
+    }
+  }
+  std::vector<Id> more;
+  for (const auto& use : uses)
+  {
+    const auto back = uses.find({ use.first.second, use.first.first });
+    if (use.second == 1 && back != uses.end() && back->second == 1)
+    {
+      continue;
+    }
+    if (use.first.first > use.first.second && back != uses.end())
+    {
+      continue; // the pair is seen once, from its lower end
+    }
+    const Id u = use.first.first, v = use.first.second;
+    this->Mesh.Find(u, u); // drops the dead entries
+    for (Id t : this->Mesh.Incident[u])
+    {
+      if (RecoveryMesh::Has(this->Mesh.T[t], v) && !std::binary_search(region.begin(), region.end(), t) &&
+        std::find(more.begin(), more.end(), t) == more.end())
+      {
+        more.push_back(t);
+      }
+    }
+  }
+  return more;
+}
+
+bool RecoveredTriangulation::Impl::ShellFaceTurnedOver(const Tri& g)
+{
+  this->Sides();
+  const auto at = std::lower_bound(this->ShellFaceIds.begin(), this->ShellFaceIds.end(), FaceKey(g),
+    [this](Id f, const FaceKey& key) { return FaceKey(this->Faces[f]) < key; });
+  const Tri& s = this->Faces[*at];
+  // The same cyclic order is the same orientation.
+  return !((s[0] == g[0] && s[1] == g[1]) || (s[0] == g[1] && s[1] == g[2]) || (s[0] == g[2] && s[1] == g[0]));
 }
 
 bool RecoveredTriangulation::Impl::GrowPart(

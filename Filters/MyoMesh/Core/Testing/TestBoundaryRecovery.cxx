@@ -217,15 +217,48 @@ void CheckComplete(
   MYOMESH_CHECK(mesh.stats.unrecoveredEdges == 0);
 }
 
+// The surface's points moved in 3D by up to `fraction` of their mean edge, pseudo-randomly from
+// `seed` (splitmix64: the same on every machine).
+TriangleSurface Moved(TriangleSurface s, double fraction, std::uint64_t seed)
+{
+  std::vector<double> sum(s.points.size(), 0.0), count(s.points.size(), 0.0);
+  for (const Tri& t : s.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 &p = s.points[t[k]], &q = s.points[t[(k + 1) % 3]];
+      sum[t[k]] += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+      count[t[k]] += 1.0;
+    }
+  }
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      std::uint64_t z = (seed += 0x9e3779b97f4a7c15ull);
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      z ^= z >> 31;
+      const double uniform = 2.0 * static_cast<double>(z >> 11) / 9007199254740992.0 - 1.0;
+      s.points[i][k] += fraction * sum[i] / count[i] * uniform;
+    }
+  }
+  return s;
+}
+
 // A shell where some edges are not recovered: the triangulation stays consistent and the
-// mesher's front fills around them.
+// mesher's front fills around them. (Twisted ellipsoids served here until the recovery put back
+// every edge of them, 6x4 / 16x10 at the fourteenth stop and 6x4 / 20x12 at the fifteenth.)
 void CheckPartial()
 {
-  const Shell shell = TwistedShell(0.4, 6, 4, 20, 12);
+  Shell shell;
+  std::string error;
+  MYOMESH_CHECK(PrepareShell(Moved(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, 25), 0.015, 2),
+    Moved(myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, 27), 0.015, 3), shell, error));
   RecoveredTriangulation recovered(shell.points, shell.faces, {}, 0, false);
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
-  std::cout << "twisted ellipsoids (0.4) 6x4 / 20x12: " << stats.missingEdges << " missing, "
+  std::cout << "staggered LV 8x25 / 8x27 moved by 1.5 %: " << stats.missingEdges << " missing, "
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
   MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
   std::vector<Tet> tets;
@@ -256,7 +289,6 @@ void CheckPartial()
   options.method = Method::DelaunayThenFront;
   options.delaunayOutsidePoints = false;
   MeshResult mesh;
-  std::string error;
   MYOMESH_CHECK(MeshShell(shell, options, mesh, error));
   MYOMESH_CHECK(mesh.complete);
   MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
@@ -415,34 +447,6 @@ void CheckPhantom()
 }
 }
 
-// The surface's points moved in 3D by up to `fraction` of their mean edge, pseudo-randomly from
-// `seed` (splitmix64: the same on every machine).
-TriangleSurface Moved(TriangleSurface s, double fraction, std::uint64_t seed)
-{
-  std::vector<double> sum(s.points.size(), 0.0), count(s.points.size(), 0.0);
-  for (const Tri& t : s.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const Vec3 &p = s.points[t[k]], &q = s.points[t[(k + 1) % 3]];
-      sum[t[k]] += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-      count[t[k]] += 1.0;
-    }
-  }
-  for (std::size_t i = 0; i < s.points.size(); ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      std::uint64_t z = (seed += 0x9e3779b97f4a7c15ull);
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-      z ^= z >> 31;
-      const double uniform = 2.0 * static_cast<double>(z >> 11) / 9007199254740992.0 - 1.0;
-      s.points[i][k] += fraction * sum[i] / count[i] * uniform;
-    }
-  }
-  return s;
-}
 
 // LVs whose points were moved at random: every edge recovered, and then shell faces whose three
 // edges are there but not the face, each pierced by one edge of the cells (12 x 40 moved by
@@ -473,6 +477,36 @@ void CheckMovedPoints(
   MYOMESH_CHECK(ValidateMesh(mesh.points, mesh.tets, shell.faces).valid);
 }
 
+// Staggered LVs with 8 points per ring and 31 or 40 rings, refused by every variant of the mesher
+// until 2026-12-21 (TetGen -pY meshes them). Near the apex of the plain input's cells (8 x 31:
+// its 3 last missing edges) the patch step's cavity met the kept tets along an edge, and the
+// side of a face by the patch faces' planes did not agree where the patch is curved: its sides
+// are now also found by the exact parity test (ShellParity.h), the tets at a pinch joined, and a
+// part no search fills coned from one point, once the tets beyond the faces it does not see
+// have joined.
+void CheckPinchedPatches()
+{
+  Shell shell;
+  std::string error;
+  MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, 31),
+    myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, 33), shell, error));
+  RecoveredTriangulation recovered(shell.points, shell.faces, {}, 0, false);
+  std::vector<Vec3> all;
+  CheckRecovered(shell, recovered, "staggered LV 8x31 / 8x33, plain input", all);
+  MYOMESH_CHECK(recovered.Stats().recoveredPatches > 0);
+  for (int rings : { 31, 40 })
+  {
+    Shell lv;
+    MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, rings),
+      myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, rings + 2), lv, error));
+    MeshResult mesh;
+    MYOMESH_CHECK(MeshShell(lv, MesherOptions(), mesh, error));
+    MYOMESH_CHECK(mesh.complete && ValidateMesh(mesh.points, mesh.tets, lv.faces).valid);
+    std::cout << "staggered LV 8x" << rings << ": " << mesh.tets.size() << " tets in "
+              << mesh.stats.attempts << " runs\n";
+  }
+}
+
 int main()
 {
   CheckComplete(0.1, 8, 3, 16, 10, 0);
@@ -497,6 +531,7 @@ int main()
   // all cross the cells' edges, which only the patch step puts back.
   CheckMovedPoints(8, 35, 0.03, 2, true);
   CheckMovedPoints(8, 40, 0.03, 2, true);
+  CheckPinchedPatches();
   CheckPhantom();
   return myomesh_test::Failures() == 0 ? 0 : 1;
 }
