@@ -4,6 +4,7 @@
 
 #include "EdgeSplitting.h"
 #include "Improvement.h"
+#include "MeshValidation.h"
 #include "QualityRefinement.h"
 #include "SliverRemoval.h"
 #include "Smoothing.h"
@@ -1593,6 +1594,30 @@ Seeded SeedWall(const Shell& shell, const MesherOptions& options,
 }
 
 // After a successful run: the interior points for maximumEdgeLength, then the quality pass.
+// Below this radius ratio a tet's volume is within a few hundred roundings of 0 (its relative
+// error is about 1e-16): its sign in floating point is an accident of how it is computed. No
+// mesh the 101 default runs make has one (their worst: 1.1e-7).
+constexpr double RoundingFlatRadiusRatio = 1e-12;
+
+std::string FlatToRoundingError(const MeshResult& result, Id tet)
+{
+  std::string where;
+  for (Id v : result.tets[tet])
+  {
+    const Vec3& p = result.points[v];
+    char text[128];
+    std::snprintf(text, sizeof text, "%s%lld (%.17g, %.17g, %.17g)", where.empty() ? "" : ", ",
+      static_cast<long long>(v), p[0], p[1], p[2]);
+    where += text;
+  }
+  const Tet& t = result.tets[tet];
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.3g",
+    RadiusRatio(result.points[t[0]], result.points[t[1]], result.points[t[2]], result.points[t[3]]));
+  return "tetrahedron " + std::to_string(tet) + " is flat to rounding (radius ratio " + ratio +
+    ", points " + where + ") and no step mended it";
+}
+
 bool FinishMesh(const Shell& shell, const MesherOptions& options, MeshResult& result,
   std::string& error, const Stages& stages)
 {
@@ -1839,9 +1864,18 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     if (seeded == Seeded::Meshed)
     {
       result.stats.wallThickness = wall;
-      return FinishMesh(shell, options, result, error, Stages{ callbacks, 0.7, 1.0 });
+      if (!FinishMesh(shell, options, result, error, Stages{ callbacks, 0.7, 1.0 }))
+      {
+        return false;
+      }
+      const Id flat = FirstFlatToRounding(result.points, result.tets, RoundingFlatRadiusRatio);
+      if (flat < 0)
+      {
+        return true;
+      }
+      error = FlatToRoundingError(result, flat);
     }
-    runs += seeded == Seeded::Failed ? 1 : 0;
+    runs += seeded == Seeded::TooFewPoints ? 0 : 1;
   }
   std::string first;
   // A run that spends its whole work budget is thrashing, not unlucky: on land-m, before this
@@ -1917,8 +1951,24 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       result.stats.attempts = runs;
       result.stats.method = o.method;
       result.stats.wallThickness = wall;
-      return FinishMesh(shell, options, result, error,
-        quality ? Stages{ callbacks, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 });
+      if (!FinishMesh(shell, options, result, error,
+            quality ? Stages{ callbacks, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 }))
+      {
+        return false;
+      }
+      // A tet the sliver pass could not mend and that is flat to rounding: the next variant, and
+      // the error if none is left (evalmesh.py counted such tets inverted or flat).
+      const Id flat = FirstFlatToRounding(result.points, result.tets, RoundingFlatRadiusRatio);
+      if (flat < 0)
+      {
+        return true;
+      }
+      error = FlatToRoundingError(result, flat);
+      if (first.empty())
+      {
+        first = error;
+      }
+      continue;
     }
     if (error == "aborted" || (callbacks.abort && callbacks.abort()))
     {

@@ -11,6 +11,7 @@
 #include "MeshValidation.h"
 
 #include "Predicates.h"
+#include "Quality.h"
 #include "VectorMath.h"
 
 #include <algorithm>
@@ -179,6 +180,23 @@ long double CollectFaces(const std::vector<Vec3>& points, const std::vector<Tet>
   faces.Sort();
   return meshVolume6;
 }
+}
+
+Id FirstFlatToRounding(
+  const std::vector<Vec3>& points, const std::vector<Tet>& tets, double minimumRadiusRatio)
+{
+  for (Id t = 0; t < static_cast<Id>(tets.size()); ++t)
+  {
+    const Vec3 &a = points[tets[t][0]], &b = points[tets[t][1]], &c = points[tets[t][2]],
+               &d = points[tets[t][3]];
+    const Vec3 ab = Sub(b, a), ac = Sub(c, a), ad = Sub(d, a);
+    if (!(Dot(Cross(ab, ac), ad) > 0.0) || !(Dot(ab, Cross(ac, ad)) > 0.0) ||
+      !(RadiusRatio(a, b, c, d) >= minimumRadiusRatio))
+    {
+      return t;
+    }
+  }
+  return -1;
 }
 
 ValidationReport ValidateMesh(

@@ -27,6 +27,14 @@ struct ValidationReport
 ValidationReport ValidateMesh(
   const std::vector<Vec3>& points, const std::vector<Tet>& tets, const std::vector<Tri>& boundary);
 
+// The first tet flat to rounding, or -1: its radius ratio in doubles below `minimumRadiusRatio`,
+// or its volume in doubles not positive. An exactly positive tet can round to 0 or below (four
+// points of a flat base ring whose heights differ by an ulp), with the sign depending on how the
+// volume is written, and a solver or a checker that computes volumes in floating point sees it
+// flat or inverted.
+Id FirstFlatToRounding(
+  const std::vector<Vec3>& points, const std::vector<Tet>& tets, double minimumRadiusRatio);
+
 // The variant for a mesh refined after meshing (new points on the boundary): its boundary faces
 // must be a refinement of the input triangles rather than the input triangles themselves.
 struct RefinedValidationReport

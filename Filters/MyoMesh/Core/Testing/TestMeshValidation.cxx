@@ -4,6 +4,7 @@
 #include "MeshValidation.h"
 #include "Predicates.h"
 
+#include <cmath>
 #include <iostream>
 
 using namespace myomesh;
@@ -248,6 +249,33 @@ int main()
     const ValidationReport r = ValidateMesh(points, {}, boundary);
     MYOMESH_CHECK(!r.valid);
     MYOMESH_CHECK(r.missingBoundaryFaces == 12);
+  }
+
+  // Flat to rounding: the staggered 8 x 30 LV's base ring held a tet of four ring points in the
+  // plane z = 5, two of them an ulp below it. Exactly positive, so the checker above passes it;
+  // its volume in doubles is 0, so FirstFlatToRounding must not.
+  {
+    const double low = std::nextafter(5.0, 0.0);
+    const std::vector<Vec3> ring{ { 4.731, 4.731, low }, { 0.0, 9.682, 5.0 }, { 6.847, 6.847, 5.0 },
+      { 0.0, 6.69, low } };
+    Tet flat{ 0, 1, 2, 3 };
+    if (exact::Orient3D(ring[0], ring[1], ring[2], ring[3]) < 0)
+    {
+      std::swap(flat[0], flat[1]);
+    }
+    MYOMESH_CHECK(exact::Orient3D(ring[flat[0]], ring[flat[1]], ring[flat[2]], ring[flat[3]]) > 0);
+    MYOMESH_CHECK(FirstFlatToRounding(ring, { flat }, 1e-12) == 0);
+    // The cube's tets are not, whatever the threshold below their quality; one scaled to 1e-9 is
+    // flat to a threshold above its radius ratio.
+    MYOMESH_CHECK(FirstFlatToRounding(points, tets, 1e-12) == -1);
+    MYOMESH_CHECK(FirstFlatToRounding(points, tets, 0.9) >= 0);
+    std::vector<Vec3> thin = points;
+    for (Vec3& p : thin)
+    {
+      p[2] *= 1e-9;
+    }
+    MYOMESH_CHECK(FirstFlatToRounding(thin, tets, 1e-12) == -1);
+    MYOMESH_CHECK(FirstFlatToRounding(thin, tets, 1e-6) >= 0);
   }
   return MYOMESH_TEST_RESULT();
 }
