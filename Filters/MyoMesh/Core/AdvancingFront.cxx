@@ -1593,10 +1593,10 @@ Seeded SeedWall(const Shell& shell, const MesherOptions& options,
   return error == "aborted" || (callbacks.abort && callbacks.abort()) ? Seeded::Aborted : Seeded::Failed;
 }
 
-// After a successful run: the interior points for maximumEdgeLength, then the quality pass.
-// Below this radius ratio a tet's volume is within a few hundred roundings of 0 (its relative
-// error is about 1e-16): its sign in floating point is an accident of how it is computed. No
-// mesh the 101 default runs make has one (their worst: 1.1e-7).
+// A finished mesh with a tet below this radius ratio is not returned. The flat tets the sliver
+// pass could not mend (1e-18 to 1e-32, four points in one plane up to an ulp) had volumes in
+// doubles of either sign or 0 depending on how the volume is written; at 1e-12 a sliver's is
+// still some 1e4 roundings from 0. No mesh of the 101 default runs has one (their worst: 1.1e-7).
 constexpr double RoundingFlatRadiusRatio = 1e-12;
 
 std::string FlatToRoundingError(const MeshResult& result, Id tet)
@@ -1618,6 +1618,7 @@ std::string FlatToRoundingError(const MeshResult& result, Id tet)
     ", points " + where + ") and no step mended it";
 }
 
+// After a successful run: the interior points for maximumEdgeLength, then the quality pass.
 bool FinishMesh(const Shell& shell, const MesherOptions& options, MeshResult& result,
   std::string& error, const Stages& stages)
 {
@@ -1853,6 +1854,20 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   };
   int runs = 0;
   const double wall = WallThicknessInEdges(shell);
+  std::string first;
+  // The quality pass reports its own progress (0.7-1); where its mesh is refused as flat to
+  // rounding, the next variant's must not go back below what it showed.
+  MesherCallbacks finishing = callbacks;
+  if (callbacks.progress && quality)
+  {
+    finishing.progress = [&](double f) {
+      if (f > shown)
+      {
+        shown = f;
+        callbacks.progress(f);
+      }
+    };
+  }
   if (quality)
   {
     const Seeded seeded = SeedWall(shell, options, meshing, callbacks, result);
@@ -1864,7 +1879,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     if (seeded == Seeded::Meshed)
     {
       result.stats.wallThickness = wall;
-      if (!FinishMesh(shell, options, result, error, Stages{ callbacks, 0.7, 1.0 }))
+      if (!FinishMesh(shell, options, result, error, Stages{ finishing, 0.7, 1.0 }))
       {
         return false;
       }
@@ -1873,11 +1888,10 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       {
         return true;
       }
-      error = FlatToRoundingError(result, flat);
+      first = FlatToRoundingError(result, flat);
     }
     runs += seeded == Seeded::TooFewPoints ? 0 : 1;
   }
-  std::string first;
   // A run that spends its whole work budget is thrashing, not unlucky: on land-m, before this
   // rule, all five front runs spent theirs (12 million candidate tests each). So after one, the
   // remaining variants of that kind (method, flat-tet acceptance, recovery and axes) are skipped (land-m: 127 s
@@ -1952,7 +1966,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       result.stats.method = o.method;
       result.stats.wallThickness = wall;
       if (!FinishMesh(shell, options, result, error,
-            quality ? Stages{ callbacks, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 }))
+            quality ? Stages{ finishing, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 }))
       {
         return false;
       }

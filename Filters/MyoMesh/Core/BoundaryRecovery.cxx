@@ -1181,13 +1181,16 @@ private:
   bool ReplaceInsideBySides(const std::vector<Tri>& patch, std::vector<Id> removed);
   // The closed surface `inside` (the patch's side in the shell, facing in) filled from its own
   // vertices, else from new points, growing by up to two layers, and put in place of `removed`.
+  // `removed` sorted. GrowToStar is the last resort on a quad's cavity too, before the edge
+  // removals that come after the cavity step: left to the patch step alone, the staggered
+  // 8 x 31's plain recovery kept 4 faces missing and its mesh took 13 runs instead of 2.
   bool FillInside(const std::vector<Tri>& patch, std::vector<Tri>& inside, std::vector<Id>& removed);
   // Whether g (a shell face) is one of the shell's faces turned over.
   bool ShellFaceTurnedOver(const Tri& g);
   // The closed surface `inside` (facing in) coned from one new point inside the shell, once the
   // kept tets beyond each face it does not see have joined the part (never across a shell face,
-  // at most MaximumStarGrowth of them); it and they replace `removed`. The cone covers the part
-  // once: every face faces the point, and the part is a union of tets.
+  // at most MaximumStarGrowth of them); it and they replace `removed` (sorted). The cone covers
+  // the part once: every face faces the point, and the part is a union of tets.
   bool GrowToStar(const std::vector<Tri>& inside, const std::vector<Id>& removed);
   // The live tets, not in `region` (sorted), around an edge that `surface` (the region's, facing
   // in) does not use once each way: where the region is pinched, or would be.
@@ -2594,9 +2597,11 @@ bool RecoveredTriangulation::Impl::ReplaceInsideBySides(
   for (int round = 0; round <= MaximumPinchRounds; ++round)
   {
     // The cavity's faces, facing in, each on one side of the shell: a face of a kept tet lies
-    // wholly on one side (only the patch's faces are missing here, and no kept tet meets them),
-    // so three points of it must agree; a face at a hole is outside; a shell face is inside when
-    // it faces the cavity against its own orientation (out of the shell).
+    // wholly on one side unless a kept tet there meets a shell face still missing elsewhere (no
+    // kept tet meets the patch's), so three points of it must agree; a face at a hole is
+    // outside; a shell face is inside when it faces the cavity against its own orientation (out
+    // of the shell). A side wrong all the same leaves a hole or an overlap that the check of
+    // the recovered cells (Inside) refuses.
     std::vector<Tri> inside;
     for (Id r : removed)
     {
@@ -2767,6 +2772,8 @@ bool RecoveredTriangulation::Impl::GrowToStar(const std::vector<Tri>& inside, co
             [&](const Tri& g) { return FaceKey(g) == FaceKey(out); });
           if (there != surface.end())
           {
+            // A shell face of the part would end up inside it (GrowPart refuses that too).
+            failed = failed || fixed(*there);
             surface.erase(there);
           }
           else

@@ -72,8 +72,8 @@ std::vector<Vec3> OutsidePoints(const std::vector<Vec3>& points, const std::vect
     spread += s * s / static_cast<double>(points.size());
   }
   spread = std::sqrt(spread);
-  // Along +x only, as certified since the fourteenth stop (the other rays would change which
-  // candidates pass, and with them the cells).
+  // Along +x only: that ray decides which candidates pass, and with them the cells; the other
+  // rays would let others through where +x meets an edge.
   const ShellParity parity(points, points.size(), faces);
   for (double k : { 0.0, -0.5, 0.5, -1.0, 1.0, -1.5, 1.5 })
   {

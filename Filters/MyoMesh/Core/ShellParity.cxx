@@ -45,10 +45,14 @@ int Crossing(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const V
 // so a face whose box holds p is listed in p's cell; the exact tests do the rest.
 struct ShellParity::Grid
 {
+  // A face whose box spans more cells than this in y or z (a long fan triangle of a cap) is
+  // tested by every ray instead: listed in every cell it would cost up to Cells^2 entries.
+  static constexpr int MaximumSpan = 16;
   int Cells = 1;
   double Low[2]{}, Scale[2]{};
   std::vector<std::size_t> First; // CSR: faces of cell c are Ids[First[c], First[c + 1])
   std::vector<std::size_t> Ids;
+  std::vector<std::size_t> Big;
 
   int Cell(int k, double x) const
   {
@@ -124,6 +128,14 @@ int ShellParity::RaySide(const Vec3& p, int axis, int sign) const
           int y0, y1, z0, z1;
           range(f, 0, y0, y1);
           range(f, 1, z0, z1);
+          if (y1 - y0 >= Grid::MaximumSpan || z1 - z0 >= Grid::MaximumSpan)
+          {
+            if (pass == 0)
+            {
+              grid->Big.push_back(f);
+            }
+            continue;
+          }
           for (int y = y0; y <= y1; ++y)
           {
             for (int z = z0; z <= z1; ++z)
@@ -156,6 +168,13 @@ int ShellParity::RaySide(const Vec3& p, int axis, int sign) const
     for (std::size_t k = this->XRays->First[c]; k < this->XRays->First[c + 1]; ++k)
     {
       if (!test(this->XRays->Ids[k]))
+      {
+        return 0;
+      }
+    }
+    for (std::size_t f : this->XRays->Big)
+    {
+      if (!test(f))
       {
         return 0;
       }

@@ -31,6 +31,7 @@ private:
   const std::vector<Tri>& Faces;
   Vec3 Low, High;
   // Faces by the cell of their y-z box, built at the first +x ray: most callers ask many points.
+  // (So the first RaySide along +x is not safe to run from two threads at once.)
   mutable std::unique_ptr<Grid> XRays;
 };
 }

@@ -253,7 +253,7 @@ int main()
 
   // Flat to rounding: the staggered 8 x 30 LV's base ring held a tet of four ring points in the
   // plane z = 5, two of them an ulp below it. Exactly positive, so the checker above passes it;
-  // its volume in doubles is 0, so FirstFlatToRounding must not.
+  // its radius ratio (about 1e-36) is far below the threshold, so FirstFlatToRounding must not.
   {
     const double low = std::nextafter(5.0, 0.0);
     const std::vector<Vec3> ring{ { 4.731, 4.731, low }, { 0.0, 9.682, 5.0 }, { 6.847, 6.847, 5.0 },
@@ -276,6 +276,11 @@ int main()
     }
     MYOMESH_CHECK(FirstFlatToRounding(thin, tets, 1e-12) == -1);
     MYOMESH_CHECK(FirstFlatToRounding(thin, tets, 1e-6) >= 0);
+    // The volume tests alone (no radius ratio asked): a flat tet and an inverted one.
+    const std::vector<Vec3> plane{ { 0, 0, 5 }, { 1, 0, 5 }, { 0, 1, 5 }, { 1, 1, 5 } };
+    MYOMESH_CHECK(FirstFlatToRounding(plane, { Tet{ 0, 1, 2, 3 } }, 0.0) == 0);
+    MYOMESH_CHECK(FirstFlatToRounding(points, { tets[1], Tet{ tets[0][1], tets[0][0], tets[0][2], tets[0][3] } }, 0.0) == 1);
+    MYOMESH_CHECK(FirstFlatToRounding(points, tets, 0.0) == -1);
   }
   return MYOMESH_TEST_RESULT();
 }

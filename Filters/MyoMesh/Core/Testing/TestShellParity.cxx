@@ -6,7 +6,9 @@
 #include "ShellParity.h"
 #include "ShellPreparation.h"
 #include "TestShells.h"
+#include "VectorMath.h"
 
+#include <cstdint>
 #include <iostream>
 
 using namespace myomesh;
@@ -60,5 +62,38 @@ int main()
       MYOMESH_CHECK(side == -1 || side == 0);
     }
   }
+  // Rays that decide agree: the +x ray (through the grid) and the five others (every face), on
+  // points spread over the box; almost all are decided by the first.
+  std::uint64_t state = 20261221;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int decided = 0, points = 0;
+  for (int k = 0; k < 3000; ++k, ++points)
+  {
+    const Vec3 p{ -24.0 + 48.0 * next(), -24.0 + 48.0 * next(), -24.0 + 48.0 * next() };
+    int side = 0;
+    bool agree = true;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (int sign : { 1, -1 })
+      {
+        const int s = parity.RaySide(p, axis, sign);
+        agree = agree && (s == 0 || side == 0 || s == side);
+        side = side == 0 ? s : side;
+      }
+    }
+    MYOMESH_CHECK(agree);
+    decided += parity.RaySide(p, 0, 1) != 0;
+    // The truth for these spheres, away from the faces' band of radii.
+    const double r = Norm(p);
+    if (side != 0 && (r < 9.0 || (r > 10.5 && r < 18.5) || r > 20.5))
+    {
+      MYOMESH_CHECK(side == (r > 10.5 && r < 18.5 ? -1 : 1));
+    }
+  }
+  std::cout << decided << " of " << points << " random points decided by the +x ray\n";
+  MYOMESH_CHECK(decided > points * 0.99);
   return MYOMESH_TEST_RESULT();
 }
