@@ -126,7 +126,17 @@ private:
     }
     Cone best;
     best.quality = this->Quality[sliver]; // the cavity's worst cannot exceed it
-    for (double factor : { 0.15, -0.15, 0.3, -0.3, 0.5, -0.5 })
+    // A tet flat to rounding between two skinny surface triangles (a trapezoid across a
+    // staggered LV's wall, radius ratio 1e-18) lies in a thin wedge of the shell: the surface
+    // faces beside it are steep enough that 0.15 of an edge off its plane is beyond them. Points
+    // nearer the plane are tried for such tets only; for the others they added sliver points on
+    // many meshes for little gain.
+    std::vector<double> factors{ 0.15, -0.15, 0.3, -0.3, 0.5, -0.5 };
+    if (this->Quality[sliver] < NearPlaneBelow)
+    {
+      factors.insert(factors.end(), { 0.05, -0.05, 0.02, -0.02 });
+    }
+    for (double factor : factors)
     {
       Vec3 p;
       for (int k = 0; k < 3; ++k)
@@ -162,6 +172,7 @@ private:
   }
 
   static constexpr std::size_t MaximumCavity = 200;
+  static constexpr double NearPlaneBelow = 1e-6; // the mesher's flatRadiusRatio by default
 
   std::vector<Vec3>& Points; // the base class reads them, the new points go here
 };

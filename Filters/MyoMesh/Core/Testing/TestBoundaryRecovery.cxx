@@ -504,6 +504,10 @@ void CheckPinchedPatches()
     MYOMESH_CHECK(mesh.complete && ValidateMesh(mesh.points, mesh.tets, lv.faces).valid);
     std::cout << "staggered LV 8x" << rings << ": " << mesh.tets.size() << " tets in "
               << mesh.stats.attempts << " runs\n";
+    // The front's run, then the Delaunay start's. The 8 x 40's first finished meshes held a tet
+    // flat to rounding (a trapezoid across the wall, radius ratio 1e-18) that the sliver pass
+    // could not mend until it tried points nearer the sliver's plane: 13 runs before.
+    MYOMESH_CHECK(mesh.stats.attempts <= 2);
   }
 }
 
