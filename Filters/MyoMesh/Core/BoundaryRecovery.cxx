@@ -51,7 +51,7 @@
 #include "OutsidePoints.h"
 #include "Predicates.h"
 #include "Quality.h"
-#include "ShellParity.h"
+#include "ShellRows.h"
 #include "VectorMath.h"
 #include "TetComplex.h"
 #include "TetReplacement.h"
@@ -1051,16 +1051,33 @@ public:
   // Sorted, searched only where an edge or face is missing: hash sets of them were a twentieth
   // of the Delaunay start on land-xl, nearly all of it in filling them.
   std::vector<FaceKey> ShellFaces;
-  // Made at the first call of Sides (few recoveries need them): the sides of the shell, and the
+  // Made at the first call (few recoveries need them): the exact inside test (ShellRows, on a
+  // copy of the shell's points, whose box is the grid's: All has the box corners too), and the
   // shell faces' ids in the order of their keys (ShellFaceTurnedOver).
-  std::unique_ptr<ShellParity> Parity;
+  std::vector<Vec3> ShellPointsCopy;
+  std::unique_ptr<ShellRows> Rows;
   std::vector<Id> ShellFaceIds;
-  const ShellParity& Sides()
+  // +1 inside the shell, -1 outside, 0 on a shell face.
+  int SideOfShell(const Vec3& p)
   {
-    if (!this->Parity)
+    if (!this->Rows)
     {
-      this->Parity =
-        std::make_unique<ShellParity>(this->All, static_cast<std::size_t>(this->ShellPoints), this->Faces);
+      this->ShellPointsCopy.assign(this->All.begin(), this->All.begin() + this->ShellPoints);
+      // Cells about a face's size: the grid finds a row's faces; ShellRows caps their number.
+      double edges = 0.0;
+      for (const Tri& f : this->Faces)
+      {
+        edges += Norm(Sub(this->All[f[1]], this->All[f[0]]));
+      }
+      this->Rows = std::make_unique<ShellRows>(this->ShellPointsCopy, this->Faces,
+        edges / static_cast<double>(std::max<std::size_t>(this->Faces.size(), 1)));
+    }
+    return this->Rows->Side(p);
+  }
+  const std::vector<Id>& FaceIdsByKey()
+  {
+    if (this->ShellFaceIds.empty())
+    {
       this->ShellFaceIds.resize(this->Faces.size());
       for (std::size_t f = 0; f < this->Faces.size(); ++f)
       {
@@ -1069,7 +1086,7 @@ public:
       std::sort(this->ShellFaceIds.begin(), this->ShellFaceIds.end(),
         [this](Id f, Id g) { return FaceKey(this->Faces[f]) < FaceKey(this->Faces[g]); });
     }
-    return *this->Parity;
+    return this->ShellFaceIds;
   }
   std::vector<EdgeKey> ShellEdges;
   bool IsShellFace(const FaceKey& key) const
@@ -1176,7 +1193,7 @@ private:
     std::set<EdgeKey> outline, int patchOnlySide);
   // Where the cut does not split the patch's cavity cleanly (on the staggered 8 x 31 LV its
   // tets met kept ones along an edge, and the sides by their vertices' planes did not agree):
-  // its faces sorted by the exact parity test (ShellParity), the tets around an edge where the
+  // its faces sorted by the exact inside test (ShellRows), the tets around an edge where the
   // cavity is pinched added to it (a few rounds), and the inside side filled as above.
   bool ReplaceInsideBySides(const std::vector<Tri>& patch, std::vector<Id> removed);
   // The closed surface `inside` (the patch's side in the shell, facing in) filled from its own
@@ -1329,17 +1346,22 @@ private:
     return this->FillWithPoints(faces, tries, inPart, out);
   }
 
+  Vec3 Centroid(Id r) const
+  {
+    const Tet& t = this->Mesh.T[r];
+    Vec3 p;
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = (this->All[t[0]][k] + this->All[t[1]][k] + this->All[t[2]][k] + this->All[t[3]][k]) / 4.0;
+    }
+    return p;
+  }
+
   void AddCentroids(const std::vector<Id>& tets, std::vector<Vec3>& tries) const
   {
     for (Id r : tets)
     {
-      const Tet& t = this->Mesh.T[r];
-      Vec3 p;
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] = (this->All[t[0]][k] + this->All[t[1]][k] + this->All[t[2]][k] + this->All[t[3]][k]) / 4.0;
-      }
-      tries.push_back(p);
+      tries.push_back(this->Centroid(r));
     }
   }
 
@@ -1480,23 +1502,24 @@ private:
   bool ConeFromKernel(const std::vector<Tri>& faces, std::vector<Tet>& out)
   {
     Vec3 centre;
-    if (!KernelCentre(this->All, faces, centre))
+    return KernelCentre(this->All, faces, centre) && this->ConeFrom(faces, centre, out);
+  }
+
+  // The cone from the new point `apex` over `faces` (facing in), when every tet of it is positive
+  // and at least FlatCone; the point is added.
+  bool ConeFrom(const std::vector<Tri>& faces, const Vec3& apex, std::vector<Tet>& out)
+  {
+    out.clear();
+    if (ConeQuality(this->All, faces, apex) < FlatCone)
     {
       return false;
     }
     const Id s = static_cast<Id>(this->All.size());
-    out.clear();
     for (const Tri& f : faces)
     {
-      const Vec3 &a = this->All[f[0]], &b = this->All[f[1]], &c = this->All[f[2]];
-      if (RadiusRatio(a, b, c, centre) < FlatCone)
-      {
-        out.clear();
-        return false;
-      }
       out.push_back(Tet{ f[0], f[1], f[2], s });
     }
-    this->All.push_back(centre);
+    this->All.push_back(apex);
     this->Mesh.Incident.emplace_back();
     ++this->Stats.steinerPoints;
     return true;
@@ -2596,9 +2619,9 @@ bool RecoveredTriangulation::Impl::ReplaceInsideBySides(
   }
   for (int round = 0; round <= MaximumPinchRounds; ++round)
   {
-    // The cavity's faces, facing in, each on one side of the shell: a face of a kept tet lies
-    // wholly on one side unless a kept tet there meets a shell face still missing elsewhere (no
-    // kept tet meets the patch's), so three points of it must agree; a face at a hole is
+    // The cavity's faces, facing in, each on one side of the shell (-1 inside): a face of a kept
+    // tet lies wholly on one side unless a kept tet there meets a shell face still missing
+    // elsewhere (no kept tet meets the patch's), so three points of it must agree; a face at a hole is
     // outside; a shell face is inside when it faces the cavity against its own orientation (out
     // of the shell). A side wrong all the same leaves a hole or an overlap that the check of
     // the recovered cells (Inside) refuses.
@@ -2638,7 +2661,7 @@ bool RecoveredTriangulation::Impl::ReplaceInsideBySides(
             {
               p[k] = w[0] * this->All[g[0]][k] + w[1] * this->All[g[1]][k] + w[2] * this->All[g[2]][k];
             }
-            const int s = this->Sides().Side(p);
+            const int s = -this->SideOfShell(p); // -1 inside, as for the faces above
             if (s == 0 || (side != 0 && s != side))
             {
               return false;
@@ -2684,15 +2707,6 @@ bool RecoveredTriangulation::Impl::ReplaceInsideBySides(
 bool RecoveredTriangulation::Impl::GrowToStar(const std::vector<Tri>& inside, const std::vector<Id>& removed)
 {
   auto fixed = [this](const Tri& f) { return this->IsShellFace(FaceKey(f)); };
-  auto centroid = [this](Id t) {
-    const Tet& k = this->Mesh.T[t];
-    Vec3 p;
-    for (int i = 0; i < 3; ++i)
-    {
-      p[i] = (this->All[k[0]][i] + this->All[k[1]][i] + this->All[k[2]][i] + this->All[k[3]][i]) / 4.0;
-    }
-    return p;
-  };
   auto sees = [this](const Tri& f, const Vec3& p) {
     return exact::Orient3D(this->All[f[0]], this->All[f[1]], this->All[f[2]], p) > 0;
   };
@@ -2713,13 +2727,13 @@ bool RecoveredTriangulation::Impl::GrowToStar(const std::vector<Tri>& inside, co
   std::vector<Vec3> tries;
   for (Id t : from)
   {
-    const Vec3 p = centroid(t);
+    const Vec3 p = this->Centroid(t);
     bool ok = true;
     for (const Tri& f : inside)
     {
       ok = ok && (!fixed(f) || sees(f, p));
     }
-    if (ok && this->Sides().Side(p) < 0)
+    if (ok && this->SideOfShell(p) > 0)
     {
       tries.push_back(p);
     }
@@ -2758,7 +2772,7 @@ bool RecoveredTriangulation::Impl::GrowToStar(const std::vector<Tri>& inside, co
       {
         // Only tets inside the shell: one at a pinch may lie beyond it, touching along the edge.
         if (t < 0 || added.size() == MaximumStarGrowth || !this->Usable(t) ||
-          this->Sides().Side(centroid(t)) >= 0)
+          this->SideOfShell(this->Centroid(t)) <= 0)
         {
           failed = true;
           break;
@@ -2783,8 +2797,7 @@ bool RecoveredTriangulation::Impl::GrowToStar(const std::vector<Tri>& inside, co
             surface.push_back(in);
           }
         }
-        region.push_back(t);
-        std::sort(region.begin(), region.end());
+        region.insert(std::lower_bound(region.begin(), region.end(), t), t);
         added.push_back(t);
       }
       if (failed)
@@ -2796,32 +2809,14 @@ bool RecoveredTriangulation::Impl::GrowToStar(const std::vector<Tri>& inside, co
     {
       continue;
     }
-    Vec3 apex = p;
-    if (!std::all_of(surface.begin(), surface.end(), [&](const Tri& f) { return sees(f, p); }) &&
-      !KernelCentre(this->All, surface, apex))
-    {
-      continue;
-    }
-    const Id s = static_cast<Id>(this->All.size());
     std::vector<Tet> cone;
-    for (const Tri& f : surface)
+    const bool seen =
+      std::all_of(surface.begin(), surface.end(), [&](const Tri& f) { return sees(f, p); });
+    if (seen ? this->ConeFrom(surface, p, cone) : this->ConeFromKernel(surface, cone))
     {
-      if (RadiusRatio(this->All[f[0]], this->All[f[1]], this->All[f[2]], apex) < FlatCone)
-      {
-        failed = true;
-        break;
-      }
-      cone.push_back(Tet{ f[0], f[1], f[2], s });
+      this->Mesh.Replace(region, cone);
+      return true;
     }
-    if (failed)
-    {
-      continue;
-    }
-    this->All.push_back(apex);
-    this->Mesh.Incident.emplace_back();
-    ++this->Stats.steinerPoints;
-    this->Mesh.Replace(region, cone);
-    return true;
   }
   return false;
 }
@@ -2883,8 +2878,8 @@ std::vector<Id> RecoveredTriangulation::Impl::AroundPinches(
 
 bool RecoveredTriangulation::Impl::ShellFaceTurnedOver(const Tri& g)
 {
-  this->Sides();
-  const auto at = std::lower_bound(this->ShellFaceIds.begin(), this->ShellFaceIds.end(), FaceKey(g),
+  const std::vector<Id>& ids = this->FaceIdsByKey();
+  const auto at = std::lower_bound(ids.begin(), ids.end(), FaceKey(g),
     [this](Id f, const FaceKey& key) { return FaceKey(this->Faces[f]) < key; });
   const Tri& s = this->Faces[*at];
   // The same cyclic order is the same orientation.

@@ -20,7 +20,6 @@ add_library(MyoMeshCore STATIC
   Refinement.cxx
   Relocation.cxx
   ShellDiagnostics.cxx
-  ShellParity.cxx
   ShellPreparation.cxx
   ShellRows.cxx
   Smoothing.cxx

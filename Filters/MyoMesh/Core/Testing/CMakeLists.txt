@@ -25,6 +25,5 @@ myomesh_core_test(TestWallPoints)
 myomesh_core_test(TestShellRows)
 myomesh_core_test(TestKernel)
 myomesh_core_test(TestOutsidePoints)
-myomesh_core_test(TestShellParity)
 # It compares against CGAL's exact kernel, so it sees CGAL, which the core keeps private.
 target_link_libraries(Core-TestOrientFilter PRIVATE CGAL::CGAL)
