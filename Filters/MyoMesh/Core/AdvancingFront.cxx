@@ -1868,6 +1868,25 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       }
     };
   }
+  // FinishMesh, then the rule for tets flat to rounding: 1 done, 0 refused as flat (the next
+  // variant runs; `first` keeps the first such error), -1 failed.
+  const auto finish = [&](const Stages& stages) {
+    if (!FinishMesh(shell, options, result, error, stages))
+    {
+      return -1;
+    }
+    const Id flat = FirstFlatToRounding(result.points, result.tets, RoundingFlatRadiusRatio);
+    if (flat < 0)
+    {
+      return 1;
+    }
+    error = FlatToRoundingError(result, flat);
+    if (first.empty())
+    {
+      first = error;
+    }
+    return 0;
+  };
   if (quality)
   {
     const Seeded seeded = SeedWall(shell, options, meshing, callbacks, result);
@@ -1879,16 +1898,11 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     if (seeded == Seeded::Meshed)
     {
       result.stats.wallThickness = wall;
-      if (!FinishMesh(shell, options, result, error, Stages{ finishing, 0.7, 1.0 }))
+      const int finished = finish(Stages{ finishing, 0.7, 1.0 });
+      if (finished != 0)
       {
-        return false;
+        return finished > 0;
       }
-      const Id flat = FirstFlatToRounding(result.points, result.tets, RoundingFlatRadiusRatio);
-      if (flat < 0)
-      {
-        return true;
-      }
-      first = FlatToRoundingError(result, flat);
     }
     runs += seeded == Seeded::TooFewPoints ? 0 : 1;
   }
@@ -1965,22 +1979,13 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
       result.stats.attempts = runs;
       result.stats.method = o.method;
       result.stats.wallThickness = wall;
-      if (!FinishMesh(shell, options, result, error,
-            quality ? Stages{ finishing, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 }))
-      {
-        return false;
-      }
       // A tet the sliver pass could not mend and that is flat to rounding: the next variant, and
       // the error if none is left (evalmesh.py counted such tets inverted or flat).
-      const Id flat = FirstFlatToRounding(result.points, result.tets, RoundingFlatRadiusRatio);
-      if (flat < 0)
+      const int finished =
+        finish(quality ? Stages{ finishing, 0.7, 1.0 } : Stages{ callbacks, 1.0, 1.0 });
+      if (finished != 0)
       {
-        return true;
-      }
-      error = FlatToRoundingError(result, flat);
-      if (first.empty())
-      {
-        first = error;
+        return finished > 0;
       }
       continue;
     }

@@ -304,12 +304,21 @@ void CheckPartial()
 // new point); removing such a link edge recovers them all. With 8 points per ring and 19 rings
 // the last missing edge's quad borders a hole that its neighbours' recoveries left outside the
 // shell: its sliver goes into the hole (until then no variant meshed that shell either).
-void CheckStaggered(int around, int rings)
+// The staggered LV of `around` points per ring, `rings` rings on the endocardium (two more on the
+// epicardium).
+Shell StaggeredShell(int around, int rings)
 {
   Shell shell;
   std::string error;
   MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, around, rings),
     myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, around, rings + 2), shell, error));
+  return shell;
+}
+
+void CheckStaggered(int around, int rings)
+{
+  const Shell shell = StaggeredShell(around, rings);
+  std::string error;
   RecoveredTriangulation recovered(shell.points, shell.faces);
   std::vector<Vec3> all;
   CheckRecovered(shell, recovered,
@@ -331,10 +340,8 @@ void CheckStaggered(int around, int rings)
 // otherwise, and recover it all at once.
 void CheckTurnedAxes()
 {
-  Shell shell;
+  const Shell shell = StaggeredShell(8, 24);
   std::string error;
-  MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, 24),
-    myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, 26), shell, error));
   RecoveredTriangulation plain(shell.points, shell.faces, {}, 0, false);
   RecoveredTriangulation turned(shell.points, shell.faces, {}, 1, false);
   RecoveredTriangulation outside(shell.points, shell.faces);
@@ -481,24 +488,20 @@ void CheckMovedPoints(
 // until 2026-12-21 (TetGen -pY meshes them). Near the apex of the plain input's cells (8 x 31:
 // its 3 last missing edges) the patch step's cavity met the kept tets along an edge, and the
 // side of a face by the patch faces' planes did not agree where the patch is curved: its sides
-// are now also found by the exact parity test (ShellParity.h), the tets at a pinch joined, and a
+// are now also found by the exact inside test (ShellRows.h), the tets at a pinch joined, and a
 // part no search fills coned from one point, once the tets beyond the faces it does not see
 // have joined.
 void CheckPinchedPatches()
 {
-  Shell shell;
+  const Shell shell = StaggeredShell(8, 31);
   std::string error;
-  MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, 31),
-    myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, 33), shell, error));
   RecoveredTriangulation recovered(shell.points, shell.faces, {}, 0, false);
   std::vector<Vec3> all;
   CheckRecovered(shell, recovered, "staggered LV 8x31 / 8x33, plain input", all);
   MYOMESH_CHECK(recovered.Stats().recoveredPatches > 0);
   for (int rings : { 31, 40 })
   {
-    Shell lv;
-    MYOMESH_CHECK(PrepareShell(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, rings),
-      myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, rings + 2), lv, error));
+    const Shell lv = StaggeredShell(8, rings);
     MeshResult mesh;
     MYOMESH_CHECK(MeshShell(lv, MesherOptions(), mesh, error));
     MYOMESH_CHECK(mesh.complete && ValidateMesh(mesh.points, mesh.tets, lv.faces).valid);
