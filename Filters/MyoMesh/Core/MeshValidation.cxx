@@ -52,16 +52,54 @@ struct FaceUse
 // Every tetrahedron's faces sorted by vertex set, so that the uses of a face are adjacent, in
 // tetrahedron order. A map of face records, each with its own list of uses, allocated two blocks
 // per face: a tenth of the Delaunay start on the shared ico-xl, whose recovery is checked here.
+// Then one sort of all uses, still a tenth there (a million records, and a binary search of them
+// per expected boundary face). Now the uses are placed by their face's smallest vertex (two
+// passes over the tets, no copy) and each vertex's few are sorted: the same order as the one
+// sort, since the smallest vertex is the key's first.
 class FaceTable
 {
 public:
-  explicit FaceTable(const std::vector<Tet>& tets)
+  // The faces of the tets whose vertex ids are all in [0, numberOfPoints).
+  FaceTable(const std::vector<Tet>& tets, Id numberOfPoints)
     : Tets(tets)
+    , First(static_cast<std::size_t>(numberOfPoints) + 1, 0)
   {
-    this->Uses.reserve(4 * tets.size());
+    const auto valid = [numberOfPoints](const Tet& t) {
+      return std::all_of(t.begin(), t.end(), [numberOfPoints](Id v) { return v >= 0 && v < numberOfPoints; });
+    };
+    for (const Tet& t : tets)
+    {
+      if (valid(t))
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          ++this->First[static_cast<std::size_t>(Smallest(t, i)) + 1];
+        }
+      }
+    }
+    for (std::size_t v = 1; v < this->First.size(); ++v)
+    {
+      this->First[v] += this->First[v - 1];
+    }
+    this->Uses.resize(this->First.back());
+    std::vector<std::size_t> next(this->First.begin(), this->First.end() - 1);
+    for (Id tet = 0; tet < static_cast<Id>(tets.size()); ++tet)
+    {
+      if (valid(tets[tet]))
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          const Tri f = this->Face(tet, i);
+          this->Uses[next[static_cast<std::size_t>(Smallest(tets[tet], i))]++] = { Key(f), tet, i };
+        }
+      }
+    }
+    for (std::size_t v = 0; v + 1 < this->First.size(); ++v)
+    {
+      std::sort(this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v]),
+        this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v + 1]));
+    }
   }
-  void Add(Id tet, int index) { this->Uses.push_back({ Key(this->Face(tet, index)), tet, index }); }
-  void Sort() { std::sort(this->Uses.begin(), this->Uses.end()); }
 
   // f(key, first use, number of uses) for every face, in key order.
   template <typename F>
@@ -78,9 +116,12 @@ public:
       k = end;
     }
   }
+  // Uses of a face whose vertex ids are in range.
   std::size_t Count(const FaceKey& key) const
   {
-    const auto range = std::equal_range(this->Uses.begin(), this->Uses.end(), key, ByKey());
+    const auto v = static_cast<std::size_t>(key[0]);
+    const auto range = std::equal_range(this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v]),
+      this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v + 1]), key, ByKey());
     return static_cast<std::size_t>(range.second - range.first);
   }
   // The face's vertices as that tetrahedron sees it, and its vertex off the face.
@@ -93,13 +134,18 @@ private:
     bool operator()(const FaceUse& u, const FaceKey& k) const { return u.key < k; }
     bool operator()(const FaceKey& k, const FaceUse& u) const { return k < u.key; }
   };
+  static Id Smallest(const Tet& t, int i)
+  {
+    return std::min({ t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4] });
+  }
   Tri Face(Id tet, int i) const
   {
     const Tet& t = this->Tets[tet];
     return Tri{ t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4] };
   }
-  FaceKey Key(const Tri& f) const { return myomesh::Key(f[0], f[1], f[2]); }
+  static FaceKey Key(const Tri& f) { return myomesh::Key(f[0], f[1], f[2]); }
   const std::vector<Tet>& Tets;
+  std::vector<std::size_t> First; // the uses of faces whose smallest vertex is v: [First[v], First[v+1])
   std::vector<FaceUse> Uses;
 };
 
@@ -147,10 +193,10 @@ std::ostream& operator<<(std::ostream& os, const Tri& t)
 {
   return os << "(" << t[0] << "," << t[1] << "," << t[2] << ")";
 }
-// Tetrahedra: ids in range and exactly positive (counted in nonPositiveTets); their faces, keyed
-// by vertex set, into `faces`. Returns 6 times the signed mesh volume.
-long double CollectFaces(const std::vector<Vec3>& points, const std::vector<Tet>& tets,
-  FaceTable& faces, Id& nonPositiveTets, ProblemLog& log)
+// Tetrahedra: ids in range and exactly positive (counted in nonPositiveTets). Returns 6 times the
+// signed mesh volume.
+long double CheckTets(
+  const std::vector<Vec3>& points, const std::vector<Tet>& tets, Id& nonPositiveTets, ProblemLog& log)
 {
   const Id numberOfPoints = static_cast<Id>(points.size());
   auto validId = [numberOfPoints](Id id) { return id >= 0 && id < numberOfPoints; };
@@ -172,12 +218,7 @@ long double CollectFaces(const std::vector<Vec3>& points, const std::vector<Tet>
                 << ") is " << (exact::Orient3D(a, b, c, d) == 0 ? "flat" : "inverted") << "\n";
     }
     meshVolume6 += SignedVolume6(a, b, c, d);
-    for (int i = 0; i < 4; ++i)
-    {
-      faces.Add(t, i);
-    }
   }
-  faces.Sort();
   return meshVolume6;
 }
 }
@@ -209,8 +250,8 @@ ValidationReport ValidateMesh(
   auto validId = [numberOfPoints](Id id) { return id >= 0 && id < numberOfPoints; };
 
   // Tetrahedra: ids in range and exactly positive; their faces, keyed by vertex set.
-  FaceTable faces(tets);
-  const long double meshVolume6 = CollectFaces(points, tets, faces, report.nonPositiveTets, log);
+  const long double meshVolume6 = CheckTets(points, tets, report.nonPositiveTets, log);
+  const FaceTable faces(tets, static_cast<Id>(points.size()));
   report.meshVolume = static_cast<double>(meshVolume6 / 6.0L);
 
   // Expected boundary: each face once, ids in range. The enclosed volume by the divergence theorem,
@@ -399,8 +440,8 @@ RefinedValidationReport ValidateRefinedMesh(const std::vector<Vec3>& points,
   report.tets = static_cast<Id>(tets.size());
   ProblemLog log;
 
-  FaceTable faces(tets);
-  const long double meshVolume6 = CollectFaces(points, tets, faces, report.nonPositiveTets, log);
+  const long double meshVolume6 = CheckTets(points, tets, report.nonPositiveTets, log);
+  const FaceTable faces(tets, static_cast<Id>(points.size()));
   report.meshVolume = static_cast<double>(meshVolume6 / 6.0L);
 
   // The input triangles, their enclosed volume, and a uniform grid over their bounding boxes.
