@@ -36,7 +36,9 @@ set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MyoMeshCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/myomesh/core>")
-target_link_libraries(MyoMeshCore PRIVATE CGAL::CGAL)
+# Threads: independent steps run on two cores (Concurrency.h).
+find_package(Threads REQUIRED)
+target_link_libraries(MyoMeshCore PRIVATE CGAL::CGAL Threads::Threads)
 target_compile_features(MyoMeshCore PUBLIC cxx_std_17)
 install(TARGETS MyoMeshCore EXPORT MyoMesh ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 

@@ -1,6 +1,7 @@
 #include "ShellPreparation.h"
 
 #include "BaseRing.h"
+#include "Concurrency.h"
 #include "Predicates.h"
 #include "ShellDiagnostics.h"
 #include "SurfaceCleaning.h"
@@ -376,12 +377,25 @@ bool PrepareShellSteps(const TriangleSurface& endocardium, const TriangleSurface
   Shell& shell, std::string& error, PreparationStats* stats)
 {
   Wall endo, epi;
-  if (!PrepareTopology(endocardium, "endocardium", endo, error) ||
-    !PrepareTopology(epicardium, "epicardium", epi, error) ||
+  // The two walls' own steps, and the two checks between them, are independent: each pair runs
+  // on two cores (a tenth of the shared ico-xl's run on one). The error is the one the steps
+  // would give one after the other: the first pair's, the endocardium's before the epicardium's.
+  const auto both = [&error](const auto& first, const auto& second) {
+    bool firstOk = false, secondOk = false;
+    std::string firstError, secondError;
+    RunBoth([&] { firstOk = first(firstError); }, [&] { secondOk = second(secondError); });
+    error = !firstOk ? firstError : secondError;
+    return firstOk && secondOk;
+  };
+  if (!both([&](std::string& e) { return PrepareTopology(endocardium, "endocardium", endo, e); },
+        [&](std::string& e) { return PrepareTopology(epicardium, "epicardium", epi, e); }) ||
     !CheckBoundaryLoops(endo, epi, error) || !CheckNotIdentical(endo, epi, error) ||
-    !CheckSelfIntersection(endo, error) || !CheckSelfIntersection(epi, error) ||
-    !OrientOutwards(endo, error) || !OrientOutwards(epi, error) ||
-    !CheckNoCrossing(endo, epi, error) || !CheckNesting(endo, epi, error))
+    !both([&](std::string& e) { return CheckSelfIntersection(endo, e); },
+      [&](std::string& e) { return CheckSelfIntersection(epi, e); }) ||
+    !both([&](std::string& e) { return OrientOutwards(endo, e); },
+      [&](std::string& e) { return OrientOutwards(epi, e); }) ||
+    !both([&](std::string& e) { return CheckNoCrossing(endo, epi, e); },
+      [&](std::string& e) { return CheckNesting(endo, epi, e); }))
   {
     return false;
   }
