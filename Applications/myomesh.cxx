@@ -18,18 +18,12 @@
 #include "vtkImageData.h"
 #include "vtkLogger.h"
 #include "vtkMatrix4x4.h"
-#include "vtkMetaImageReader.h"
-#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
 #include "vtkPointData.h"
-#include "vtkOBJReader.h"
 #include "vtkOutputWindow.h"
-#include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
 #include "vtkPolyDataWriter.h"
-#include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridWriter.h"
@@ -41,6 +35,8 @@
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 #include "vtkXMLWriter.h"
+
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cctype>
@@ -597,6 +593,48 @@ void CheckReadable(const std::string& path, const std::string& what)
     throw RunError("the " + what + " file '" + path + "' is empty");
 }
 
+// A reader from the optional readers' module (myomesh_readers.cxx), which is loaded with the
+// first file that needs it: STL, OBJ and PLY surfaces, MetaImage, NRRD and NIfTI images. The .vtp,
+// .vtk and .vti readers are linked. The module is found like the libraries, through the
+// executable's RUNPATH (lib/ next to bin/).
+vtkSmartPointer<vtkAlgorithm> NewOptionalReader(const char* kind, const std::string& path)
+{
+  static void* module = nullptr;
+  static std::string loadError;
+  if (!module && loadError.empty())
+  {
+    module = dlopen(MYOMESH_READERS_MODULE, RTLD_NOW | RTLD_LOCAL);
+    if (!module)
+    {
+      const char* why = dlerror();
+      loadError = why ? why : "unknown error";
+    }
+  }
+  using NewReader = vtkAlgorithm* (*)(const char*, const char*);
+  const auto newReader =
+    module ? reinterpret_cast<NewReader>(dlsym(module, "myomesh_new_reader")) : nullptr;
+  if (!newReader)
+  {
+    throw RunError("cannot read '" + path + "': the readers module " MYOMESH_READERS_MODULE
+      " could not be loaded (" + (module ? "no myomesh_new_reader in it" : loadError) + ")");
+  }
+  vtkAlgorithm* reader = newReader(kind, path.c_str());
+  if (!reader)
+  {
+    throw RunError(std::string("cannot read '") + path + "': no " + kind + " reader");
+  }
+  return vtkSmartPointer<vtkAlgorithm>::Take(reader);
+}
+
+// The NIfTI reader's sform, else its qform (row-major), from the same module; false if neither.
+bool NiftiMatrix(vtkAlgorithm* reader, double m[16])
+{
+  void* module = dlopen(MYOMESH_READERS_MODULE, RTLD_NOW | RTLD_LOCAL | RTLD_NOLOAD);
+  using Matrix = bool (*)(vtkAlgorithm*, double*);
+  const auto matrix = module ? reinterpret_cast<Matrix>(dlsym(module, "myomesh_nifti_matrix")) : nullptr;
+  return matrix && matrix(reader, m);
+}
+
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, const std::string& what)
 {
   CheckReadable(path, what);
@@ -617,23 +655,9 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, const std::str
       throw RunError("the " + what + " '" + path + "' is not a legacy VTK polydata file");
     reader = r;
   }
-  else if (extension == ".stl")
+  else // .stl, .ply or .obj; the extension was checked with the command line
   {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else // .obj; the extension was checked with the command line
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = NewOptionalReader(extension.c_str() + 1, path);
   }
 
   vtkNew<MessageCollector> messages, executiveMessages;
@@ -666,7 +690,7 @@ vtkSmartPointer<vtkImageData> ReadPerfusion(const std::string& path)
     return lower.size() > e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0;
   };
   vtkSmartPointer<vtkAlgorithm> reader;
-  vtkNIFTIImageReader* nifti = nullptr;
+  bool nifti = false;
   if (endsWith(".vti"))
   {
     auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
@@ -675,22 +699,16 @@ vtkSmartPointer<vtkImageData> ReadPerfusion(const std::string& path)
   }
   else if (endsWith(".mha") || endsWith(".mhd"))
   {
-    auto r = vtkSmartPointer<vtkMetaImageReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = NewOptionalReader("mha", path);
   }
   else if (endsWith(".nrrd") || endsWith(".nhdr"))
   {
-    auto r = vtkSmartPointer<vtkNrrdReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = NewOptionalReader("nrrd", path);
   }
   else
   {
-    auto r = vtkSmartPointer<vtkNIFTIImageReader>::New();
-    r->SetFileName(path.c_str());
-    nifti = r;
-    reader = r;
+    reader = NewOptionalReader("nifti", path);
+    nifti = true;
   }
   vtkNew<MessageCollector> messages, executiveMessages;
   messages->Observe(reader);
@@ -704,24 +722,23 @@ vtkSmartPointer<vtkImageData> ReadPerfusion(const std::string& path)
     image->ShallowCopy(read);
   if (image->GetNumberOfPoints() == 0 || !image->GetPointData()->GetScalars())
     throw RunError("the perfusion image '" + path + "' is empty");
-  if (nifti)
+  double m[16];
+  if (nifti && NiftiMatrix(reader, m))
   {
-    vtkMatrix4x4* m = nifti->GetSFormMatrix() ? nifti->GetSFormMatrix() : nifti->GetQFormMatrix();
-    if (m)
-    {
-      // world = M (origin + index * spacing); the reader's origin is the data origin.
-      double o[3];
-      image->GetOrigin(o);
-      const double in[4] = { o[0], o[1], o[2], 1.0 };
-      double out[4];
-      m->MultiplyPoint(in, out);
-      image->SetOrigin(out[0], out[1], out[2]);
-      double d[9];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          d[3 * i + j] = m->GetElement(i, j);
-      image->SetDirectionMatrix(d);
-    }
+    // world = M (origin + index * spacing); the reader's origin is the data origin.
+    vtkNew<vtkMatrix4x4> matrix;
+    matrix->DeepCopy(m);
+    double o[3];
+    image->GetOrigin(o);
+    const double in[4] = { o[0], o[1], o[2], 1.0 };
+    double out[4];
+    matrix->MultiplyPoint(in, out);
+    image->SetOrigin(out[0], out[1], out[2]);
+    double d[9];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        d[3 * i + j] = matrix->GetElement(i, j);
+    image->SetDirectionMatrix(d);
   }
   return image;
 }

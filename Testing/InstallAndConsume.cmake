@@ -27,6 +27,7 @@ set(expected
   "include/myomesh/vtkLeftVentricleSource.h"
   "include/myomesh/MyoMeshFiltersModule.h"
   "${LIBDIR}/libMyoMeshFilters.so"
+  "${LIBDIR}/libMyoMeshReaders.so"
   "${LIBDIR}/cmake/MyoMesh/MyoMeshConfig.cmake"
   "${LIBDIR}/cmake/MyoMesh/MyoMeshConfigVersion.cmake"
   "${LIBDIR}/cmake/MyoMesh/MyoMesh-targets.cmake"
@@ -61,6 +62,34 @@ endif ()
 step("installed myomesh --phantom"
   COMMAND "${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH
     "${prefix}/bin/myomesh" --phantom -o "${WORK_DIR}/cli.vtu")
+# STL goes through the readers' module, which the installed tool loads from the prefix: two
+# nested tetrahedra, as ASCII STL.
+function(write_tetrahedron_stl path scale shift)
+  set(v0 "${shift} ${shift} ${shift}")
+  math(EXPR far "${shift} + ${scale}")
+  set(v1 "${far} ${shift} ${shift}")
+  set(v2 "${shift} ${far} ${shift}")
+  set(v3 "${shift} ${shift} ${far}")
+  set(text "solid tet\n")
+  foreach (face "v0;v2;v1" "v0;v1;v3" "v0;v3;v2" "v1;v2;v3")
+    string(APPEND text "facet normal 0 0 0\nouter loop\n")
+    foreach (corner IN LISTS face)
+      string(APPEND text "vertex ${${corner}}\n")
+    endforeach ()
+    string(APPEND text "endloop\nendfacet\n")
+  endforeach ()
+  string(APPEND text "endsolid tet\n")
+  file(WRITE "${path}" "${text}")
+endfunction()
+write_tetrahedron_stl("${WORK_DIR}/endo.stl" 3 2)
+write_tetrahedron_stl("${WORK_DIR}/epi.stl" 12 0)
+step("installed myomesh reads STL"
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH
+    "${prefix}/bin/myomesh" --endo "${WORK_DIR}/endo.stl" --epi "${WORK_DIR}/epi.stl"
+    -o "${WORK_DIR}/stl.vtu")
+if (NOT EXISTS "${WORK_DIR}/stl.vtu")
+  message(FATAL_ERROR "the installed myomesh wrote no ${WORK_DIR}/stl.vtu from STL")
+endif ()
 
 if (WRAP_PYTHON)
   # The installed package and the installed library behind it (not the build tree's).
