@@ -10,8 +10,6 @@
 #include "TetComplex.h"
 
 #include <algorithm>
-#include <map>
-#include <set>
 
 namespace myomesh
 {
@@ -346,11 +344,15 @@ public:
   // vertex on its faces (none would be lost) and every edge of them bounding exactly two.
   bool CavityFaces(const std::vector<Id>& cavity, std::vector<Tri>& faces) const
   {
+    // Sorted lists rather than sets and maps: a cavity has a few dozen faces, and the node
+    // allocations were a sixteenth of the shared land-xl's run (the sliver pass asks this for
+    // every cavity it tries).
     faces.clear();
-    std::set<Id> vertices;
+    std::vector<Id>& vertices = this->ScratchVertices;
+    vertices.clear();
     for (Id c : cavity)
     {
-      vertices.insert(this->T[c].begin(), this->T[c].end());
+      vertices.insert(vertices.end(), this->T[c].begin(), this->T[c].end());
       for (int i = 0; i < 4; ++i)
       {
         const Id n = this->Neighbours[c][i];
@@ -361,29 +363,47 @@ public:
         }
       }
     }
-    std::set<Id> onFaces;
-    std::map<std::pair<Id, Id>, int> edgeUses;
+    std::vector<Id>& onFaces = this->ScratchOnFaces;
+    std::vector<std::pair<Id, Id>>& edges = this->ScratchEdges;
+    onFaces.clear();
+    edges.clear();
     for (const Tri& f : faces)
     {
       for (int k = 0; k < 3; ++k)
       {
-        onFaces.insert(f[k]);
-        ++edgeUses[std::minmax(f[k], f[(k + 1) % 3])];
+        onFaces.push_back(f[k]);
+        edges.push_back(std::minmax(f[k], f[(k + 1) % 3]));
       }
     }
-    if (onFaces.size() != vertices.size())
+    const auto distinct = [](std::vector<Id>& ids) {
+      std::sort(ids.begin(), ids.end());
+      return static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
+    };
+    // The face vertices are cavity vertices: the same count means the same set.
+    if (distinct(onFaces) != distinct(vertices))
     {
       return false;
     }
-    for (const auto& use : edgeUses)
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t k = 0; k < edges.size();)
     {
-      if (use.second != 2)
+      std::size_t end = k + 1;
+      while (end < edges.size() && edges[end] == edges[k])
+      {
+        ++end;
+      }
+      if (end - k != 2)
       {
         return false;
       }
+      k = end;
     }
     return true;
   }
+
+private:
+  mutable std::vector<Id> ScratchVertices, ScratchOnFaces;
+  mutable std::vector<std::pair<Id, Id>> ScratchEdges;
 
 protected:
   const std::vector<Vec3>& P;
