@@ -148,27 +148,47 @@ public:
       input.emplace_back(Kernel::Point_3(sx * p[o[0]], sy * p[o[1]], sz * p[o[2]]), i);
     }
     // Spatial sorting inside insert() makes the result depend only on the point set and on
-    // `axes`, not on the points' order.
-    Delaunay dt(input.begin(), input.end());
-    if (dt.dimension() < 3 || dt.number_of_vertices() != this->P.size())
+    // `axes`, not on the points' order. The triangulation lives only until its cells are copied:
+    // with the vertices' lists of tets built after it is gone, the Delaunay start's peak memory
+    // is lower by those lists (a sixth of the peak heap on the shared ico-l).
     {
-      return false; // duplicate or coplanar points: not this method's case
+      Delaunay dt(input.begin(), input.end());
+      std::vector<std::pair<Kernel::Point_3, Id>>().swap(input);
+      if (dt.dimension() < 3 || dt.number_of_vertices() != this->P.size())
+      {
+        return false; // duplicate or coplanar points: not this method's case
+      }
+      for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
+      {
+        c->info() = -1;
+      }
+      // Sized once: growing these cell by cell, and each vertex's list of tets tet by tet, was
+      // about a twelfth of the shared ico-xl's run; with room for the tets the recovery adds.
+      const std::size_t cells = dt.number_of_finite_cells();
+      this->T.reserve(cells + cells / 4);
+      for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+      {
+        c->info() = static_cast<Id>(this->T.size());
+        this->T.push_back(
+          { c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info() });
+      }
+      this->N.reserve(this->T.capacity());
+      this->N.assign(this->T.size(), { -1, -1, -1, -1 });
+      for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+      {
+        const Id t = c->info();
+        for (int i = 0; i < 4; ++i)
+        {
+          this->N[t][i] = c->neighbor(i)->info(); // CGAL: neighbour i is opposite vertex i, too
+        }
+      }
     }
-    for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
-    {
-      c->info() = -1;
-    }
-    // Sized once: growing these cell by cell, and each vertex's list of tets tet by tet, was
-    // about a twelfth of the shared ico-xl's run; with room for the tets the recovery adds.
-    const std::size_t cells = dt.number_of_finite_cells();
-    this->T.reserve(cells + cells / 4);
+    this->Alive.reserve(this->T.capacity());
+    this->Alive.assign(this->T.size(), 1);
     std::vector<std::uint32_t> degree(this->P.size(), 0);
-    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    for (const Tet& t : this->T)
     {
-      c->info() = static_cast<Id>(this->T.size());
-      this->T.push_back(
-        { c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info() });
-      for (Id v : this->T.back())
+      for (Id v : t)
       {
         ++degree[v];
       }
@@ -176,18 +196,6 @@ public:
     for (std::size_t v = 0; v < this->P.size(); ++v)
     {
       this->Incident[v].reserve(degree[v] + degree[v] / 2);
-    }
-    this->N.reserve(this->T.capacity());
-    this->Alive.reserve(this->T.capacity());
-    this->N.assign(this->T.size(), { -1, -1, -1, -1 });
-    this->Alive.assign(this->T.size(), 1);
-    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
-    {
-      const Id t = c->info();
-      for (int i = 0; i < 4; ++i)
-      {
-        this->N[t][i] = c->neighbor(i)->info(); // CGAL: neighbour i is opposite vertex i, too
-      }
     }
     for (Id t = 0; t < static_cast<Id>(this->T.size()); ++t)
     {
@@ -3108,6 +3116,7 @@ bool RecoveredTriangulation::Impl::Inside(
     }
   }
   std::sort(inside.begin(), inside.end());
+  tets.reserve(tets.size() + inside.size());
   for (Id t : inside)
   {
     tets.push_back(this->Mesh.T[t]);

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <tuple>
@@ -37,16 +38,14 @@ FaceKey Key(Id a, Id b, Id c)
   return key;
 }
 
-// One tetrahedron seen from one of its faces (the one opposite its vertex `index`).
+// One tetrahedron seen from one of its faces (the one opposite its vertex `index`); its face's
+// key is computed from the tetrahedron when needed: stored, it made the table five times larger,
+// and the table is the largest allocation of the Delaunay start's peak (checking the recovered
+// cells).
 struct FaceUse
 {
-  FaceKey key;
-  Id tet;
-  int index;
-  bool operator<(const FaceUse& o) const
-  {
-    return std::tie(this->key, this->tet, this->index) < std::tie(o.key, o.tet, o.index);
-  }
+  std::uint64_t tet : 62;
+  std::uint64_t index : 2;
 };
 
 // Every tetrahedron's faces sorted by vertex set, so that the uses of a face are adjacent, in
@@ -89,15 +88,19 @@ public:
       {
         for (int i = 0; i < 4; ++i)
         {
-          const Tri f = this->Face(tet, i);
-          this->Uses[next[static_cast<std::size_t>(Smallest(tets[tet], i))]++] = { Key(f), tet, i };
+          this->Uses[next[static_cast<std::size_t>(Smallest(tets[tet], i))]++] = { static_cast<std::uint64_t>(tet),
+            static_cast<std::uint64_t>(i) };
         }
       }
     }
     for (std::size_t v = 0; v + 1 < this->First.size(); ++v)
     {
       std::sort(this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v]),
-        this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v + 1]));
+        this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v + 1]),
+        [this](const FaceUse& a, const FaceUse& b) {
+          const FaceKey ka = this->KeyOf(a), kb = this->KeyOf(b);
+          return std::tie(ka, a.tet, a.index) < std::tie(kb, b.tet, b.index);
+        });
     }
   }
 
@@ -107,12 +110,13 @@ public:
   {
     for (std::size_t k = 0; k < this->Uses.size();)
     {
+      const FaceKey key = this->KeyOf(this->Uses[k]);
       std::size_t end = k + 1;
-      while (end < this->Uses.size() && this->Uses[end].key == this->Uses[k].key)
+      while (end < this->Uses.size() && this->KeyOf(this->Uses[end]) == key)
       {
         ++end;
       }
-      f(this->Uses[k].key, &this->Uses[k], end - k);
+      f(key, &this->Uses[k], end - k);
       k = end;
     }
   }
@@ -121,7 +125,7 @@ public:
   {
     const auto v = static_cast<std::size_t>(key[0]);
     const auto range = std::equal_range(this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v]),
-      this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v + 1]), key, ByKey());
+      this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v + 1]), key, ByKey{ this });
     return static_cast<std::size_t>(range.second - range.first);
   }
   // The face's vertices as that tetrahedron sees it, and its vertex off the face.
@@ -131,9 +135,11 @@ public:
 private:
   struct ByKey
   {
-    bool operator()(const FaceUse& u, const FaceKey& k) const { return u.key < k; }
-    bool operator()(const FaceKey& k, const FaceUse& u) const { return k < u.key; }
+    const FaceTable* table;
+    bool operator()(const FaceUse& u, const FaceKey& k) const { return table->KeyOf(u) < k; }
+    bool operator()(const FaceKey& k, const FaceUse& u) const { return k < table->KeyOf(u); }
   };
+  FaceKey KeyOf(const FaceUse& use) const { return Key(this->Face(use)); }
   static Id Smallest(const Tet& t, int i)
   {
     return std::min({ t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4] });
@@ -258,6 +264,7 @@ ValidationReport ValidateMesh(
   // as a sum of cones from one reference point near the shell (any point gives the same sum; a near
   // one avoids cancellation when the shell is far from the origin).
   std::vector<std::pair<FaceKey, Id>> expected; // vertex set -> index into boundary, sorted
+  expected.reserve(boundary.size());
   for (Id f = 0; f < static_cast<Id>(boundary.size()); ++f)
   {
     const Tri& face = boundary[f];
