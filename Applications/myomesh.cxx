@@ -109,7 +109,7 @@ Mesher options (vtkMyocardiumMesher):
   --max-front-wall-thickness T
                          with --method front: where the wall is more than T surface edges
                          thick (field WallThicknessInEdges) start with the Delaunay start
-                         instead, as no front has meshed such a wall (default 6; 0: never)
+                         instead, as the front rarely meshes such a wall (default 4; 0: never)
   --front-point-radius-ratio R
                          the front places a new interior point where the best existing node
                          gives a radius ratio below R (0..1, default 0.1; 0: the paper's pure

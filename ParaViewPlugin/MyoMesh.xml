@@ -443,13 +443,13 @@
                             label="Maximum Front Wall Thickness"
                             command="SetMaximumFrontWallThickness"
                             number_of_elements="1"
-                            default_values="6"
+                            default_values="4"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
           With the advancing front: where the wall is more than this many surface edges thick
           (field data WallThicknessInEdges), the front's runs are skipped and the Delaunay start
-          comes first; no front run has meshed such a wall. 0: never skipped.
+          comes first; the front's first run has rarely meshed such a wall. 0: never skipped.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -178,9 +178,10 @@ public:
    * median distance from an epicardial point to the nearest endocardial one, over the median
    * edge of the finer surface; field data WallThicknessInEdges), the front's runs are skipped
    * and the Delaunay start comes first. The front starts from one tetrahedron across the wall
-   * and has never meshed a wall thicker than about 5 edges (measured on 108 surface pairs), so
-   * on those it only delayed the Delaunay start's mesh. Not applied with MaximumNumberOfSteps
-   * (construction steps). 0: never skipped. Default 6.
+   * and has rarely meshed a wall thicker than 4 edges (its first run failed on 27 of 29 pairs
+   * between 4 and 6 edges, and on every one of 21 above), so there it mostly delayed the Delaunay
+   * start's mesh. Not applied with MaximumNumberOfSteps (construction steps). 0: never skipped.
+   * Default 4.
    */
   vtkSetClampMacro(MaximumFrontWallThickness, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumFrontWallThickness, double);
@@ -406,7 +407,7 @@ protected:
   vtkIdType MaximumNumberOfSteps = -1;
   int MaximumCavityGrowth = 8;
   vtkIdType MaximumTestsPerFace = 2000;
-  double MaximumFrontWallThickness = 6.0;
+  double MaximumFrontWallThickness = 4.0;
   double FrontPointRadiusRatio = 0.1;
   bool ImproveQuality = true;
   double SliverRadiusRatio = 0.01;

@@ -237,7 +237,7 @@ def main():
     check(phantom.Shape == "Truncated ellipsoid" and phantom.Scale == 1.0, "phantom defaults")
     check(abs(mesher.FrontPointRadiusRatio - 0.1) < 1e-12, "FrontPointRadiusRatio %s" % mesher.FrontPointRadiusRatio)
     check(mesher.MaximumTestsPerFace == 2000, "MaximumTestsPerFace %s" % mesher.MaximumTestsPerFace)
-    check(mesher.MaximumFrontWallThickness == 6.0, "MaximumFrontWallThickness %s" % mesher.MaximumFrontWallThickness)
+    check(mesher.MaximumFrontWallThickness == 4.0, "MaximumFrontWallThickness %s" % mesher.MaximumFrontWallThickness)
     check(mesher.MaximumEdgeLength == 0.0, "MaximumEdgeLength %s" % mesher.MaximumEdgeLength)
     check(mesher.TargetDihedralAngle == 0.0, "TargetDihedralAngle %s" % mesher.TargetDihedralAngle)
     check(abs(mesher.SliverRadiusRatio - 0.01) < 1e-12, "SliverRadiusRatio %s" % mesher.SliverRadiusRatio)

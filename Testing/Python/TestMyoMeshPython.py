@@ -94,7 +94,7 @@ def main():
     check(mesher.GetNumberOfInputPorts() == 3 and mesher.GetNumberOfOutputPorts() == 2,
           "ports: %d in, %d out" % (mesher.GetNumberOfInputPorts(), mesher.GetNumberOfOutputPorts()))
     check(mesher.GetMaximumNumberOfSteps() == -1 and mesher.GetMaximumCavityGrowth() == 8
-          and mesher.GetMaximumTestsPerFace() == 2000 and mesher.GetMaximumFrontWallThickness() == 6.0
+          and mesher.GetMaximumTestsPerFace() == 2000 and mesher.GetMaximumFrontWallThickness() == 4.0
           and mesher.GetSubdivisionCriterion() == mesher.VERTEX_VARIANCE
           and mesher.GetInterpolationErrorThreshold() == 5.0
           and mesher.GetSubdivisionEdge() == mesher.LONGEST_EDGE

@@ -1918,8 +1918,9 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   // segmentation-like ones): no front run meshed a wall more than 5.23 of the finer surface's
   // median edges thick (the ratio WallThicknessInEdges gives), while the Delaunay start meshed
   // all 21 above 6; their first front run stalled, up to 59 million candidate tests long, before
-  // it. So there the front's runs are skipped as if the first had spent its budget: the same
-  // mesh, without the wait.
+  // it. Between 4 and 6 edges the first front run failed on 27 of 29 pairs (sixteenth stop; the
+  // two it meshed get the Delaunay start's mesh now). So there the front's runs are skipped as if
+  // the first had spent its budget: the same mesh, without the wait.
   if (options.retryFailedRuns && options.maximumNumberOfSteps < 0 && attempts > 1 &&
     options.maximumFrontWallThickness > 0.0 && wall > options.maximumFrontWallThickness &&
     variants[0].method == Method::AdvancingFront)

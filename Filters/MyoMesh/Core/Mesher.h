@@ -59,8 +59,9 @@ struct MesherOptions
   bool retryFailedRuns = true;
   // With retryFailedRuns and the front first: where the wall is more than this many surface
   // edges thick (WallThicknessInEdges, WallThickness.h) the front's runs are skipped and the
-  // Delaunay start comes first; no front run has meshed such a wall (MeshShell). 0: never.
-  double maximumFrontWallThickness = 6.0;
+  // Delaunay start comes first (MeshShell). Above 4 edges the front's first run failed on 27 of
+  // 29 pairs, and the Delaunay start after it gave the mesh it gives at once. 0: never.
+  double maximumFrontWallThickness = 4.0;
   // Work budget of one run, in candidate tests (a candidate node judged against the restrictions,
   // or one intersection test) per input face (at least 250 faces): past it the run fails and the
   // next variant starts. Successful runs take 40 to 2000 per face (thin 40, the shared ico-m 1074,
