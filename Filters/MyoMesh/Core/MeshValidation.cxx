@@ -93,14 +93,21 @@ public:
         }
       }
     }
+    std::vector<std::pair<FaceKey, std::uint64_t>> keyed; // (key, tet * 4 + index)
     for (std::size_t v = 0; v + 1 < this->First.size(); ++v)
     {
-      std::sort(this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v]),
-        this->Uses.begin() + static_cast<std::ptrdiff_t>(this->First[v + 1]),
-        [this](const FaceUse& a, const FaceUse& b) {
-          const FaceKey ka = this->KeyOf(a), kb = this->KeyOf(b);
-          return std::tie(ka, a.tet, a.index) < std::tie(kb, b.tet, b.index);
-        });
+      // Each use's key once, not once per comparison.
+      keyed.clear();
+      for (std::size_t k = this->First[v]; k < this->First[v + 1]; ++k)
+      {
+        const FaceUse& u = this->Uses[k];
+        keyed.push_back({ this->KeyOf(u), static_cast<std::uint64_t>(u.tet) * 4 + u.index });
+      }
+      std::sort(keyed.begin(), keyed.end());
+      for (std::size_t k = 0; k < keyed.size(); ++k)
+      {
+        this->Uses[this->First[v] + k] = { keyed[k].second / 4, keyed[k].second % 4 };
+      }
     }
   }
 
