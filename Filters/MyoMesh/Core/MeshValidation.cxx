@@ -10,6 +10,7 @@
 // comparison is an extra, floating-point confirmation of the same fact.
 #include "MeshValidation.h"
 
+#include "Concurrency.h"
 #include "Predicates.h"
 #include "Quality.h"
 #include "VectorMath.h"
@@ -81,34 +82,44 @@ public:
       this->First[v] += this->First[v - 1];
     }
     this->Uses.resize(this->First.back());
+    // The uses whose smallest vertex is in [low, high): placed, then each vertex's sorted. The two
+    // halves of the vertices write disjoint parts of Uses and of `next`, so they run on two cores
+    // (the table was two thirds of this check on the shared ico-xl).
     std::vector<std::size_t> next(this->First.begin(), this->First.end() - 1);
-    for (Id tet = 0; tet < static_cast<Id>(tets.size()); ++tet)
-    {
-      if (valid(tets[tet]))
+    const auto place = [&](std::size_t low, std::size_t high) {
+      for (Id tet = 0; tet < static_cast<Id>(tets.size()); ++tet)
       {
-        for (int i = 0; i < 4; ++i)
+        if (valid(tets[tet]))
         {
-          this->Uses[next[static_cast<std::size_t>(Smallest(tets[tet], i))]++] = { static_cast<std::uint64_t>(tet),
-            static_cast<std::uint64_t>(i) };
+          for (int i = 0; i < 4; ++i)
+          {
+            const auto s = static_cast<std::size_t>(Smallest(tets[tet], i));
+            if (s >= low && s < high)
+            {
+              this->Uses[next[s]++] = { static_cast<std::uint64_t>(tet), static_cast<std::uint64_t>(i) };
+            }
+          }
         }
       }
-    }
-    std::vector<std::pair<FaceKey, std::uint64_t>> keyed; // (key, tet * 4 + index)
-    for (std::size_t v = 0; v + 1 < this->First.size(); ++v)
-    {
-      // Each use's key once, not once per comparison.
-      keyed.clear();
-      for (std::size_t k = this->First[v]; k < this->First[v + 1]; ++k)
+      std::vector<std::pair<FaceKey, std::uint64_t>> keyed; // (key, tet * 4 + index)
+      for (std::size_t v = low; v < high; ++v)
       {
-        const FaceUse& u = this->Uses[k];
-        keyed.push_back({ this->KeyOf(u), static_cast<std::uint64_t>(u.tet) * 4 + u.index });
+        // Each use's key once, not once per comparison.
+        keyed.clear();
+        for (std::size_t k = this->First[v]; k < this->First[v + 1]; ++k)
+        {
+          const FaceUse& u = this->Uses[k];
+          keyed.push_back({ this->KeyOf(u), static_cast<std::uint64_t>(u.tet) * 4 + u.index });
+        }
+        std::sort(keyed.begin(), keyed.end());
+        for (std::size_t k = 0; k < keyed.size(); ++k)
+        {
+          this->Uses[this->First[v] + k] = { keyed[k].second / 4, keyed[k].second % 4 };
+        }
       }
-      std::sort(keyed.begin(), keyed.end());
-      for (std::size_t k = 0; k < keyed.size(); ++k)
-      {
-        this->Uses[this->First[v] + k] = { keyed[k].second / 4, keyed[k].second % 4 };
-      }
-    }
+    };
+    const std::size_t points = this->First.size() - 1, half = points / 2;
+    RunBoth([&] { place(0, half); }, [&] { place(half, points); });
   }
 
   // f(key, first use, number of uses) for every face, in key order.
