@@ -593,31 +593,70 @@ void CheckReadable(const std::string& path, const std::string& what)
     throw RunError("the " + what + " file '" + path + "' is empty");
 }
 
-// A reader from the optional readers' module (myomesh_readers.cxx), which is loaded with the
-// first file that needs it: STL, OBJ and PLY surfaces, MetaImage, NRRD and NIfTI images. The .vtp,
-// .vtk and .vti readers are linked. The module is found like the libraries, through the
-// executable's RUNPATH (lib/ next to bin/).
-vtkSmartPointer<vtkAlgorithm> NewOptionalReader(const char* kind, const std::string& path)
+// The optional readers' module (myomesh_readers.cxx): STL, OBJ and PLY surfaces, MetaImage, NRRD
+// and NIfTI images; the .vtp, .vtk and .vti readers are linked. Loaded with the first file that
+// needs it, from the libraries' directory next to the executable's (bin/../lib, in the build
+// tree and in an install), else by name through the RUNPATH; a module of another version is
+// refused (LD_LIBRARY_PATH could bring one from another build).
+void* ReadersModule(std::string& why)
 {
   static void* module = nullptr;
-  static std::string loadError;
-  if (!module && loadError.empty())
+  static std::string error;
+  static bool tried = false;
+  if (!tried)
   {
-    module = dlopen(MYOMESH_READERS_MODULE, RTLD_NOW | RTLD_LOCAL);
-    if (!module)
+    tried = true;
+    std::vector<std::string> candidates;
+    std::error_code ec;
+    const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec)
     {
-      const char* why = dlerror();
-      loadError = why ? why : "unknown error";
+      candidates.push_back(
+        (executable.parent_path() / ".." / MYOMESH_LIBDIR / MYOMESH_READERS_MODULE).string());
+    }
+    candidates.emplace_back(MYOMESH_READERS_MODULE);
+    for (const std::string& candidate : candidates)
+    {
+      module = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (module)
+      {
+        break;
+      }
+      const char* reason = dlerror();
+      error = reason ? reason : "unknown error";
+    }
+    using Version = const char* (*)();
+    const auto version =
+      module ? reinterpret_cast<Version>(dlsym(module, "myomesh_readers_version")) : nullptr;
+    if (module && (!version || std::string(version()) != MYOMESH_VERSION))
+    {
+      error = std::string("it is version ") + (version ? version() : "unknown") + ", myomesh is " +
+        MYOMESH_VERSION;
+      module = nullptr;
     }
   }
-  using NewReader = vtkAlgorithm* (*)(const char*, const char*);
-  const auto newReader =
-    module ? reinterpret_cast<NewReader>(dlsym(module, "myomesh_new_reader")) : nullptr;
-  if (!newReader)
+  why = error;
+  return module;
+}
+
+// A symbol of the readers' module, or a RunError naming the file that needed it.
+void* ReadersSymbol(const char* name, const std::string& path)
+{
+  std::string why;
+  void* module = ReadersModule(why);
+  void* symbol = module ? dlsym(module, name) : nullptr;
+  if (!symbol)
   {
     throw RunError("cannot read '" + path + "': the readers module " MYOMESH_READERS_MODULE
-      " could not be loaded (" + (module ? "no myomesh_new_reader in it" : loadError) + ")");
+      " could not be loaded (" + (module ? std::string("no ") + name + " in it" : why) + ")");
   }
+  return symbol;
+}
+
+vtkSmartPointer<vtkAlgorithm> NewOptionalReader(const char* kind, const std::string& path)
+{
+  using NewReader = vtkAlgorithm* (*)(const char*, const char*);
+  const auto newReader = reinterpret_cast<NewReader>(ReadersSymbol("myomesh_new_reader", path));
   vtkAlgorithm* reader = newReader(kind, path.c_str());
   if (!reader)
   {
@@ -626,13 +665,11 @@ vtkSmartPointer<vtkAlgorithm> NewOptionalReader(const char* kind, const std::str
   return vtkSmartPointer<vtkAlgorithm>::Take(reader);
 }
 
-// The NIfTI reader's sform, else its qform (row-major), from the same module; false if neither.
-bool NiftiMatrix(vtkAlgorithm* reader, double m[16])
+// The NIfTI reader's sform, else its qform (row-major); false if it has neither.
+bool NiftiMatrix(vtkAlgorithm* reader, const std::string& path, double m[16])
 {
-  void* module = dlopen(MYOMESH_READERS_MODULE, RTLD_NOW | RTLD_LOCAL | RTLD_NOLOAD);
   using Matrix = bool (*)(vtkAlgorithm*, double*);
-  const auto matrix = module ? reinterpret_cast<Matrix>(dlsym(module, "myomesh_nifti_matrix")) : nullptr;
-  return matrix && matrix(reader, m);
+  return reinterpret_cast<Matrix>(ReadersSymbol("myomesh_nifti_matrix", path))(reader, m);
 }
 
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, const std::string& what)
@@ -723,7 +760,7 @@ vtkSmartPointer<vtkImageData> ReadPerfusion(const std::string& path)
   if (image->GetNumberOfPoints() == 0 || !image->GetPointData()->GetScalars())
     throw RunError("the perfusion image '" + path + "' is empty");
   double m[16];
-  if (nifti && NiftiMatrix(reader, m))
+  if (nifti && NiftiMatrix(reader, path, m))
   {
     // world = M (origin + index * spacing); the reader's origin is the data origin.
     vtkNew<vtkMatrix4x4> matrix;

@@ -44,6 +44,12 @@ extern "C"
     return nullptr;
   }
 
+  // The version it was built as, which myomesh checks against its own.
+  __attribute__((visibility("default"))) const char* myomesh_readers_version()
+  {
+    return MYOMESH_VERSION;
+  }
+
   // The sform (else the qform) of a NIfTI reader that has read its file, row-major, in m; false
   // when it has neither.
   __attribute__((visibility("default"))) bool myomesh_nifti_matrix(vtkAlgorithm* reader, double m[16])

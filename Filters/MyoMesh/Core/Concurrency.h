@@ -3,7 +3,6 @@
 
 #include <exception>
 #include <future>
-#include <system_error>
 #include <thread>
 
 namespace myomesh
@@ -20,9 +19,10 @@ void RunBoth(First&& first, Second&& second)
   {
     try
     {
-      other = std::async(std::launch::async, std::forward<First>(first));
+      // By reference: should the thread not start, `first` is still there to run here.
+      other = std::async(std::launch::async, [&first] { first(); });
     }
-    catch (const std::system_error&)
+    catch (const std::exception&) // no thread (std::system_error), or no memory for its state
     {
       other = std::future<void>();
     }

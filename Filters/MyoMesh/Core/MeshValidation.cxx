@@ -118,7 +118,12 @@ public:
         }
       }
     };
-    const std::size_t points = this->First.size() - 1, half = points / 2;
+    // Split where half of the uses are: they gather at low ids, being keyed by their smallest
+    // vertex (97 % below the middle id on the phantom's mesh).
+    const std::size_t points = this->First.size() - 1;
+    const std::size_t half = static_cast<std::size_t>(
+      std::upper_bound(this->First.begin(), this->First.end(), this->First.back() / 2) -
+      this->First.begin() - 1);
     RunBoth([&] { place(0, half); }, [&] { place(half, points); });
   }
 

@@ -402,6 +402,7 @@ public:
   }
 
 private:
+  // CavityFaces' lists, kept between calls: a mesh is edited by one thread at a time.
   mutable std::vector<Id> ScratchVertices, ScratchOnFaces;
   mutable std::vector<std::pair<Id, Id>> ScratchEdges;
 
