@@ -763,18 +763,16 @@ vtkSmartPointer<vtkImageData> ReadPerfusion(const std::string& path)
   if (nifti && NiftiMatrix(reader, path, m))
   {
     // world = M (origin + index * spacing); the reader's origin is the data origin.
-    vtkNew<vtkMatrix4x4> matrix;
-    matrix->DeepCopy(m);
     double o[3];
     image->GetOrigin(o);
     const double in[4] = { o[0], o[1], o[2], 1.0 };
     double out[4];
-    matrix->MultiplyPoint(in, out);
+    vtkMatrix4x4::MultiplyPoint(m, in, out);
     image->SetOrigin(out[0], out[1], out[2]);
     double d[9];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        d[3 * i + j] = matrix->GetElement(i, j);
+        d[3 * i + j] = m[4 * i + j];
     image->SetDirectionMatrix(d);
   }
   return image;

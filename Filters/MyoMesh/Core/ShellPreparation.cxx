@@ -380,28 +380,24 @@ bool PrepareShellSteps(const TriangleSurface& endocardium, const TriangleSurface
   // The two walls' own steps, and the two checks between them, are independent: each pair runs
   // on two cores (a tenth of the shared ico-xl's run on one). The error is the one the steps
   // would give one after the other: the first pair's, the endocardium's before the epicardium's.
-  // An exception counts where the sequential steps would have met it: the second's is dropped
-  // when the first failed, since they would have stopped before the second.
+  // An exception counts where the sequential steps would have met it: RunBoth rethrows the
+  // first's, and the second's is dropped when the first failed, as the steps would have stopped
+  // before the second.
   const auto both = [&error](const auto& first, const auto& second) {
     bool firstOk = false, secondOk = false;
     std::string firstError, secondError;
-    std::exception_ptr firstThrew, secondThrew;
-    const auto guarded = [](const auto& step, std::string& e, bool& ok, std::exception_ptr& threw) {
-      try
-      {
-        ok = step(e);
-      }
-      catch (...)
-      {
-        threw = std::current_exception();
-      }
-    };
-    RunBoth([&] { guarded(first, firstError, firstOk, firstThrew); },
-      [&] { guarded(second, secondError, secondOk, secondThrew); });
-    if (firstThrew)
-    {
-      std::rethrow_exception(firstThrew);
-    }
+    std::exception_ptr secondThrew;
+    RunBoth([&] { firstOk = first(firstError); },
+      [&] {
+        try
+        {
+          secondOk = second(secondError);
+        }
+        catch (...)
+        {
+          secondThrew = std::current_exception();
+        }
+      });
     if (firstOk && secondThrew)
     {
       std::rethrow_exception(secondThrew);
