@@ -183,6 +183,24 @@ add_test(NAME MyoMesh-InstallAndConsume
 set_tests_properties(MyoMesh-InstallAndConsume PROPERTIES
   TIMEOUT 300 LABELS "install" RESOURCE_LOCK paraview)
 
+# ---- The best mean radius ratio of a small shell ---------------------------------------------
+# scripts/optimal_mean.py (an integer program over every tet of the surface points) on the paper's
+# coarsest quadric's face counts: the bound the README quotes for paper-quadric1, kept honest.
+execute_process(
+  COMMAND "${myomesh_test_python}" -c "import scipy.optimize; scipy.optimize.milp"
+  RESULT_VARIABLE myomesh_test_python_has_milp
+  OUTPUT_QUIET ERROR_QUIET)
+if (myomesh_test_python_has_vtk EQUAL 0 AND myomesh_test_python_has_milp EQUAL 0)
+  add_test(NAME MyoMesh-OptimalMean
+    COMMAND "${myomesh_test_python}" "${CMAKE_CURRENT_SOURCE_DIR}/optimal_mean_test.py"
+      "${CMAKE_SOURCE_DIR}/scripts/optimal_mean.py" "$<TARGET_FILE:myomesh>"
+      "${CMAKE_CURRENT_BINARY_DIR}/optimal-mean")
+  set_tests_properties(MyoMesh-OptimalMean PROPERTIES TIMEOUT 180 LABELS "analysis")
+else ()
+  message(WARNING "MyoMesh: ${myomesh_test_python} lacks ParaView's VTK or scipy.optimize.milp "
+    "(python3-scipy): MyoMesh-OptimalMean is not added.")
+endif ()
+
 # ---- README ----------------------------------------------------------------------------------
 # Its three examples (ParaView, C++, Python) are the files the tests above run; this checks that the
 # README shows them unchanged.
