@@ -111,6 +111,25 @@ double SignedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
   return Dot(Sub(b, a), Cross(Sub(c, a), Sub(d, a))) / 6.0;
 }
 
+double FaceRadiusRatioBound(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 u = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const Vec3 v = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const Vec3 n = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+  const double twiceArea = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const double ab = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  const double ac = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const double bc = std::sqrt((c[0] - b[0]) * (c[0] - b[0]) + (c[1] - b[1]) * (c[1] - b[1]) +
+    (c[2] - b[2]) * (c[2] - b[2]));
+  const double product = ab * ac * bc;
+  if (!(product > 0.0))
+  {
+    return 0.0;
+  }
+  // rho_in = 2B / P and rho_c = abc / (4B): 3 rho_in / rho_c = 24 B^2 / (P abc), B = twiceArea / 2.
+  return 6.0 * twiceArea * twiceArea / ((ab + ac + bc) * product);
+}
+
 double SquaredDistanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;

@@ -15,6 +15,18 @@ double MinDihedralAngle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
 // optimise either.
 using TetMeasure = double (*)(const Vec3&, const Vec3&, const Vec3&, const Vec3&);
 
+// Below this radius ratio a tet is flat to rounding: its shape is noise in the last bits of its
+// coordinates. The mesher refuses a mesh with one it could not mend (AdvancingFront.cxx), and the
+// input checks refuse what would force one (SurfaceCleaning.cxx, SurfaceIntersection.h).
+constexpr double RoundingFlatRadiusRatio = 1e-12;
+
+// An upper bound on the radius ratio of every tet with (a,b,c) as a face, wherever its fourth
+// point: 3 rho_in / rho_c of the triangle. The tet's inradius 3V/S is below the triangle's
+// (V = B h / 3 and S > B + h P / 2, B the triangle's area, P its perimeter, h the height), and
+// its circumsphere cuts the triangle's plane in the triangle's circumcircle. 1.5 for the
+// equilateral triangle, 0 for a collinear one.
+double FaceRadiusRatioBound(const Vec3& a, const Vec3& b, const Vec3& c);
+
 // Distance of d from the plane of (a,b,c).
 double DistanceToPlane(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

@@ -13,6 +13,14 @@ std::string FormatPoint(const Vec3& p)
   return text.str();
 }
 
+std::string FormatNumber(double value)
+{
+  std::ostringstream text;
+  text.precision(3);
+  text << value;
+  return text.str();
+}
+
 std::string FormatPointWithId(Id inputId, const Vec3& p)
 {
   return "point " + std::to_string(inputId) + " at " + FormatPoint(p);

@@ -11,6 +11,9 @@ namespace myomesh
 // "(x, y, z)" with 17 significant digits (round-trips every double).
 std::string FormatPoint(const Vec3& p);
 
+// A length or ratio in a message: three significant digits ("9.8e-15", "0.831").
+std::string FormatNumber(double value);
+
 // "point <inputId> at (x, y, z)".
 std::string FormatPointWithId(Id inputId, const Vec3& p);
 }

@@ -166,6 +166,46 @@ bool CheckNoCrossing(const Wall& endo, const Wall& epi, std::string& error)
   return true;
 }
 
+// Walls closer than this fraction of their triangles' size are refused as touching. The tets
+// across such a gap would be flat to rounding (RoundingFlatRadiusRatio): a fuzzed endocardial
+// point placed on an epicardial triangle in floating point, 1e-14 inside it, made every run fail
+// (0.5-6.3 s, 15 runs), with errors that named neither surface.
+constexpr double RoundingGap = 1e-12;
+
+bool CheckNoNearContact(const Wall& endo, const Wall& epi, std::string& error)
+{
+  NearContact near;
+  if (!FindNearContact(endo.surface.points, endo.surface.triangles, epi.surface.points,
+        epi.surface.triangles, RoundingGap, near))
+  {
+    return true;
+  }
+  std::string what;
+  if (near.aPoint >= 0)
+  {
+    what = "endocardium " + PointText(endo, near.aPoint) + " is " + FormatNumber(near.distance) +
+      " from epicardium triangle " + std::to_string(near.second);
+  }
+  else if (near.bPoint >= 0)
+  {
+    what = "epicardium " + PointText(epi, near.bPoint) + " is " + FormatNumber(near.distance) +
+      " from endocardium triangle " + std::to_string(near.first);
+  }
+  else
+  {
+    what = "the edge from endocardium " + PointText(endo, near.aEdge[0]) + " to " +
+      PointText(endo, near.aEdge[1]) + " passes " + FormatNumber(near.distance) +
+      " from the edge from epicardium " + PointText(epi, near.bEdge[0]) + " to " +
+      PointText(epi, near.bEdge[1]);
+  }
+  error = "the endocardium and epicardium touch to within rounding: " + what +
+    " (endocardium triangle " + std::to_string(near.first) + " against epicardium triangle " +
+    std::to_string(near.second) + ", the longer of whose longest edges is " +
+    FormatNumber(near.size) + "); across a wall thinner than " + FormatNumber(RoundingGap) +
+    " of its triangles every tetrahedron would be flat to rounding";
+  return false;
+}
+
 // A point of the wall away from its base: for an open wall the non-base vertices farthest from the
 // base centroid come first (the apex region), so a test against the other wall's cap is clear-cut.
 std::vector<Id> ProbeOrder(const Wall& wall)
@@ -372,11 +412,14 @@ bool AddBaseRing(const Wall& endo, const Wall& epi, Shell& shell, Id& ringTriang
 
 // Cheap combinatorial checks come first, so the user hears about the most basic problem; the
 // self-intersection tests precede the volume-based orientation, whose sign means nothing for a
-// self-intersecting surface; crossing precedes nesting, which is only decidable for disjoint walls.
+// self-intersecting surface; crossing precedes nesting, which is only decidable for disjoint walls;
+// walls that are nested but closer than rounding come last.
 bool PrepareShellSteps(const TriangleSurface& endocardium, const TriangleSurface& epicardium,
   Shell& shell, std::string& error, PreparationStats* stats)
 {
   Wall endo, epi;
+  bool nearOk = true;
+  std::string nearError;
   // The two walls' own steps, and the two checks between them, are independent: each pair runs
   // on two cores (a tenth of the shared ico-xl's run on one). The error is the one the steps
   // would give one after the other: the first pair's, the endocardium's before the epicardium's.
@@ -412,9 +455,24 @@ bool PrepareShellSteps(const TriangleSurface& endocardium, const TriangleSurface
       [&](std::string& e) { return CheckSelfIntersection(epi, e); }) ||
     !both([&](std::string& e) { return OrientOutwards(endo, e); },
       [&](std::string& e) { return OrientOutwards(epi, e); }) ||
-    !both([&](std::string& e) { return CheckNoCrossing(endo, epi, e); },
+    !both(
+      [&](std::string& e) {
+        // The walls' near contact, after the crossing on the same core (only disjoint walls can
+        // be near): its answer is kept for after the nesting, whose error comes first.
+        if (!CheckNoCrossing(endo, epi, e))
+        {
+          return false;
+        }
+        nearOk = CheckNoNearContact(endo, epi, nearError);
+        return true;
+      },
       [&](std::string& e) { return CheckNesting(endo, epi, e); }))
   {
+    return false;
+  }
+  if (!nearOk)
+  {
+    error = nearError;
     return false;
   }
   AssembleWalls(endo, epi, shell);

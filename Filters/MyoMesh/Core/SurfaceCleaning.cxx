@@ -1,10 +1,12 @@
 #include "SurfaceCleaning.h"
 
 #include "Predicates.h"
+#include "Quality.h"
 #include "ShellDiagnostics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace myomesh
@@ -124,16 +126,40 @@ bool CheckDegenerateTriangles(
   for (std::size_t t = 0; t < clean.triangles.size(); ++t)
   {
     const Tri& tri = clean.triangles[t];
+    const Vec3 &a = clean.points[tri[0]], &b = clean.points[tri[1]], &c = clean.points[tri[2]];
     const bool repeated = tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2];
-    if (repeated ||
-      exact::Collinear(clean.points[tri[0]], clean.points[tri[1]], clean.points[tri[2]]))
+    const bool collinear = repeated || exact::Collinear(a, b, c);
+    // Collinear up to rounding (a point placed on an edge in floating point): every tet on the
+    // triangle would be flat to rounding, so the mesher could only fail, after all its runs,
+    // without naming the triangle.
+    const double bound = collinear ? 0.0 : FaceRadiusRatioBound(a, b, c);
+    if (collinear || bound < RoundingFlatRadiusRatio)
     {
       const Tri& original = input.triangles[t];
-      error = "degenerate (zero-area) triangle " + std::to_string(t) + " of the " + clean.name +
-        ": its points " + std::to_string(original[0]) + ", " + std::to_string(original[1]) + ", " +
-        std::to_string(original[2]) + " at " + FormatPoint(clean.points[tri[0]]) + ", " +
-        FormatPoint(clean.points[tri[1]]) + ", " + FormatPoint(clean.points[tri[2]]) +
-        (repeated ? " are not three distinct points" : " are collinear");
+      std::string why = repeated ? " are not three distinct points" : " are collinear";
+      if (!collinear)
+      {
+        char text[200];
+        if (bound > 0.0)
+        {
+          std::snprintf(text, sizeof text,
+            " are collinear to within rounding: every tetrahedron on it would have a radius ratio "
+            "under %.3g, flat to rounding (below %.0e)",
+            bound, RoundingFlatRadiusRatio);
+        }
+        else
+        {
+          std::snprintf(text, sizeof text,
+            " are collinear to within rounding: its area rounds to zero, so every tetrahedron on "
+            "it would be flat to rounding");
+        }
+        why = text;
+      }
+      error = std::string(collinear ? "degenerate (zero-area) triangle " : "degenerate (zero-area to rounding) triangle ") +
+        std::to_string(t) + " of the " + clean.name + ": its points " +
+        std::to_string(original[0]) + ", " + std::to_string(original[1]) + ", " +
+        std::to_string(original[2]) + " at " + FormatPoint(a) + ", " + FormatPoint(b) + ", " +
+        FormatPoint(c) + why;
       return false;
     }
   }

@@ -5,8 +5,11 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
+#include <CGAL/squared_distance_3.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <functional>
 
 namespace myomesh
@@ -276,5 +279,122 @@ bool FindIntersection(const std::vector<Vec3>& pointsA, const std::vector<Tri>& 
   contact.near = PointNearIntersection(
     pointsA[t[0]], pointsA[t[1]], pointsA[t[2]], pointsB[u[0]], pointsB[u[1]], pointsB[u[2]]);
   return true;
+}
+
+namespace
+{
+double LongestEdge(const std::vector<Vec3>& points, const Tri& t)
+{
+  double longest = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec3 &p = points[t[k]], &q = points[t[(k + 1) % 3]];
+    longest = std::max(longest,
+      std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2])));
+  }
+  return longest;
+}
+
+// Relative to `origin`, so that far from the coordinates' origin the differences keep their bits.
+K::Point_3 Local(const Vec3& v, const Vec3& origin)
+{
+  return K::Point_3(v[0] - origin[0], v[1] - origin[1], v[2] - origin[2]);
+}
+
+// The distance between two disjoint triangles is reached at a vertex of one against the other,
+// or between two of their edges.
+void TriangleDistance(const std::vector<Vec3>& pointsA, const Tri& t, const std::vector<Vec3>& pointsB,
+  const Tri& u, NearContact& out)
+{
+  const Vec3& origin = pointsA[t[0]];
+  K::Point_3 a[3], b[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    a[k] = Local(pointsA[t[k]], origin);
+    b[k] = Local(pointsB[u[k]], origin);
+  }
+  const K::Triangle_3 ta(a[0], a[1], a[2]), tb(b[0], b[1], b[2]);
+  double best = std::numeric_limits<double>::infinity();
+  const auto keep = [&](double squared, Id aPoint, Id bPoint, std::array<Id, 2> aEdge, std::array<Id, 2> bEdge) {
+    if (squared < best)
+    {
+      best = squared;
+      out.aPoint = aPoint;
+      out.bPoint = bPoint;
+      out.aEdge = aEdge;
+      out.bEdge = bEdge;
+    }
+  };
+  for (int k = 0; k < 3; ++k)
+  {
+    keep(CGAL::to_double(CGAL::squared_distance(a[k], tb)), t[k], -1, { -1, -1 }, { -1, -1 });
+    keep(CGAL::to_double(CGAL::squared_distance(b[k], ta)), -1, u[k], { -1, -1 }, { -1, -1 });
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      const K::Segment_3 ea(a[i], a[(i + 1) % 3]), eb(b[j], b[(j + 1) % 3]);
+      keep(CGAL::to_double(CGAL::squared_distance(ea, eb)), -1, -1, { t[i], t[(i + 1) % 3] },
+        { u[j], u[(j + 1) % 3] });
+    }
+  }
+  out.distance = std::sqrt(best);
+}
+}
+
+bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& trianglesA,
+  const std::vector<Vec3>& pointsB, const std::vector<Tri>& trianglesB, double gap,
+  NearContact& contact)
+{
+  // Each box grown by the gap of its own triangle: two triangles nearer than the gap of the
+  // larger have boxes that meet.
+  std::vector<TriangleBox> boxesA, boxesB;
+  std::vector<double> sizeA(trianglesA.size()), sizeB(trianglesB.size());
+  const auto grown = [gap](TriangleBox box, double size) {
+    for (int d = 0; d < 3; ++d)
+    {
+      box.lo[d] -= gap * size;
+      box.hi[d] += gap * size;
+    }
+    return box;
+  };
+  boxesA.reserve(trianglesA.size());
+  boxesB.reserve(trianglesB.size());
+  for (std::size_t t = 0; t < trianglesA.size(); ++t)
+  {
+    sizeA[t] = LongestEdge(pointsA, trianglesA[t]);
+    boxesA.push_back(grown(MakeBox(pointsA, trianglesA[t], static_cast<Id>(t), t), sizeA[t]));
+  }
+  for (std::size_t t = 0; t < trianglesB.size(); ++t)
+  {
+    sizeB[t] = LongestEdge(pointsB, trianglesB[t]);
+    boxesB.push_back(grown(
+      MakeBox(pointsB, trianglesB[t], static_cast<Id>(t), trianglesA.size() + t, false), sizeB[t]));
+  }
+  bool found = false;
+  const auto callback = [&](const TriangleBox* x, const TriangleBox* y) {
+    const Id first = x->inFirstRange ? x->index : y->index;
+    const Id second = x->inFirstRange ? y->index : x->index;
+    if (found && std::make_pair(first, second) >= std::make_pair(contact.first, contact.second))
+    {
+      return;
+    }
+    NearContact candidate;
+    TriangleDistance(pointsA, trianglesA[first], pointsB, trianglesB[second], candidate);
+    candidate.size = std::max(sizeA[first], sizeB[second]);
+    if (candidate.distance < gap * candidate.size)
+    {
+      candidate.first = first;
+      candidate.second = second;
+      contact = candidate;
+      found = true;
+    }
+  };
+  std::vector<const TriangleBox*> pointersA = Pointers(boxesA);
+  std::vector<const TriangleBox*> pointersB = Pointers(boxesB);
+  CGAL::box_intersection_d(pointersA.begin(), pointersA.end(), pointersB.begin(), pointersB.end(),
+    callback, Cutoff);
+  return found;
 }
 }

@@ -4,6 +4,8 @@
 
 #include "Types.h"
 
+#include <array>
+
 namespace myomesh
 {
 // Two triangles found to intersect, and a point of (approximately) their intersection for messages.
@@ -27,4 +29,22 @@ bool FindSubsetIntersection(const std::vector<Vec3>& points, const std::vector<T
 // contact.first is A's triangle, contact.second B's.
 bool FindIntersection(const std::vector<Vec3>& pointsA, const std::vector<Tri>& trianglesA,
   const std::vector<Vec3>& pointsB, const std::vector<Tri>& trianglesB, TriangleContact& contact);
+
+// Two disjoint surfaces closer than rounding: where a triangle of A and one of B are nearer to
+// each other than `gap` times the longer of their longest edges. `aPoint` / `bPoint` is the
+// point (an id into its surface's points) and `aEdge` / `bEdge` the edge (two ids) that are that
+// close; the pair with the smallest triangle ids is reported, so the answer does not depend on
+// the search's order. Distances in floating point: only for pairs far below any real wall.
+struct NearContact
+{
+  Id first = -1;  // A's triangle
+  Id second = -1; // B's triangle
+  double distance = 0.0;
+  double size = 0.0; // the longer of the two triangles' longest edges
+  Id aPoint = -1, bPoint = -1;
+  std::array<Id, 2> aEdge = { -1, -1 }, bEdge = { -1, -1 };
+};
+bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& trianglesA,
+  const std::vector<Vec3>& pointsB, const std::vector<Tri>& trianglesB, double gap,
+  NearContact& contact);
 }

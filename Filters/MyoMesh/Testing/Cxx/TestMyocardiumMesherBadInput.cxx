@@ -2,6 +2,7 @@
 // quick return. Afterwards the same filter must still mesh good input.
 #include "MyoMeshTestCases.h"
 #include "MyoMeshTestValidation.h"
+#include "Predicates.h"
 #include "vtkMyocardiumMesher.h"
 
 #include "vtkExecutive.h"
@@ -137,6 +138,74 @@ vtkSmartPointer<vtkPolyData> WithZeroAreaTriangle(vtkPolyData* box)
   return nullptr;
 }
 
+// As WithZeroAreaTriangle, but the split point is one ulp off the edge: not collinear, so the
+// exact test passes it, yet every tet on (a, b, m) would be flat to rounding.
+vtkSmartPointer<vtkPolyData> WithRoundingFlatTriangle(vtkPolyData* box)
+{
+  vtkSmartPointer<vtkPolyData> split = WithZeroAreaTriangle(box);
+  if (!split)
+  {
+    return nullptr;
+  }
+  const vtkIdType m = split->GetNumberOfPoints() - 1;
+  double p[3];
+  split->GetPoints()->GetPoint(m, p);
+  // The box's edges are axis-parallel: moving every coordinate moves m off the edge's line.
+  split->GetPoints()->SetPoint(m, std::nextafter(p[0], 1e300), std::nextafter(p[1], 1e300),
+    std::nextafter(p[2], 1e300));
+  return split;
+}
+
+// The endocardium's point 0 moved out along its ray from the centre onto the epicardium, in
+// floating point, then back by ulps until it is strictly inside (exactly): the walls do not meet,
+// but the gap there is far below any tet's reach.
+vtkSmartPointer<vtkPolyData> TouchingToRounding(vtkPolyData* endocardium, vtkPolyData* epicardium)
+{
+  auto touching = Copy(endocardium);
+  double p[3];
+  touching->GetPoints()->GetPoint(0, p);
+  const std::vector<Point> outer = Points(epicardium);
+  const Point origin = { 0.0, 0.0, 0.0 };
+  for (const Triangle& t : Triangles(epicardium))
+  {
+    const Point &a = outer[t[0]], &b = outer[t[1]], &c = outer[t[2]];
+    const Point u = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, v = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const Point n = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    const double along = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+    if (along == 0.0)
+    {
+      continue;
+    }
+    const double s = (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) / along;
+    Point q = { s * p[0], s * p[1], s * p[2] };
+    // Inside the triangle (the ray meets its plane there), well away from its edges.
+    const int side = myomesh::exact::Orient3D(a, b, c, origin);
+    const auto inside = [&](const Point& x, const Point& y) {
+      const Point e = { y[0] - x[0], y[1] - x[1], y[2] - x[2] }, f = { q[0] - x[0], q[1] - x[1], q[2] - x[2] };
+      const Point g = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
+      return g[0] * n[0] + g[1] * n[1] + g[2] * n[2] > 0.0;
+    };
+    if (s <= 0.0 || !inside(a, b) || !inside(b, c) || !inside(c, a))
+    {
+      continue;
+    }
+    for (int k = 0; k < 64 && myomesh::exact::Orient3D(a, b, c, q) != side; ++k)
+    {
+      for (double& x : q)
+      {
+        x = std::nextafter(x, 0.0);
+      }
+    }
+    if (myomesh::exact::Orient3D(a, b, c, q) != side)
+    {
+      return nullptr;
+    }
+    touching->GetPoints()->SetPoint(0, q.data());
+    return touching;
+  }
+  return nullptr;
+}
+
 std::vector<BadCase> BadCases()
 {
   std::vector<BadCase> cases;
@@ -181,7 +250,13 @@ std::vector<BadCase> BadCases()
     { "surfaces intersect", IcoEllipsoid(2, 16, 16, 45), good.epicardium, { "intersect" } });
   cases.push_back({ "swapped", good.epicardium, good.endocardium, { "swapped" } });
   cases.push_back({ "identical", Copy(good.epicardium), Copy(good.epicardium), { "identical" } });
-  cases.push_back({ "zero-area triangle", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
+  cases.push_back({ "zero-area triangle to rounding", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
+    WithRoundingFlatTriangle(Box({ -20, -20, -30 }, { 20, 20, 30 }, 1, false)),
+    { "zero-area to rounding" } });
+  cases.push_back({ "walls touching to rounding",
+    TouchingToRounding(good.endocardium, good.epicardium), good.epicardium,
+    { "touch to within rounding" } });
+    cases.push_back({ "zero-area triangle", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
     WithZeroAreaTriangle(Box({ -20, -20, -30 }, { 20, 20, 30 }, 1, false)), { "degenerate" } });
   return cases;
 }
@@ -238,10 +313,13 @@ int TestMyocardiumMesherBadInput(int, char*[])
 {
   int failures = 0;
   std::vector<BadCase> cases = BadCases();
-  if (!cases.back().epicardium)
+  for (const BadCase& c : cases)
   {
-    std::cerr << "test set-up: no axis-parallel edge found for the zero-area triangle" << std::endl;
-    return 1;
+    if (!c.endocardium || !c.epicardium)
+    {
+      std::cerr << "test set-up: could not build the case \"" << c.name << "\"" << std::endl;
+      return 1;
+    }
   }
   // A fresh filter per case, and one filter reused for all: a failure must leave no state behind.
   vtkNew<vtkMyocardiumMesher> reused;
