@@ -1,7 +1,7 @@
 """scripts/optimal_mean.py on the paper's coarsest quadric's face counts (48 / 30): its best mesh
-is a mesh, the mesher's two starts stay at or below it (and close to it), and the LP bound rules
-out a mean just above the optimum but not one just below it. Also that the script's mesh check
-rejects broken meshes, so that its "is a mesh" can fail.
+is a mesh with the mean the README quotes, the mesher's two starts stay at or below it (and close
+to it), and the LP bound rules out a mean just above the optimum but not one just below it. Also
+that the script's mesh check rejects broken meshes, so that its "is a mesh" can fail.
 
     optimal_mean_test.py SCRIPT MYOMESH WORKDIR
 """
@@ -62,6 +62,9 @@ def main():
     print(json.dumps({k: v for k, v in result.items() if k != "meshes"}), result["meshes"])
     check(result["points"] == 43, "%d points, expected 26 + 17" % result["points"])
     check(result["optimum_is_mesh"], "the integer program's tets are not a mesh")
+    # The value the README quotes for the shared paper-quadric1, which this shell reproduces.
+    check(abs(result["optimum_mean"] - 0.612873) < 1e-5, "best mean %.6f, the README says 0.612873"
+          % result["optimum_mean"])
     check(os.path.getsize(best) > 0, "no best mesh written")
     for entry in result["meshes"]:
         check(entry["not_candidates"] == 0, "%s has tets outside the candidates" % entry["mesh"])
@@ -92,6 +95,9 @@ def main():
     turned = tets.copy()
     turned[0, [0, 1]] = turned[0, [1, 0]]
     check(module.check_mesh(points, faces, turned, volume) is not None, "the check accepts a turned tet")
+    check(module.check_mesh(points, faces, np.vstack([tets, tets[:1]]), volume) is not None,
+          "the check accepts a tet twice")
+    check(module.check_mesh(points, faces, tets, 1.01 * volume) is not None, "the check accepts a wrong volume")
     print("ok")
 
 

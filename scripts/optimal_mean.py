@@ -17,10 +17,12 @@ on the other (none or one each), and the tets' volumes add up to the shell's. So
 program over them bounds every mesh, and its integer optimum, once checked to be a mesh, is the
 best one. A candidate is dropped only where it certainly leaves the shell (a point near its
 centre or a face outside, a surface point inside it, an edge through a surface triangle or a
-surface edge through one of its faces, each beyond a tolerance), so the bound stays a bound.
+surface edge through one of its faces, each beyond a tolerance), or where its four points lie in
+one plane to rounding (1e-15 of the shell's size cubed: flat to rounding, a tet the mesher never
+returns), so the bound stays a bound for every mesh without such a tet.
 
 The work grows as the fourth power of the number of points: it is meant for the paper's
-coarsest quadric (43 points, 123 410 quadruples, about 15 s) and shells of that size.
+coarsest quadric (43 points, 123 410 quadruples, about 9 s) and shells of that size.
 Needs scipy (python3-scipy, installed by scripts/setup.sh) and ParaView's VTK.
 """
 import argparse
@@ -122,29 +124,41 @@ def crosses(s0, s1, t0, t1, t2, tol):
 
 def candidate_tets(P, F, on_epi):
     scale = float(np.ptp(P, axis=0).max())
-    tol = 1e-9 * scale ** 3
+    tol = 1e-9 * scale ** 3  # signs beyond this are sure
     T = np.array(list(itertools.combinations(range(len(P)), 4)), dtype=np.int64)
     V = orient(*(P[T[:, i]] for i in range(4)))
-    T, V = T[np.abs(V) > tol], V[np.abs(V) > tol]
+    # Only four points in one plane up to rounding are dropped here: a sliver far flatter than
+    # any tet the mesher keeps is still a candidate.
+    flat = np.abs(V) <= 1e-15 * scale ** 3
+    T, V = T[~flat], V[~flat]
     flip = V < 0
     T[flip, 0], T[flip, 1] = T[flip, 1].copy(), T[flip, 0].copy()
-    T = T[in_shell(P, F, on_epi, P[T].mean(1))]
+    # The inside test on points of the tet: only for tets thick enough that those points are
+    # clearly off the surfaces; thinner ones are judged by the crossing tests alone.
+    thick = np.abs(V) > tol
+    keep = ~thick
+    probe = thick.copy()
+    probe[probe] = in_shell(P, F, on_epi, P[T[probe]].mean(1))
     for k in range(4):  # a point near each face, inside the tet
         others = [j for j in range(4) if j != k]
-        T = T[in_shell(P, F, on_epi, 0.9 * P[T[:, others]].mean(1) + 0.1 * P[T[:, k]])]
+        idx = np.where(probe)[0]
+        probe[idx] = in_shell(P, F, on_epi, 0.9 * P[T[idx][:, others]].mean(1) + 0.1 * P[T[idx, k]])
+    T = T[keep | probe]
     edges = np.array(sorted({tuple(sorted((f[i], f[(i + 1) % 3]))) for f in F for i in range(3)}))
     bad = np.zeros(len(T), bool)
-    for i, j in itertools.combinations(range(4), 2):
-        bad |= crosses(P[T[:, i]][:, None], P[T[:, j]][:, None],
-                       P[F[:, 0]][None], P[F[:, 1]][None], P[F[:, 2]][None], tol).any(1)
-    for face in itertools.combinations(range(4), 3):
-        t0, t1, t2 = (P[T[:, i]][:, None] for i in face)
-        bad |= crosses(P[edges[:, 0]][None], P[edges[:, 1]][None], t0, t1, t2, tol).any(1)
-    for s in range(0, len(T), 5000):
-        a, b, c, d = (P[T[s:s + 5000, i]][:, None] for i in range(4))
+    chunk = max(1, 2000000 // max(len(F), len(edges), len(P)))  # bounds the arrays broadcast below
+    for s in range(0, len(T), chunk):
+        C = T[s:s + chunk]
+        for i, j in itertools.combinations(range(4), 2):
+            bad[s:s + chunk] |= crosses(P[C[:, i]][:, None], P[C[:, j]][:, None],
+                                        P[F[:, 0]][None], P[F[:, 1]][None], P[F[:, 2]][None], tol).any(1)
+        for face in itertools.combinations(range(4), 3):
+            t0, t1, t2 = (P[C[:, i]][:, None] for i in face)
+            bad[s:s + chunk] |= crosses(P[edges[:, 0]][None], P[edges[:, 1]][None], t0, t1, t2, tol).any(1)
+        a, b, c, d = (P[C[:, i]][:, None] for i in range(4))
         q = P[None]
         o = np.stack([orient(q, b, c, d), orient(a, q, c, d), orient(a, b, q, d), orient(a, b, c, q)])
-        bad[s:s + 5000] |= (o > tol).all(0).any(1)
+        bad[s:s + chunk] |= (o > tol).all(0).any(1)
     return T[~bad]
 
 
@@ -231,32 +245,43 @@ def main():
            "candidate_tets": int(len(T)), "shell_volume": shell_volume}
     failures = []
 
-    lp_value = lambda lam: -linprog(-(RR - lam), A_ub=A_ub, b_ub=np.ones(A_ub.shape[0]), A_eq=A_eq, b_eq=b_eq,
-                                     bounds=(0, 1), method="highs").fun
+    def lp_value(lam):
+        r = linprog(-(RR - lam), A_ub=A_ub, b_ub=np.ones(A_ub.shape[0]), A_eq=A_eq, b_eq=b_eq,
+                    bounds=(0, 1), method="highs")
+        if r.status != 0:
+            failures.append("linear program at %g: %s" % (lam, r.message))
+            return float("nan")
+        return -r.fun
     # No mesh has a mean of `target` or more when even the LP's sum of (RR - target) is negative.
     out["targets"] = []
     for target in args.target:
         value = lp_value(target)
         out["targets"].append({"target": target, "lp_max_of_sum_rr_minus_target": value,
-                               "ruled_out_by_lp": bool(value < 0)})
+                               "ruled_out_by_lp": bool(value < 0)})  # False when the LP failed (NaN)
 
     # Dinkelbach: maximise sum (RR - lam) x; the best mesh's mean is the next lam, until 0.
     volume_slack = 1e-9 * shell_volume
     lower = b_eq.copy(); upper = b_eq.copy()
     lower[-1] -= volume_slack; upper[-1] += volume_slack
     constraints = [LinearConstraint(A_eq, lower, upper), LinearConstraint(A_ub, -np.inf, np.ones(A_ub.shape[0]))]
-    lam, best = 0.0, None
+    # The value of a mesh is taken from its rounded choice, not from the solver's objective, which
+    # counts choices fractional within its integrality tolerance; no relative gap is allowed.
+    lam, best, converged = 0.0, None, False
     for _ in range(20):
         r = milp(-(RR - lam), constraints=constraints, integrality=np.ones(len(T)), bounds=Bounds(0, 1),
-                 options={"time_limit": args.time_limit})
+                 options={"time_limit": args.time_limit, "mip_rel_gap": 0.0})
         if r.x is None or r.status != 0:
             failures.append("integer program: %s" % r.message)
             break
         chosen = r.x > 0.5
         best = T[chosen]
-        if -r.fun <= 1e-12:
+        mean = float(RR[chosen].mean())
+        if float((RR[chosen] - lam).sum()) <= 1e-9 or mean <= lam + 1e-12:
+            converged = True
             break
-        lam = float(RR[chosen].mean())
+        lam = mean
+    if best is not None and not converged:
+        failures.append("Dinkelbach's iteration did not settle in 20 integer programs: the mean is not proven best")
     if best is not None:
         problem = check_mesh(P, F, best, shell_volume)
         if problem:

@@ -1599,15 +1599,22 @@ Seeded SeedWall(const Shell& shell, const MesherOptions& options,
 // sliver's is still some 1e4 roundings from 0. No mesh of the 101 default runs has one (their
 // worst: 1.1e-7).
 
-std::string FlatToRoundingError(const MeshResult& result, Id tet)
+// Walls nearer than this fraction of their triangles' size are named in the error of a failed
+// mesh (DescribeCloseWalls).
+constexpr double CloseWallsGap = 1e-6;
+
+// The points in the user's terms: a surface and its own point id, or an interior point.
+std::string FlatToRoundingError(const Shell& shell, const MeshResult& result, Id tet)
 {
   std::string where;
   for (Id v : result.tets[tet])
   {
     const Vec3& p = result.points[v];
-    char text[128];
-    std::snprintf(text, sizeof text, "%s%lld (%.17g, %.17g, %.17g)", where.empty() ? "" : ", ",
-      static_cast<long long>(v), p[0], p[1], p[2]);
+    char text[160];
+    const bool input = v < static_cast<Id>(shell.points.size());
+    std::snprintf(text, sizeof text, "%s%s %lld at (%.17g, %.17g, %.17g)", where.empty() ? "" : ", ",
+      !input ? "interior point" : v < shell.numberOfEndocardialPoints ? "endocardium point" : "epicardium point",
+      static_cast<long long>(input ? shell.pointInputIds[v] : v), p[0], p[1], p[2]);
     where += text;
   }
   const Tet& t = result.tets[tet];
@@ -1880,7 +1887,7 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     {
       return 1;
     }
-    error = FlatToRoundingError(result, flat);
+    error = FlatToRoundingError(shell, result, flat);
     if (first.empty())
     {
       first = error;
@@ -2007,6 +2014,13 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
   {
     error = first + " (and in " + std::to_string(runs - 1) +
       " more runs from other starting triangles, front clearances and the other method)";
+  }
+  // Valid walls that nearly touch are where the runs fail most (fuzzed: every pair closer than
+  // 1e-9 of the triangles' size, most closer than 1e-7; all from 3e-7 up meshed): say where.
+  const std::string close = DescribeCloseWalls(shell, CloseWallsGap);
+  if (!close.empty())
+  {
+    error += "; " + close;
   }
   return false;
 }

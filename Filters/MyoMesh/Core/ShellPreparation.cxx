@@ -166,10 +166,12 @@ bool CheckNoCrossing(const Wall& endo, const Wall& epi, std::string& error)
   return true;
 }
 
-// Walls closer than this fraction of their triangles' size are refused as touching. The tets
-// across such a gap would be flat to rounding (RoundingFlatRadiusRatio): a fuzzed endocardial
-// point placed on an epicardial triangle in floating point, 1e-14 inside it, made every run fail
-// (0.5-6.3 s, 15 runs), with errors that named neither surface.
+// Walls closer than this fraction of their triangles' size (or than 64 roundings of their
+// coordinates, FindNearContact) are refused as touching. The tets across such a gap would be flat
+// to rounding (RoundingFlatRadiusRatio): a fuzzed endocardial point placed on an epicardial
+// triangle in floating point, 1e-14 inside it, made every run fail (0.5-6.3 s, 15 runs), with
+// errors that named neither surface; so did one placed 1.6e-11 of the triangle's size inside it
+// at an offset of 1e6, where that is a rounding of the coordinates.
 constexpr double RoundingGap = 1e-12;
 
 bool CheckNoNearContact(const Wall& endo, const Wall& epi, std::string& error)
@@ -201,8 +203,10 @@ bool CheckNoNearContact(const Wall& endo, const Wall& epi, std::string& error)
   error = "the endocardium and epicardium touch to within rounding: " + what +
     " (endocardium triangle " + std::to_string(near.first) + " against epicardium triangle " +
     std::to_string(near.second) + ", the longer of whose longest edges is " +
-    FormatNumber(near.size) + "); across a wall thinner than " + FormatNumber(RoundingGap) +
-    " of its triangles every tetrahedron would be flat to rounding";
+    FormatNumber(near.size) + "); across a wall thinner than " + FormatNumber(near.reach) +
+    " there (" + FormatNumber(RoundingGap) +
+    " of the triangles' size, or 64 roundings of their coordinates) every tetrahedron would be "
+    "flat to rounding";
   return false;
 }
 
@@ -420,6 +424,7 @@ bool PrepareShellSteps(const TriangleSurface& endocardium, const TriangleSurface
   Wall endo, epi;
   bool nearOk = true;
   std::string nearError;
+  std::exception_ptr nearThrew;
   // The two walls' own steps, and the two checks between them, are independent: each pair runs
   // on two cores (a tenth of the shared ico-xl's run on one). The error is the one the steps
   // would give one after the other: the first pair's, the endocardium's before the epicardium's.
@@ -463,12 +468,24 @@ bool PrepareShellSteps(const TriangleSurface& endocardium, const TriangleSurface
         {
           return false;
         }
-        nearOk = CheckNoNearContact(endo, epi, nearError);
+        // Its exception too waits: it counts only where the nesting passed.
+        try
+        {
+          nearOk = CheckNoNearContact(endo, epi, nearError);
+        }
+        catch (...)
+        {
+          nearThrew = std::current_exception();
+        }
         return true;
       },
       [&](std::string& e) { return CheckNesting(endo, epi, e); }))
   {
     return false;
+  }
+  if (nearThrew)
+  {
+    std::rethrow_exception(nearThrew);
   }
   if (!nearOk)
   {
@@ -498,6 +515,54 @@ bool PrepareShellSteps(const TriangleSurface& endocardium, const TriangleSurface
   }
   return true;
 }
+}
+
+std::string DescribeCloseWalls(const Shell& shell, double gap)
+{
+  std::vector<Tri> endo, epi;
+  std::vector<Id> endoFace, epiFace;
+  for (std::size_t f = 0; f < shell.faces.size(); ++f)
+  {
+    if (shell.faceLabels[f] == FaceLabel::Endocardium)
+    {
+      endo.push_back(shell.faces[f]);
+      endoFace.push_back(shell.faceInputIds[f]);
+    }
+    else if (shell.faceLabels[f] == FaceLabel::Epicardium)
+    {
+      epi.push_back(shell.faces[f]);
+      epiFace.push_back(shell.faceInputIds[f]);
+    }
+  }
+  NearContact near;
+  if (!FindNearContact(shell.points, endo, shell.points, epi, gap, near))
+  {
+    return std::string();
+  }
+  const auto point = [&](Id v) {
+    return std::string(v < shell.numberOfEndocardialPoints ? "endocardium " : "epicardium ") +
+      FormatPointWithId(shell.pointInputIds[v], shell.points[v]);
+  };
+  std::string where;
+  if (near.aPoint >= 0)
+  {
+    where = point(near.aPoint) + " is " + FormatNumber(near.distance) + " from epicardium triangle " +
+      std::to_string(epiFace[near.second]);
+  }
+  else if (near.bPoint >= 0)
+  {
+    where = point(near.bPoint) + " is " + FormatNumber(near.distance) +
+      " from endocardium triangle " + std::to_string(endoFace[near.first]);
+  }
+  else
+  {
+    where = "the edge from " + point(near.aEdge[0]) + " to " + point(near.aEdge[1]) + " passes " +
+      FormatNumber(near.distance) + " from the edge from " + point(near.bEdge[0]) + " to " +
+      point(near.bEdge[1]);
+  }
+  return "the walls come close there: " + where + ", " + FormatNumber(near.distance / near.size) +
+    " of their triangles' size (" + FormatNumber(near.size) +
+    "); walls this close are the likely cause, move them apart there";
 }
 
 bool PrepareShell(const TriangleSurface& endocardium, const TriangleSurface& epicardium, Shell& shell,

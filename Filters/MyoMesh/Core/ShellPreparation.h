@@ -3,6 +3,8 @@
 
 #include "Types.h"
 
+#include <string>
+
 namespace myomesh
 {
 // The closed boundary of the myocardium, ready for meshing.
@@ -32,6 +34,12 @@ struct PreparationStats
   Id flippedTriangles = 0;   // input triangles reoriented to agree with their surface
   Id baseRingTriangles = 0;
 };
+
+// Where the two walls come nearer to each other than `gap` times their triangles' size (the
+// mesher's runs fail on most walls closer than about 1e-7 of it, though they are valid input):
+// a sentence naming the spot in the user's ids, for the error of a failed mesh; empty when the
+// walls are farther apart everywhere.
+std::string DescribeCloseWalls(const Shell& shell, double gap);
 
 // Checks and prepares. On failure returns false and `error` names what is wrong and where
 // (surface, ids, coordinates); `shell` is then unspecified.

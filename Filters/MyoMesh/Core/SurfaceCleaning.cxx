@@ -129,9 +129,9 @@ bool CheckDegenerateTriangles(
     const Vec3 &a = clean.points[tri[0]], &b = clean.points[tri[1]], &c = clean.points[tri[2]];
     const bool repeated = tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2];
     const bool collinear = repeated || exact::Collinear(a, b, c);
-    // Collinear up to rounding (a point placed on an edge in floating point): every tet on the
-    // triangle would be flat to rounding, so the mesher could only fail, after all its runs,
-    // without naming the triangle.
+    // Too thin to carry a tet the mesher keeps: collinear up to rounding (a point placed on an
+    // edge in floating point), or a cap or needle so thin that every tet on it would be flat to
+    // rounding, so the mesher could only fail, after all its runs, without naming the triangle.
     const double bound = collinear ? 0.0 : FaceRadiusRatioBound(a, b, c);
     if (collinear || bound < RoundingFlatRadiusRatio)
     {
@@ -143,19 +143,20 @@ bool CheckDegenerateTriangles(
         if (bound > 0.0)
         {
           std::snprintf(text, sizeof text,
-            " are collinear to within rounding: every tetrahedron on it would have a radius ratio "
-            "under %.3g, flat to rounding (below %.0e)",
+            " are nearly collinear: every tetrahedron on it would have a radius ratio under "
+            "%.3g, flat to rounding (below %.0e)",
             bound, RoundingFlatRadiusRatio);
         }
         else
         {
           std::snprintf(text, sizeof text,
-            " are collinear to within rounding: its area rounds to zero, so every tetrahedron on "
-            "it would be flat to rounding");
+            " are collinear to within rounding: its area rounds to zero, so every tetrahedron "
+            "on it would be flat to rounding");
         }
         why = text;
       }
-      error = std::string(collinear ? "degenerate (zero-area) triangle " : "degenerate (zero-area to rounding) triangle ") +
+      error = std::string(collinear ? "degenerate (zero-area) triangle "
+                                    : "degenerate (too thin to mesh) triangle ") +
         std::to_string(t) + " of the " + clean.name + ": its points " +
         std::to_string(original[0]) + ", " + std::to_string(original[1]) + ", " +
         std::to_string(original[2]) + " at " + FormatPoint(a) + ", " + FormatPoint(b) + ", " +

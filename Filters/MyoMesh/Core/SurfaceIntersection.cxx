@@ -19,7 +19,8 @@ namespace
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 // A triangle's bounding box in the interface box_intersection_d expects. Bounds are the vertex
-// coordinates themselves, so no rounding can drop a candidate. Ids must be unique across both ranges
+// coordinates themselves, so no rounding can drop a candidate (FindNearContact grows them by
+// its reach). Ids must be unique across both ranges
 // (CGAL skips pairs of equal ids); `index` is the triangle within its own surface.
 struct TriangleBox
 {
@@ -301,6 +302,35 @@ K::Point_3 Local(const Vec3& v, const Vec3& origin)
   return K::Point_3(v[0] - origin[0], v[1] - origin[1], v[2] - origin[2]);
 }
 
+// Differences of coordinates this many roundings of their size apart are noise: a point put on
+// a triangle far from the origin lands that far off it.
+constexpr double RoundingUnits = 64.0;
+
+// Whether all of u's points are on one side of t's plane, farther from it than `distance` (then
+// so is all of u, and the two triangles are farther apart than that).
+bool BeyondPlane(const std::vector<Vec3>& pointsT, const Tri& t, const std::vector<Vec3>& pointsU,
+  const Tri& u, double distance)
+{
+  const Vec3& o = pointsT[t[0]];
+  const Vec3 e = { pointsT[t[1]][0] - o[0], pointsT[t[1]][1] - o[1], pointsT[t[1]][2] - o[2] };
+  const Vec3 f = { pointsT[t[2]][0] - o[0], pointsT[t[2]][1] - o[1], pointsT[t[2]][2] - o[2] };
+  Vec3 n = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
+  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  int above = 0, below = 0;
+  for (const Id v : u)
+  {
+    const Vec3& p = pointsU[v];
+    const double h = (n[0] * (p[0] - o[0]) + n[1] * (p[1] - o[1]) + n[2] * (p[2] - o[2])) / length;
+    above += h > distance;
+    below += h < -distance;
+  }
+  return above == 3 || below == 3;
+}
+
 // The distance between two disjoint triangles is reached at a vertex of one against the other,
 // or between two of their edges.
 void TriangleDistance(const std::vector<Vec3>& pointsA, const Tri& t, const std::vector<Vec3>& pointsB,
@@ -347,15 +377,28 @@ bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& t
   const std::vector<Vec3>& pointsB, const std::vector<Tri>& trianglesB, double gap,
   NearContact& contact)
 {
-  // Each box grown by the gap of its own triangle: two triangles nearer than the gap of the
-  // larger have boxes that meet.
+  // Each triangle's own reach: gap times its size, or RoundingUnits roundings of its
+  // coordinates, whichever is larger; a pair is near when it is closer than the larger reach of
+  // the two, so growing each box by its own reach makes the boxes of every near pair meet.
   std::vector<TriangleBox> boxesA, boxesB;
   std::vector<double> sizeA(trianglesA.size()), sizeB(trianglesB.size());
-  const auto grown = [gap](TriangleBox box, double size) {
+  std::vector<double> reachA(trianglesA.size()), reachB(trianglesB.size());
+  const auto reach = [gap](const std::vector<Vec3>& points, const Tri& t, double size) {
+    double largest = 0.0;
+    for (const Id v : t)
+    {
+      for (const double x : points[v])
+      {
+        largest = std::max(largest, std::abs(x));
+      }
+    }
+    return std::max(gap * size, RoundingUnits * std::numeric_limits<double>::epsilon() * largest);
+  };
+  const auto grown = [](TriangleBox box, double by) {
     for (int d = 0; d < 3; ++d)
     {
-      box.lo[d] -= gap * size;
-      box.hi[d] += gap * size;
+      box.lo[d] -= by;
+      box.hi[d] += by;
     }
     return box;
   };
@@ -364,13 +407,15 @@ bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& t
   for (std::size_t t = 0; t < trianglesA.size(); ++t)
   {
     sizeA[t] = LongestEdge(pointsA, trianglesA[t]);
-    boxesA.push_back(grown(MakeBox(pointsA, trianglesA[t], static_cast<Id>(t), t), sizeA[t]));
+    reachA[t] = reach(pointsA, trianglesA[t], sizeA[t]);
+    boxesA.push_back(grown(MakeBox(pointsA, trianglesA[t], static_cast<Id>(t), t), reachA[t]));
   }
   for (std::size_t t = 0; t < trianglesB.size(); ++t)
   {
     sizeB[t] = LongestEdge(pointsB, trianglesB[t]);
+    reachB[t] = reach(pointsB, trianglesB[t], sizeB[t]);
     boxesB.push_back(grown(
-      MakeBox(pointsB, trianglesB[t], static_cast<Id>(t), trianglesA.size() + t, false), sizeB[t]));
+      MakeBox(pointsB, trianglesB[t], static_cast<Id>(t), trianglesA.size() + t, false), reachB[t]));
   }
   bool found = false;
   const auto callback = [&](const TriangleBox* x, const TriangleBox* y) {
@@ -380,10 +425,21 @@ bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& t
     {
       return;
     }
+    const double within = std::max(reachA[first], reachB[second]);
+    const Tri& t = trianglesA[first];
+    const Tri& u = trianglesB[second];
+    // Most pairs whose grown boxes meet are far apart: one triangle lies wholly beyond the
+    // other's plane by more than twice the reach (twice: for the rounding of this test).
+    if (BeyondPlane(pointsA, t, pointsB, u, 2.0 * within) ||
+      BeyondPlane(pointsB, u, pointsA, t, 2.0 * within))
+    {
+      return;
+    }
     NearContact candidate;
-    TriangleDistance(pointsA, trianglesA[first], pointsB, trianglesB[second], candidate);
+    TriangleDistance(pointsA, t, pointsB, u, candidate);
     candidate.size = std::max(sizeA[first], sizeB[second]);
-    if (candidate.distance < gap * candidate.size)
+    candidate.reach = within;
+    if (candidate.distance < within)
     {
       candidate.first = first;
       candidate.second = second;

@@ -31,7 +31,9 @@ bool FindIntersection(const std::vector<Vec3>& pointsA, const std::vector<Tri>& 
   const std::vector<Vec3>& pointsB, const std::vector<Tri>& trianglesB, TriangleContact& contact);
 
 // Two disjoint surfaces closer than rounding: where a triangle of A and one of B are nearer to
-// each other than `gap` times the longer of their longest edges. `aPoint` / `bPoint` is the
+// each other than their reach: `gap` times the longer of their longest edges, or 64 roundings of
+// their largest coordinate, whichever is larger (far from the origin a point placed on a
+// triangle lands about a rounding of its coordinates off it). `aPoint` / `bPoint` is the
 // point (an id into its surface's points) and `aEdge` / `bEdge` the edge (two ids) that are that
 // close; the pair with the smallest triangle ids is reported, so the answer does not depend on
 // the search's order. Distances in floating point: only for pairs far below any real wall.
@@ -40,7 +42,8 @@ struct NearContact
   Id first = -1;  // A's triangle
   Id second = -1; // B's triangle
   double distance = 0.0;
-  double size = 0.0; // the longer of the two triangles' longest edges
+  double size = 0.0;  // the longer of the two triangles' longest edges
+  double reach = 0.0; // the distance under which they are near (see above)
   Id aPoint = -1, bPoint = -1;
   std::array<Id, 2> aEdge = { -1, -1 }, bEdge = { -1, -1 };
 };

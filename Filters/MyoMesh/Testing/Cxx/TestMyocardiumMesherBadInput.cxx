@@ -3,6 +3,7 @@
 #include "MyoMeshTestCases.h"
 #include "MyoMeshTestValidation.h"
 #include "Predicates.h"
+#include "ShellPreparation.h"
 #include "vtkMyocardiumMesher.h"
 
 #include "vtkExecutive.h"
@@ -150,38 +151,60 @@ vtkSmartPointer<vtkPolyData> WithRoundingFlatTriangle(vtkPolyData* box)
   const vtkIdType m = split->GetNumberOfPoints() - 1;
   double p[3];
   split->GetPoints()->GetPoint(m, p);
-  // The box's edges are axis-parallel: moving every coordinate moves m off the edge's line.
-  split->GetPoints()->SetPoint(m, std::nextafter(p[0], 1e300), std::nextafter(p[1], 1e300),
-    std::nextafter(p[2], 1e300));
+  // The edge is axis-parallel, its two constant coordinates those of a box corner (not 0):
+  // moving every non-zero coordinate by an ulp moves m off the edge's line.
+  for (double& x : p)
+  {
+    x = x == 0.0 ? x : std::nextafter(x, 1e300);
+  }
+  split->GetPoints()->SetPoint(m, p);
   return split;
 }
 
-// The endocardium's point 0 moved out along its ray from the centre onto the epicardium, in
-// floating point, then back by ulps until it is strictly inside (exactly): the walls do not meet,
-// but the gap there is far below any tet's reach.
-vtkSmartPointer<vtkPolyData> TouchingToRounding(vtkPolyData* endocardium, vtkPolyData* epicardium)
+vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* surface, double offset)
 {
-  auto touching = Copy(endocardium);
+  auto moved = Copy(surface);
+  for (vtkIdType i = 0; i < moved->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    moved->GetPoint(i, p);
+    moved->GetPoints()->SetPoint(i, p[0] + offset, p[1] + offset, p[2] + offset);
+  }
+  return moved;
+}
+
+// Both walls moved by `offset`, then the endocardium's point 0 moved out along its ray from the
+// centre onto the epicardium, in floating point, back by `gap` times that triangle's longest
+// edge, and by ulps until it is strictly inside (exactly). With gap 0 the walls do not meet, but
+// the gap there is a few roundings of the coordinates.
+BadCase TouchingToRounding(const std::string& name, vtkPolyData* endocardium,
+  vtkPolyData* epicardium, double offset, double gap = 0.0)
+{
+  BadCase bad{ name, Moved(endocardium, offset), Moved(epicardium, offset),
+    { "touch to within rounding" } };
   double p[3];
-  touching->GetPoints()->GetPoint(0, p);
-  const std::vector<Point> outer = Points(epicardium);
-  const Point origin = { 0.0, 0.0, 0.0 };
-  for (const Triangle& t : Triangles(epicardium))
+  bad.endocardium->GetPoint(0, p);
+  const Point centre = { offset, offset, offset };
+  const Point ray = { p[0] - offset, p[1] - offset, p[2] - offset };
+  const std::vector<Point> outer = Points(bad.epicardium);
+  for (const Triangle& t : Triangles(bad.epicardium))
   {
     const Point &a = outer[t[0]], &b = outer[t[1]], &c = outer[t[2]];
-    const Point u = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, v = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const Point u = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const Point v = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     const Point n = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
-    const double along = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+    const double along = n[0] * ray[0] + n[1] * ray[1] + n[2] * ray[2];
     if (along == 0.0)
     {
       continue;
     }
-    const double s = (n[0] * a[0] + n[1] * a[1] + n[2] * a[2]) / along;
-    Point q = { s * p[0], s * p[1], s * p[2] };
-    // Inside the triangle (the ray meets its plane there), well away from its edges.
-    const int side = myomesh::exact::Orient3D(a, b, c, origin);
+    const double s =
+      (n[0] * (a[0] - offset) + n[1] * (a[1] - offset) + n[2] * (a[2] - offset)) / along;
+    Point q = { offset + s * ray[0], offset + s * ray[1], offset + s * ray[2] };
+    // Where the ray meets the triangle's plane inside the triangle.
     const auto inside = [&](const Point& x, const Point& y) {
-      const Point e = { y[0] - x[0], y[1] - x[1], y[2] - x[2] }, f = { q[0] - x[0], q[1] - x[1], q[2] - x[2] };
+      const Point e = { y[0] - x[0], y[1] - x[1], y[2] - x[2] };
+      const Point f = { q[0] - x[0], q[1] - x[1], q[2] - x[2] };
       const Point g = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
       return g[0] * n[0] + g[1] * n[1] + g[2] * n[2] > 0.0;
     };
@@ -189,21 +212,32 @@ vtkSmartPointer<vtkPolyData> TouchingToRounding(vtkPolyData* endocardium, vtkPol
     {
       continue;
     }
+    const double rayLength = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
+    const auto edge = [](const Point& x, const Point& y) {
+      return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+    };
+    const double back = gap * std::max({ edge(a, b), edge(b, c), edge(c, a) }) / rayLength;
+    for (int d = 0; d < 3; ++d)
+    {
+      q[d] -= back * ray[d];
+    }
+    const int side = myomesh::exact::Orient3D(a, b, c, centre);
     for (int k = 0; k < 64 && myomesh::exact::Orient3D(a, b, c, q) != side; ++k)
     {
-      for (double& x : q)
+      for (int d = 0; d < 3; ++d)
       {
-        x = std::nextafter(x, 0.0);
+        q[d] = std::nextafter(q[d], centre[d]);
       }
     }
-    if (myomesh::exact::Orient3D(a, b, c, q) != side)
+    if (myomesh::exact::Orient3D(a, b, c, q) == side)
     {
-      return nullptr;
+      bad.endocardium->GetPoints()->SetPoint(0, q.data());
+      return bad;
     }
-    touching->GetPoints()->SetPoint(0, q.data());
-    return touching;
+    break;
   }
-  return nullptr;
+  bad.endocardium = nullptr; // the set-up failed; main() says so
+  return bad;
 }
 
 std::vector<BadCase> BadCases()
@@ -250,12 +284,15 @@ std::vector<BadCase> BadCases()
     { "surfaces intersect", IcoEllipsoid(2, 16, 16, 45), good.epicardium, { "intersect" } });
   cases.push_back({ "swapped", good.epicardium, good.endocardium, { "swapped" } });
   cases.push_back({ "identical", Copy(good.epicardium), Copy(good.epicardium), { "identical" } });
-  cases.push_back({ "zero-area triangle to rounding", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
+  cases.push_back({ "triangle too thin to mesh",
+    Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
     WithRoundingFlatTriangle(Box({ -20, -20, -30 }, { 20, 20, 30 }, 1, false)),
-    { "zero-area to rounding" } });
-  cases.push_back({ "walls touching to rounding",
-    TouchingToRounding(good.endocardium, good.epicardium), good.epicardium,
-    { "touch to within rounding" } });
+    { "too thin to mesh" } });
+  // At 1e6 the gap is about a rounding of the coordinates, 1e-11 of the triangle's size.
+  cases.push_back(
+    TouchingToRounding("walls touching to rounding", good.endocardium, good.epicardium, 0.0));
+  cases.push_back(TouchingToRounding(
+    "walls touching to rounding, moved by 1e6", good.endocardium, good.epicardium, 1e6));
     cases.push_back({ "zero-area triangle", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
     WithZeroAreaTriangle(Box({ -20, -20, -30 }, { 20, 20, 30 }, 1, false)), { "degenerate" } });
   return cases;
@@ -328,6 +365,49 @@ int TestMyocardiumMesherBadInput(int, char*[])
     vtkNew<vtkMyocardiumMesher> mesher;
     failures += RunBadCase(mesher, c);
     failures += RunBadCase(reused, c);
+  }
+
+  // Valid walls 1e-9 of a triangle apart pass the checks, and DescribeCloseWalls names the spot
+  // (the error of a failed mesh quotes it); walls far apart get no such sentence.
+  {
+    const SurfacePair good = MakeCase("ico-s");
+    const auto surface = [](vtkPolyData* polyData) {
+      myomesh::TriangleSurface out;
+      for (const Point& p : Points(polyData))
+      {
+        out.points.push_back(p);
+      }
+      for (const Triangle& t : Triangles(polyData))
+      {
+        out.triangles.push_back({ t[0], t[1], t[2] });
+      }
+      return out;
+    };
+    const BadCase near = TouchingToRounding("near", good.endocardium, good.epicardium, 0.0, 1e-9);
+    myomesh::Shell shell;
+    std::string error;
+    if (!near.endocardium ||
+      !myomesh::PrepareShell(surface(near.endocardium), surface(near.epicardium), shell, error))
+    {
+      std::cerr << "walls 1e-9 apart: refused or not built: " << error << std::endl;
+      ++failures;
+    }
+    else
+    {
+      const std::string text = myomesh::DescribeCloseWalls(shell, 1e-6);
+      std::cout << "walls 1e-9 apart: " << text << std::endl;
+      if (text.find("endocardium point 0 ") == std::string::npos)
+      {
+        std::cerr << "walls 1e-9 apart: the close spot is not named" << std::endl;
+        ++failures;
+      }
+    }
+    if (!myomesh::PrepareShell(surface(good.endocardium), surface(good.epicardium), shell, error) ||
+      !myomesh::DescribeCloseWalls(shell, 1e-6).empty())
+    {
+      std::cerr << "ico-s: refused, or its walls are reported close" << std::endl;
+      ++failures;
+    }
   }
 
   // After all that, good input on the reused filter gives a valid mesh.
