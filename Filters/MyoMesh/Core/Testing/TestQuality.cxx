@@ -130,6 +130,27 @@ int main()
     const double angle = MinDihedralAngle(p[0], p[1], p[2], p[3]);
     MYOMESH_CHECK(ratio >= 0.0 && ratio <= 1.0 + 1e-12);
     MYOMESH_CHECK(angle >= 0.0 && angle <= regularAngle + 1e-9);
+    // The face bound the input checks refuse thin triangles by: no tet beats it on any face.
+    MYOMESH_CHECK(ratio <= FaceRadiusRatioBound(p[0], p[1], p[2]) * (1 + 1e-12));
+    MYOMESH_CHECK(ratio <= FaceRadiusRatioBound(p[1], p[2], p[3]) * (1 + 1e-12));
+    MYOMESH_CHECK(ratio <= FaceRadiusRatioBound(p[0], p[2], p[3]) * (1 + 1e-12));
+    MYOMESH_CHECK(ratio <= FaceRadiusRatioBound(p[0], p[1], p[3]) * (1 + 1e-12));
   }
+
+  // FaceRadiusRatioBound in closed form: 3 rho_in / rho_c is 1.5 for the equilateral triangle
+  // (rho_c = 2 rho_in), at any scale and offset; 0 for collinear points; for a cap of height t
+  // over an edge of length 1, about 12 t^2.
+  const Vec3 e0{ 0, 0, 0 }, e1{ 1, 0, 0 }, e2{ 0.5, std::sqrt(3.0) / 2, 0 };
+  MYOMESH_CHECK(Near(FaceRadiusRatioBound(e0, e1, e2), 1.5, 1e-14));
+  for (const double scale : { 1e-80, 1e100 })
+  {
+    const Vec3 shift{ scale, 2 * scale, 3 * scale };
+    MYOMESH_CHECK(Near(FaceRadiusRatioBound(Affine(e0, scale, shift), Affine(e1, scale, shift),
+                         Affine(e2, scale, shift)),
+      1.5, 1e-12));
+  }
+  MYOMESH_CHECK(FaceRadiusRatioBound(e0, e1, Vec3{ 0.25, 0, 0 }) == 0.0);
+  MYOMESH_CHECK(FaceRadiusRatioBound(e0, e0, e1) == 0.0);
+  MYOMESH_CHECK(Near(FaceRadiusRatioBound(e0, e1, Vec3{ 0.5, 1e-4, 0 }) / 1.2e-7, 1.0, 1e-3));
   return MYOMESH_TEST_RESULT();
 }
