@@ -18,6 +18,9 @@ from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 
+EXPECTED = 0.612873  # the best mean the README quotes for paper-quadric1
+
+
 def check(condition, message):
     if not condition:
         print("FAILED: " + message, file=sys.stderr)
@@ -55,16 +58,20 @@ def main():
         check(run.returncode == 0, "myomesh --method %s failed: %s" % (method, run.stderr))
         meshes += ["--mesh", out]
     best = os.path.join(workdir, "best.vtu")
+    # The LP bound must rule out a mean 0.002 above the best (the README's 0.612873) and must not
+    # rule out one 0.002 below it.
+    above, below = EXPECTED + 0.002, EXPECTED - 0.002
     run = subprocess.run([sys.executable, script, "--endo", endo, "--epi", epi, *meshes, "--write", best,
-                          "--json"], capture_output=True, text=True)
+                          "--target", str(above), "--target", str(below), "--json"],
+                         capture_output=True, text=True)
     check(run.returncode == 0, "optimal_mean.py failed (%d): %s" % (run.returncode, run.stderr))
     result = json.loads(run.stdout)
     print(json.dumps({k: v for k, v in result.items() if k != "meshes"}), result["meshes"])
     check(result["points"] == 43, "%d points, expected 26 + 17" % result["points"])
     check(result["optimum_is_mesh"], "the integer program's tets are not a mesh")
     # The value the README quotes for the shared paper-quadric1, which this shell reproduces.
-    check(abs(result["optimum_mean"] - 0.612873) < 1e-5, "best mean %.6f, the README says 0.612873"
-          % result["optimum_mean"])
+    check(abs(result["optimum_mean"] - EXPECTED) < 1e-5, "best mean %.6f, the README says %.6f"
+          % (result["optimum_mean"], EXPECTED))
     check(os.path.getsize(best) > 0, "no best mesh written")
     for entry in result["meshes"]:
         check(entry["not_candidates"] == 0, "%s has tets outside the candidates" % entry["mesh"])
@@ -72,14 +79,9 @@ def main():
         check(entry["fraction_of_optimum"] > 0.95, "%s: mean %.4f, under 95 %% of the best %.4f" % (
             entry["mesh"], entry["mean"], result["optimum_mean"]))
 
-    optimum = result["optimum_mean"]
-    run = subprocess.run([sys.executable, script, "--endo", endo, "--epi", epi, "--target", str(optimum + 0.002),
-                          "--target", str(optimum - 0.002), "--json", "--time-limit", "60"],
-                         capture_output=True, text=True)
-    check(run.returncode == 0, "optimal_mean.py --target failed: %s" % run.stderr)
-    above, below = json.loads(run.stdout)["targets"]
-    check(above["ruled_out_by_lp"], "the LP does not rule out %.4f above the optimum" % above["target"])
-    check(not below["ruled_out_by_lp"], "the LP rules out %.4f, below the optimum" % below["target"])
+    ruled = {t["target"]: t["ruled_out_by_lp"] for t in result["targets"]}
+    check(ruled.get(above) is True, "the LP does not rule out %.6f, above the best" % above)
+    check(ruled.get(below) is False, "the LP rules out %.6f, below the best" % below)
 
     # The mesh check itself: the best mesh passes, and fails without a tet or with one turned.
     spec = importlib.util.spec_from_file_location("optimal_mean", script)
