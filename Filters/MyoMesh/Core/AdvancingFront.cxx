@@ -1593,12 +1593,6 @@ Seeded SeedWall(const Shell& shell, const MesherOptions& options,
   return error == "aborted" || (callbacks.abort && callbacks.abort()) ? Seeded::Aborted : Seeded::Failed;
 }
 
-// A finished mesh with a tet below RoundingFlatRadiusRatio (Quality.h) is not returned. The flat
-// tets the sliver pass could not mend (1e-18 to 1e-32, four points in one plane up to an ulp) had
-// volumes in doubles of either sign or 0 depending on how the volume is written; at 1e-12 a
-// sliver's is still some 1e4 roundings from 0. No mesh of the 101 default runs has one (their
-// worst: 1.1e-7).
-
 // Walls nearer than this fraction of their triangles' size are named in the error of a failed
 // mesh (DescribeCloseWalls).
 constexpr double CloseWallsGap = 1e-6;

@@ -113,32 +113,23 @@ double SignedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 
 double FaceRadiusRatioBound(const Vec3& a, const Vec3& b, const Vec3& c)
 {
-  const auto length = [](const Vec3& p, const Vec3& q) {
-    return std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
-      (q[2] - p[2]) * (q[2] - p[2]));
-  };
-  const double longest = std::max({ length(a, b), length(a, c), length(b, c) });
+  const double longest = std::max({ Norm(Sub(b, a)), Norm(Sub(c, a)), Norm(Sub(c, b)) });
   if (!(longest > 0.0) || !std::isfinite(longest))
   {
     return 0.0;
   }
   // In units of the longest edge, so that no scale over- or underflows.
-  const double s = 1.0 / longest;
-  const Vec3 u = { (b[0] - a[0]) * s, (b[1] - a[1]) * s, (b[2] - a[2]) * s };
-  const Vec3 v = { (c[0] - a[0]) * s, (c[1] - a[1]) * s, (c[2] - a[2]) * s };
-  const Vec3 w = { (c[0] - b[0]) * s, (c[1] - b[1]) * s, (c[2] - b[2]) * s };
-  const Vec3 n = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
-  const double twiceArea = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  const double ab = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  const double ac = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  const double bc = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-  const double product = ab * ac * bc;
+  const auto scaled = [longest](const Vec3& v) { return Vec3{ v[0] / longest, v[1] / longest, v[2] / longest }; };
+  const Vec3 u = scaled(Sub(b, a)), v = scaled(Sub(c, a)), w = scaled(Sub(c, b));
+  const double twiceArea = Norm(Cross(u, v));
+  const double perimeter = Norm(u) + Norm(v) + Norm(w);
+  const double product = Norm(u) * Norm(v) * Norm(w);
   if (!(product > 0.0))
   {
     return 0.0;
   }
   // rho_in = 2B / P and rho_c = abc / (4B): 3 rho_in / rho_c = 24 B^2 / (P abc), B = twiceArea / 2.
-  return 6.0 * twiceArea * twiceArea / ((ab + ac + bc) * product);
+  return 6.0 * twiceArea * twiceArea / (perimeter * product);
 }
 
 double SquaredDistanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)

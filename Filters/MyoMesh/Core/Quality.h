@@ -17,7 +17,11 @@ using TetMeasure = double (*)(const Vec3&, const Vec3&, const Vec3&, const Vec3&
 
 // Below this radius ratio a tet is flat to rounding: its shape is noise in the last bits of its
 // coordinates. The mesher refuses a mesh with one it could not mend (AdvancingFront.cxx), and the
-// input checks refuse what would force one (SurfaceCleaning.cxx, SurfaceIntersection.h).
+// input checks refuse what would force one (SurfaceCleaning.cxx, SurfaceIntersection.h). The flat
+// tets the sliver pass could not mend (1e-18 to 1e-32, four points in one plane up to an ulp) had
+// volumes in doubles of either sign or 0 depending on how the volume is written; at 1e-12 a
+// sliver's is still some 1e4 roundings from 0. No mesh of the 101 default runs measured when it
+// was set has one (their worst: 1.1e-7).
 constexpr double RoundingFlatRadiusRatio = 1e-12;
 
 // An upper bound on the radius ratio of every tet with (a,b,c) as a face, wherever its fourth

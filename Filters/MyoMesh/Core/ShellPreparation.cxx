@@ -174,6 +174,26 @@ bool CheckNoCrossing(const Wall& endo, const Wall& epi, std::string& error)
 // at an offset of 1e6, where that is a rounding of the coordinates.
 constexpr double RoundingGap = 1e-12;
 
+// Where a near contact is, in the user's terms: `point(inEndocardium, id)` names a point and
+// `triangle(inEndocardium, id)` gives a triangle's input id.
+template <typename PointText, typename TriangleId>
+std::string NearContactText(const NearContact& near, PointText point, TriangleId triangle)
+{
+  if (near.aPoint >= 0)
+  {
+    return point(true, near.aPoint) + " is " + FormatNumber(near.distance) +
+      " from epicardium triangle " + std::to_string(triangle(false, near.second));
+  }
+  if (near.bPoint >= 0)
+  {
+    return point(false, near.bPoint) + " is " + FormatNumber(near.distance) +
+      " from endocardium triangle " + std::to_string(triangle(true, near.first));
+  }
+  return "the edge from " + point(true, near.aEdge[0]) + " to " + point(true, near.aEdge[1]) +
+    " passes " + FormatNumber(near.distance) + " from the edge from " + point(false, near.bEdge[0]) +
+    " to " + point(false, near.bEdge[1]);
+}
+
 bool CheckNoNearContact(const Wall& endo, const Wall& epi, std::string& error)
 {
   NearContact near;
@@ -182,29 +202,17 @@ bool CheckNoNearContact(const Wall& endo, const Wall& epi, std::string& error)
   {
     return true;
   }
-  std::string what;
-  if (near.aPoint >= 0)
-  {
-    what = "endocardium " + PointText(endo, near.aPoint) + " is " + FormatNumber(near.distance) +
-      " from epicardium triangle " + std::to_string(near.second);
-  }
-  else if (near.bPoint >= 0)
-  {
-    what = "epicardium " + PointText(epi, near.bPoint) + " is " + FormatNumber(near.distance) +
-      " from endocardium triangle " + std::to_string(near.first);
-  }
-  else
-  {
-    what = "the edge from endocardium " + PointText(endo, near.aEdge[0]) + " to " +
-      PointText(endo, near.aEdge[1]) + " passes " + FormatNumber(near.distance) +
-      " from the edge from epicardium " + PointText(epi, near.bEdge[0]) + " to " +
-      PointText(epi, near.bEdge[1]);
-  }
-  error = "the endocardium and epicardium touch to within rounding: " + what +
-    " (endocardium triangle " + std::to_string(near.first) + " against epicardium triangle " +
-    std::to_string(near.second) + ", the longer of whose longest edges is " +
-    FormatNumber(near.size) + "); across a wall thinner than " + FormatNumber(near.reach) +
-    " there (" + FormatNumber(RoundingGap) +
+  const auto point = [&](bool inEndocardium, Id v) {
+    return std::string(inEndocardium ? "endocardium " : "epicardium ") +
+      PointText(inEndocardium ? endo : epi, v);
+  };
+  const auto triangle = [](bool, Id t) { return t; };
+  error = "the endocardium and epicardium touch to within rounding: " +
+    NearContactText(near, point, triangle) + " (endocardium triangle " +
+    std::to_string(near.first) + " against epicardium triangle " + std::to_string(near.second) +
+    ", the longer of whose longest edges is " + FormatNumber(near.size) +
+    "); across a wall thinner than " + FormatNumber(near.reach) + " there (" +
+    FormatNumber(RoundingGap) +
     " of the triangles' size, or 64 roundings of their coordinates) every tetrahedron would be "
     "flat to rounding";
   return false;
@@ -539,30 +547,16 @@ std::string DescribeCloseWalls(const Shell& shell, double gap)
   {
     return std::string();
   }
-  const auto point = [&](Id v) {
+  const auto point = [&](bool, Id v) {
     return std::string(v < shell.numberOfEndocardialPoints ? "endocardium " : "epicardium ") +
       FormatPointWithId(shell.pointInputIds[v], shell.points[v]);
   };
-  std::string where;
-  if (near.aPoint >= 0)
-  {
-    where = point(near.aPoint) + " is " + FormatNumber(near.distance) + " from epicardium triangle " +
-      std::to_string(epiFace[near.second]);
-  }
-  else if (near.bPoint >= 0)
-  {
-    where = point(near.bPoint) + " is " + FormatNumber(near.distance) +
-      " from endocardium triangle " + std::to_string(endoFace[near.first]);
-  }
-  else
-  {
-    where = "the edge from " + point(near.aEdge[0]) + " to " + point(near.aEdge[1]) + " passes " +
-      FormatNumber(near.distance) + " from the edge from " + point(near.bEdge[0]) + " to " +
-      point(near.bEdge[1]);
-  }
-  return "the walls come close there: " + where + ", " + FormatNumber(near.distance / near.size) +
-    " of their triangles' size (" + FormatNumber(near.size) +
-    "); walls this close are the likely cause, move them apart there";
+  const auto triangle = [&](bool inEndocardium, Id t) {
+    return inEndocardium ? endoFace[t] : epiFace[t];
+  };
+  return "the walls come close there: " + NearContactText(near, point, triangle) + ", " +
+    FormatNumber(near.distance / near.size) + " of their triangles' size (" +
+    FormatNumber(near.size) + "); walls this close are the likely cause, move them apart there";
 }
 
 bool PrepareShell(const TriangleSurface& endocardium, const TriangleSurface& epicardium, Shell& shell,

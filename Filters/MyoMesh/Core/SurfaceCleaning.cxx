@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 
 namespace myomesh
@@ -139,21 +138,12 @@ bool CheckDegenerateTriangles(
       std::string why = repeated ? " are not three distinct points" : " are collinear";
       if (!collinear)
       {
-        char text[200];
-        if (bound > 0.0)
-        {
-          std::snprintf(text, sizeof text,
-            " are nearly collinear: every tetrahedron on it would have a radius ratio under "
-            "%.3g, flat to rounding (below %.0e)",
-            bound, RoundingFlatRadiusRatio);
-        }
-        else
-        {
-          std::snprintf(text, sizeof text,
-            " are collinear to within rounding: its area rounds to zero, so every tetrahedron "
-            "on it would be flat to rounding");
-        }
-        why = text;
+        why = bound > 0.0
+          ? " are nearly collinear: every tetrahedron on it would have a radius ratio under " +
+            FormatNumber(bound) + ", flat to rounding (below " +
+            FormatNumber(RoundingFlatRadiusRatio) + ")"
+          : " are collinear to within rounding: its area rounds to zero, so every tetrahedron "
+            "on it would be flat to rounding";
       }
       error = std::string(collinear ? "degenerate (zero-area) triangle "
                                     : "degenerate (too thin to mesh) triangle ") +

@@ -1,6 +1,7 @@
 #include "SurfaceIntersection.h"
 
 #include "Predicates.h"
+#include "VectorMath.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
@@ -19,9 +20,9 @@ namespace
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 // A triangle's bounding box in the interface box_intersection_d expects. Bounds are the vertex
-// coordinates themselves, so no rounding can drop a candidate (FindNearContact grows them by
-// its reach). Ids must be unique across both ranges
-// (CGAL skips pairs of equal ids); `index` is the triangle within its own surface.
+// coordinates themselves, so no rounding can drop a candidate (FindNearContact grows them by its
+// reach). Ids must be unique across both ranges (CGAL skips pairs of equal ids); `index` is the
+// triangle within its own surface.
 struct TriangleBox
 {
   using NT = double;
@@ -286,14 +287,8 @@ namespace
 {
 double LongestEdge(const std::vector<Vec3>& points, const Tri& t)
 {
-  double longest = 0.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    const Vec3 &p = points[t[k]], &q = points[t[(k + 1) % 3]];
-    longest = std::max(longest,
-      std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2])));
-  }
-  return longest;
+  const Vec3 &a = points[t[0]], &b = points[t[1]], &c = points[t[2]];
+  return std::max({ Norm(Sub(b, a)), Norm(Sub(c, b)), Norm(Sub(a, c)) });
 }
 
 // Relative to `origin`, so that far from the coordinates' origin the differences keep their bits.
@@ -312,10 +307,8 @@ bool BeyondPlane(const std::vector<Vec3>& pointsT, const Tri& t, const std::vect
   const Tri& u, double distance)
 {
   const Vec3& o = pointsT[t[0]];
-  const Vec3 e = { pointsT[t[1]][0] - o[0], pointsT[t[1]][1] - o[1], pointsT[t[1]][2] - o[2] };
-  const Vec3 f = { pointsT[t[2]][0] - o[0], pointsT[t[2]][1] - o[1], pointsT[t[2]][2] - o[2] };
-  Vec3 n = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
-  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const Vec3 n = Cross(Sub(pointsT[t[1]], o), Sub(pointsT[t[2]], o));
+  const double length = Norm(n);
   if (!(length > 0.0))
   {
     return false;
@@ -323,8 +316,7 @@ bool BeyondPlane(const std::vector<Vec3>& pointsT, const Tri& t, const std::vect
   int above = 0, below = 0;
   for (const Id v : u)
   {
-    const Vec3& p = pointsU[v];
-    const double h = (n[0] * (p[0] - o[0]) + n[1] * (p[1] - o[1]) + n[2] * (p[2] - o[2])) / length;
+    const double h = Dot(n, Sub(pointsU[v], o)) / length;
     above += h > distance;
     below += h < -distance;
   }

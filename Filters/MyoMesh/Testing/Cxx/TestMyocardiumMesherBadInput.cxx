@@ -4,6 +4,7 @@
 #include "MyoMeshTestValidation.h"
 #include "Predicates.h"
 #include "ShellPreparation.h"
+#include "VectorMath.h"
 #include "vtkMyocardiumMesher.h"
 
 #include "vtkExecutive.h"
@@ -189,34 +190,27 @@ BadCase TouchingToRounding(const std::string& name, vtkPolyData* endocardium,
   const std::vector<Point> outer = Points(bad.epicardium);
   for (const Triangle& t : Triangles(bad.epicardium))
   {
+    using myomesh::Cross;
+    using myomesh::Dot;
+    using myomesh::Norm;
+    using myomesh::Sub;
     const Point &a = outer[t[0]], &b = outer[t[1]], &c = outer[t[2]];
-    const Point u = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const Point v = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const Point n = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
-    const double along = n[0] * ray[0] + n[1] * ray[1] + n[2] * ray[2];
+    const Point n = Cross(Sub(b, a), Sub(c, a));
+    const double along = Dot(n, ray);
     if (along == 0.0)
     {
       continue;
     }
-    const double s =
-      (n[0] * (a[0] - offset) + n[1] * (a[1] - offset) + n[2] * (a[2] - offset)) / along;
+    const double s = Dot(n, Sub(a, centre)) / along;
     Point q = { offset + s * ray[0], offset + s * ray[1], offset + s * ray[2] };
     // Where the ray meets the triangle's plane inside the triangle.
-    const auto inside = [&](const Point& x, const Point& y) {
-      const Point e = { y[0] - x[0], y[1] - x[1], y[2] - x[2] };
-      const Point f = { q[0] - x[0], q[1] - x[1], q[2] - x[2] };
-      const Point g = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
-      return g[0] * n[0] + g[1] * n[1] + g[2] * n[2] > 0.0;
-    };
+    const auto inside = [&](const Point& x, const Point& y) { return Dot(Cross(Sub(y, x), Sub(q, x)), n) > 0.0; };
     if (s <= 0.0 || !inside(a, b) || !inside(b, c) || !inside(c, a))
     {
       continue;
     }
-    const double rayLength = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
-    const auto edge = [](const Point& x, const Point& y) {
-      return std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
-    };
-    const double back = gap * std::max({ edge(a, b), edge(b, c), edge(c, a) }) / rayLength;
+    const double back =
+      gap * std::max({ Norm(Sub(b, a)), Norm(Sub(c, b)), Norm(Sub(a, c)) }) / Norm(ray);
     for (int d = 0; d < 3; ++d)
     {
       q[d] -= back * ray[d];
@@ -293,7 +287,7 @@ std::vector<BadCase> BadCases()
     TouchingToRounding("walls touching to rounding", good.endocardium, good.epicardium, 0.0));
   cases.push_back(TouchingToRounding(
     "walls touching to rounding, moved by 1e6", good.endocardium, good.epicardium, 1e6));
-    cases.push_back({ "zero-area triangle", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
+  cases.push_back({ "zero-area triangle", Box({ -10, -10, -20 }, { 10, 10, 20 }, 1, false),
     WithZeroAreaTriangle(Box({ -20, -20, -30 }, { 20, 20, 30 }, 1, false)), { "degenerate" } });
   return cases;
 }
@@ -369,8 +363,8 @@ int TestMyocardiumMesherBadInput(int, char*[])
 
   // Valid walls 1e-9 of a triangle apart pass the checks, and DescribeCloseWalls names the spot
   // (the error of a failed mesh quotes it); walls far apart get no such sentence.
+  const SurfacePair good = MakeCase("ico-s");
   {
-    const SurfacePair good = MakeCase("ico-s");
     const auto surface = [](vtkPolyData* polyData) {
       myomesh::TriangleSurface out;
       for (const Point& p : Points(polyData))
@@ -411,7 +405,6 @@ int TestMyocardiumMesherBadInput(int, char*[])
   }
 
   // After all that, good input on the reused filter gives a valid mesh.
-  const SurfacePair good = MakeCase("ico-s");
   reused->SetEndocardiumData(good.endocardium);
   reused->SetEpicardiumData(good.epicardium);
   reused->Update();
