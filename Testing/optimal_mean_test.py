@@ -89,7 +89,7 @@ def main():
     spec.loader.exec_module(module)
     (pn, fn), (pe, fe) = module.read_surface(endo), module.read_surface(epi)
     points, faces = np.vstack([pn, pe]), np.vstack([fn, fe + len(pn)])
-    mesh_points, tets = module.read_mesh(best)
+    mesh_points, tets = module.read_vtu(best)
     check(np.array_equal(mesh_points, points), "the best mesh's points are not the surfaces' points")
     volume = result["shell_volume"]
     check(module.check_mesh(points, faces, tets, volume) is None, "the check rejects the best mesh")

@@ -425,10 +425,10 @@ def quality(p, t):
     normals = [n0 * s, n1 * s, n2 * s, n3 * s]
     norms = [np.linalg.norm(n, axis=1) for n in normals]
     area2 = norms[0] + norms[1] + norms[2] + norms[3]  # 2 x total surface area
-    r_in = np.abs(det) / area2                         # 3 V / A
     num = np.linalg.norm((u * u).sum(1)[:, None] * vw + (v * v).sum(1)[:, None] * wu
                          + (w * w).sum(1)[:, None] * uv, axis=1)
     with np.errstate(divide="ignore", invalid="ignore"):
+        r_in = np.abs(det) / area2                     # 3 V / A; four collinear points: 0 / 0
         R = num / (2 * np.abs(det))
         rr = np.where(det != 0, 3 * r_in / R, 0.0)
         dmin = np.full(len(t), 180.0)

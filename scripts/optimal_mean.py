@@ -17,9 +17,9 @@ on the other (none or one each), and the tets' volumes add up to the shell's. So
 program over them bounds every mesh, and its integer optimum, once checked to be a mesh, is the
 best one. A candidate is dropped only where it certainly leaves the shell (a point near its
 centre or a face outside, a surface point inside it, an edge through a surface triangle or a
-surface edge through one of its faces, each beyond a tolerance), or where its four points lie in
-one plane to rounding (1e-15 of the shell's size cubed: flat to rounding, a tet the mesher never
-returns), so the bound stays a bound for every mesh without such a tet.
+surface edge through one of its faces, each beyond a tolerance), or where it is flat to rounding
+(radius ratio under 1e-12, the core's RoundingFlatRadiusRatio: MyoMesh returns no mesh with such
+a tet), so the bound holds for every mesh MyoMesh can return.
 
 The work grows as the fourth power of the number of points: it is meant for the paper's
 coarsest quadric (43 points, 123 410 quadruples, about 9 s) and shells of that size.
@@ -28,54 +28,22 @@ Needs scipy (python3-scipy, installed by scripts/setup.sh) and ParaView's VTK.
 import argparse
 import itertools
 import json
+import os
 import sys
 import time
 
 import numpy as np
 from scipy.optimize import Bounds, LinearConstraint, linprog, milp
 from scipy.sparse import coo_matrix, csr_matrix, vstack
-from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import VTK_DOUBLE, vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
-from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
-from vtkmodules.vtkIOGeometry import vtkSTLReader
-from vtkmodules.vtkIOLegacy import vtkPolyDataReader, vtkUnstructuredGridReader
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark import quality, read_surface, read_vtu  # the benchmark's reading and scoring
 
 MAXIMUM_POINTS = 80  # 1.6 million quadruples
-
-
-def read_surface(path):
-    reader = {"vtp": vtkXMLPolyDataReader, "vtk": vtkPolyDataReader, "stl": vtkSTLReader}.get(
-        path.rsplit(".", 1)[-1].lower())
-    if reader is None:
-        sys.exit("optimal_mean: %s: only .vtp, .vtk and .stl surfaces are read" % path)
-    r = reader()
-    r.SetFileName(path)
-    tri = vtkTriangleFilter()
-    tri.SetInputConnection(r.GetOutputPort())
-    clean = vtkCleanPolyData()  # exact merge only: STL arrives as triangle soup
-    clean.SetInputConnection(tri.GetOutputPort())
-    clean.SetTolerance(0.0)
-    clean.Update()
-    poly = clean.GetOutput()
-    if poly.GetNumberOfPolys() == 0:
-        sys.exit("optimal_mean: %s: no triangles" % path)
-    points = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
-    faces = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64)
-    return points, faces
-
-
-def read_mesh(path):
-    reader = vtkXMLUnstructuredGridReader() if path.endswith(".vtu") else vtkUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    grid = reader.GetOutput()
-    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray())
-    offsets = vtk_to_numpy(grid.GetCells().GetOffsetsArray())
-    if grid.GetNumberOfCells() == 0 or np.any(np.diff(offsets) != 4):
-        sys.exit("optimal_mean: %s: not a mesh of tetrahedra" % path)
-    return vtk_to_numpy(grid.GetPoints().GetData()).astype(float), cells.reshape(-1, 4)
+ROUNDING_FLAT = 1e-12  # the core's RoundingFlatRadiusRatio: no mesh MyoMesh returns has a tet below it
 
 
 def det3(a, b, c):
@@ -87,14 +55,7 @@ def orient(a, b, c, d):
 
 
 def radius_ratio(P, T):
-    a, b, c, d = (P[T[:, i]] for i in range(4))
-    volume = np.abs(orient(a, b, c, d)) / 6
-    area = sum(0.5 * np.linalg.norm(np.cross(y - x, z - x), axis=1)
-               for x, y, z in ((b, c, d), (a, c, d), (a, b, d), (a, b, c)))
-    ba, ca, da = b - a, c - a, d - a
-    dot = lambda u: np.einsum("ij,ij->i", u, u)[:, None]
-    twelve_v_r = np.linalg.norm(dot(ba) * np.cross(ca, da) + dot(ca) * np.cross(da, ba) + dot(da) * np.cross(ba, ca), axis=1)
-    return 3 * (3 * volume / area) / (twelve_v_r / (12 * volume))
+    return quality(P, T)[1]
 
 
 def winding_numbers(P, F, q):
@@ -126,24 +87,22 @@ def candidate_tets(P, F, on_epi):
     scale = float(np.ptp(P, axis=0).max())
     tol = 1e-9 * scale ** 3  # signs beyond this are sure
     T = np.array(list(itertools.combinations(range(len(P)), 4)), dtype=np.int64)
-    V = orient(*(P[T[:, i]] for i in range(4)))
-    # Only four points in one plane up to rounding are dropped here: a sliver far flatter than
-    # any tet the mesher keeps is still a candidate.
-    flat = np.abs(V) <= 1e-15 * scale ** 3
-    T, V = T[~flat], V[~flat]
+    V, RR, _ = quality(P, T)
+    # Only tets flat to rounding are dropped here: slivers far flatter than any the mesher keeps
+    # stay candidates.
+    T, V, RR = T[RR >= ROUNDING_FLAT], V[RR >= ROUNDING_FLAT], RR[RR >= ROUNDING_FLAT]
     flip = V < 0
     T[flip, 0], T[flip, 1] = T[flip, 1].copy(), T[flip, 0].copy()
-    # The inside test on points of the tet: only for tets thick enough that those points are
-    # clearly off the surfaces; thinner ones are judged by the crossing tests alone.
-    thick = np.abs(V) > tol
-    keep = ~thick
-    probe = thick.copy()
+    # The inside test on points of the tet, only where those points are clearly off the
+    # surfaces; thinner tets are judged by the crossing tests alone.
+    inside = RR < 1e-6
+    probe = ~inside
     probe[probe] = in_shell(P, F, on_epi, P[T[probe]].mean(1))
     for k in range(4):  # a point near each face, inside the tet
         others = [j for j in range(4) if j != k]
         idx = np.where(probe)[0]
         probe[idx] = in_shell(P, F, on_epi, 0.9 * P[T[idx][:, others]].mean(1) + 0.1 * P[T[idx, k]])
-    T = T[keep | probe]
+    T = T[inside | probe]
     edges = np.array(sorted({tuple(sorted((f[i], f[(i + 1) % 3]))) for f in F for i in range(3)}))
     bad = np.zeros(len(T), bool)
     chunk = max(1, 2000000 // max(len(F), len(edges), len(P)))  # bounds the arrays broadcast below
@@ -165,13 +124,17 @@ def candidate_tets(P, F, on_epi):
 def face_system(P, F, T, on_epi):
     """Rows: surface triangles (sum over their tets = 1), then the other triangles (tets on the
     one side minus the other = 0), then the volume. Also the one-side rows (each <= 1)."""
+    # The side of a face a tet is on follows from the tet's positive orientation: the sign of
+    # (sorted face, apex) is the parity of that order of the tet's vertices.
     index, rows, cols, signs = {}, [], [], []
     for t, tet in enumerate(T):
         for k in range(4):
             f = tuple(sorted(tet[j] for j in range(4) if j != k))
+            order = [list(tet).index(v) for v in f] + [k]
+            inversions = sum(order[i] > order[j] for i in range(4) for j in range(i + 1, 4))
             rows.append(index.setdefault(f, len(index)))
             cols.append(t)
-            signs.append(np.sign(orient(P[f[0]], P[f[1]], P[f[2]], P[tet[k]])))
+            signs.append(-1.0 if inversions % 2 else 1.0)
     surface = {tuple(sorted(f)) for f in F}
     on_surface = np.zeros(len(index), bool)
     for f, r in index.items():
@@ -231,7 +194,7 @@ def main():
     P = np.vstack([Pn, Pe])
     F = np.vstack([Fn, Fe + len(Pn)])
     on_epi = np.r_[np.zeros(len(Fn), bool), np.ones(len(Fe), bool)]
-    for name, faces, points in (("endocardium", Fn, Pn), ("epicardium", Fe, Pe)):
+    for name, faces in (("endocardium", Fn), ("epicardium", Fe)):
         edges = np.sort(np.vstack([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
         if np.any(np.unique(edges, axis=0, return_counts=True)[1] != 2):
             sys.exit("optimal_mean: the %s is not closed (an edge not in two triangles): only "
@@ -305,7 +268,7 @@ def main():
     candidates = {tuple(sorted(t)) for t in T}
     out["meshes"] = []
     for path in args.mesh:
-        X, C = read_mesh(path)
+        X, C = read_vtu(path)
         ids = np.full(len(X), -1)
         lookup = {tuple(p): i for i, p in enumerate(P)}
         for i, x in enumerate(X):

@@ -2009,8 +2009,8 @@ bool MeshShell(const Shell& shell, const MesherOptions& options, MeshResult& res
     error = first + " (and in " + std::to_string(runs - 1) +
       " more runs from other starting triangles, front clearances and the other method)";
   }
-  // Valid walls that nearly touch are where the runs fail most (fuzzed: every pair closer than
-  // 1e-9 of the triangles' size, most closer than 1e-7; all from 3e-7 up meshed): say where.
+  // Valid walls that nearly touch are where the runs fail most (fuzzed: every pair at 1e-11 and
+  // 1e-9 of the triangles' size, 7 of 10 at 1e-7; all 22 from 3e-7 up meshed): say where.
   const std::string close = DescribeCloseWalls(shell, CloseWallsGap);
   if (!close.empty())
   {

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <functional>
 
 namespace myomesh
@@ -413,10 +414,6 @@ bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& t
   const auto callback = [&](const TriangleBox* x, const TriangleBox* y) {
     const Id first = x->inFirstRange ? x->index : y->index;
     const Id second = x->inFirstRange ? y->index : x->index;
-    if (found && std::make_pair(first, second) >= std::make_pair(contact.first, contact.second))
-    {
-      return;
-    }
     const double within = std::max(reachA[first], reachB[second]);
     const Tri& t = trianglesA[first];
     const Tri& u = trianglesB[second];
@@ -431,7 +428,11 @@ bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& t
     TriangleDistance(pointsA, t, pointsB, u, candidate);
     candidate.size = std::max(sizeA[first], sizeB[second]);
     candidate.reach = within;
-    if (candidate.distance < within)
+    // The nearest pair, ties by ids: the same answer in any order of the search.
+    if (candidate.distance < within &&
+      (!found ||
+        std::make_tuple(candidate.distance, first, second) <
+          std::make_tuple(contact.distance, contact.first, contact.second)))
     {
       candidate.first = first;
       candidate.second = second;

@@ -35,8 +35,8 @@ bool FindIntersection(const std::vector<Vec3>& pointsA, const std::vector<Tri>& 
 // their largest coordinate, whichever is larger (far from the origin a point placed on a
 // triangle lands about a rounding of its coordinates off it). `aPoint` / `bPoint` is the
 // point (an id into its surface's points) and `aEdge` / `bEdge` the edge (two ids) that are that
-// close; the pair with the smallest triangle ids is reported, so the answer does not depend on
-// the search's order. Distances in floating point: only for pairs far below any real wall.
+// close; the nearest pair is reported, ties broken by triangle ids, so the answer does not
+// depend on the search's order. Distances in floating point: only for pairs far below any real wall.
 struct NearContact
 {
   Id first = -1;  // A's triangle
