@@ -31,7 +31,7 @@ set(myomesh_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersSources FiltersGeometry FiltersVerdict FiltersExtraction
   FiltersModeling
-  ImagingCore ImagingGeneral IOXML IOLegacy IOGeometry IOPLY IOImage
+  IOXML IOLegacy IOGeometry IOPLY IOImage
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle
   TestingCore TestingRendering)
 if (MYOMESH_WRAP_PYTHON)

@@ -1,7 +1,7 @@
 add_executable(myomesh myomesh.cxx)
 target_link_libraries(myomesh PRIVATE
   MyoMesh::FiltersMyoMesh
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOXML VTK::IOLegacy ${CMAKE_DL_LIBS})
 target_compile_definitions(myomesh PRIVATE MYOMESH_VERSION="${PROJECT_VERSION}"
   MYOMESH_READERS_MODULE="$<TARGET_FILE_NAME:MyoMeshReaders>"
@@ -10,7 +10,7 @@ target_compile_definitions(myomesh PRIVATE MYOMESH_VERSION="${PROJECT_VERSION}"
 # an executable outside vtk_module_build must do this itself).
 vtk_module_autoinit(TARGETS myomesh MODULES
   MyoMesh::FiltersMyoMesh
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOXML VTK::IOLegacy)
 # Installed next to lib/: find libMyoMeshFilters and the readers' module there wherever the
 # prefix is.

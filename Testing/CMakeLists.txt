@@ -38,7 +38,7 @@ set_tests_properties(MyoMeshCLI-UnknownOption PROPERTIES WILL_FAIL TRUE TIMEOUT 
 if (myomesh_test_python_has_vtk EQUAL 0)
   # Meshing: the phantom with --json (fields, .vtu read back with > 0 tetrahedra,
   # --write-surfaces), the closed-ellipsoid phantom, --phantom-scale, --perfusion, a run stopped by
-  # --max-steps with --front, and every input format (and polygons that are not triangles).
+  # --max-steps with --front, and every input format (and polygons that are not triangles, and triangle strips).
   myomesh_cli_test(Phantom phantom)
   myomesh_cli_test(PhantomDefault phantom-default)
   myomesh_cli_test(PhantomEllipsoid phantom-ellipsoid)
@@ -48,7 +48,7 @@ if (myomesh_test_python_has_vtk EQUAL 0)
   myomesh_cli_test(PerfusionFormats perfusion-formats)
   myomesh_cli_test(PhantomQuantification phantom-quantification)
   myomesh_cli_test(PartialWithFront partial)
-  foreach (case IN ITEMS stl ply obj vtk quads)
+  foreach (case IN ITEMS stl ply obj vtk quads strips)
     myomesh_cli_test(InputFormat-${case} formats --case ${case})
   endforeach ()
 

@@ -633,7 +633,8 @@ def mode_partial(myomesh, workdir):
 def mode_formats(myomesh, workdir, case):
     """One reader per case: the phantom's surfaces converted to .STL (upper case: extensions are
     recognised case-insensitively), .ply, .obj or legacy .vtk; or ("quads") nested boxes made of
-    quadrilaterals, which the filter must triangulate."""
+    quadrilaterals, which the filter must triangulate; or ("strips") the phantom's surfaces as
+    triangle strips (vtkStripper), whose triangles must all be the mesh's boundary."""
     from vtkmodules.vtkIOGeometry import vtkSTLWriter, vtkOBJWriter
     from vtkmodules.vtkIOPLY import vtkPLYWriter
     from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
@@ -643,6 +644,34 @@ def mode_formats(myomesh, workdir, case):
         epi = os.path.join(workdir, "box_epi.vtp")
         write_polydata(box(4.0), endo)
         write_polydata(box(10.0), epi)
+    elif case == "strips":
+        from vtkmodules.vtkFiltersCore import vtkStripper
+        surfaces = os.path.join(workdir, "surfaces")
+        result = run(myomesh, ["--phantom", "--phantom-resolution", "12", "--write-surfaces", surfaces,
+                               "--max-steps", "1", "-o", os.path.join(workdir, "unused.vtu")], workdir)
+        if not check(result.returncode == 0, "could not write the phantom's surfaces"):
+            return
+        triangles = 0
+        paths = {}
+        for name in ("endo", "epi"):
+            surface = read_polydata(os.path.join(surfaces, name + ".vtp"))
+            triangles += surface.GetNumberOfPolys()
+            stripper = vtkStripper()
+            stripper.SetInputData(surface)
+            stripper.Update()
+            strips = stripper.GetOutput()
+            check(strips.GetNumberOfStrips() > 0 and strips.GetNumberOfPolys() == 0,
+                  "vtkStripper left %d polygons and made %d strips of %s"
+                  % (strips.GetNumberOfPolys(), strips.GetNumberOfStrips(), name))
+            paths[name] = os.path.join(workdir, name + "_strips.vtp")
+            write_polydata(strips, paths[name])
+        result = run(myomesh, ["--endo", paths["endo"], "--epi", paths["epi"], "--json", "-o", output], workdir)
+        summary = parse_json(result)
+        check_mesh_summary(summary, result, output)
+        check(summary.get("NumberOfBoundaryFaces", 0) - summary.get("NumberOfBaseRingFaces", 0) == triangles,
+              "the strips' %d triangles are not the mesh's boundary: %r boundary faces, %r of the base ring"
+              % (triangles, summary.get("NumberOfBoundaryFaces"), summary.get("NumberOfBaseRingFaces")))
+        return
     else:
         writer_class, extension = {"stl": (vtkSTLWriter, ".STL"), "ply": (vtkPLYWriter, ".ply"),
                                    "obj": (vtkOBJWriter, ".obj"), "vtk": (vtkPolyDataWriter, ".vtk")}[case]

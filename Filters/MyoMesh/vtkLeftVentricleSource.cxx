@@ -5,7 +5,6 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
-#include "vtkImageGaussianSmooth.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -15,12 +14,15 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include "GaussianBlur.h"
 #include "LeftVentricleGeometry.h"
 #include "PerfusionPhantom.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 vtkStandardNewMacro(vtkLeftVentricleSource);
 
@@ -143,17 +145,11 @@ bool vtkLeftVentricleSource::MakePerfusion(vtkImageData* image)
   double origin[3], spacing;
   int n;
   this->PerfusionGrid(origin, spacing, n);
-  vtkNew<vtkImageData> raw;
-  raw->SetExtent(0, n - 1, 0, n - 1, 0, n - 1);
-  raw->SetOrigin(origin);
-  raw->SetSpacing(spacing, spacing, spacing);
-  vtkNew<vtkDoubleArray> counts;
-  counts->SetName("Counts");
-  counts->SetNumberOfValues(static_cast<vtkIdType>(n) * n * n);
   // Without blur: the ideal image, with the myocardial uptake carried one interpolation cell
   // (sqrt(3) voxels, the farthest corner of a voxel cell) beyond the walls.
   const double guard = this->PerfusionFWHM > 0.0 ? 0.0 : std::sqrt(3.0) * spacing * 1.01;
-  vtkIdType k = 0;
+  std::vector<double> counts(static_cast<std::size_t>(n) * n * n);
+  std::size_t k = 0;
   for (int iz = 0; iz < n; ++iz)
   {
     for (int iy = 0; iy < n; ++iy)
@@ -162,30 +158,22 @@ bool vtkLeftVentricleSource::MakePerfusion(vtkImageData* image)
       {
         const myomesh::Vec3 x{ origin[0] + ix * spacing, origin[1] + iy * spacing,
           origin[2] + iz * spacing };
-        counts->SetValue(k++, phantom.Activity(x, guard));
+        counts[k++] = phantom.Activity(x, guard);
       }
     }
   }
-  raw->GetPointData()->SetScalars(counts);
-
-  vtkSmartPointer<vtkImageData> result = raw.GetPointer();
   if (this->PerfusionFWHM > 0.0)
   {
     // Gaussian PSF: sigma = FWHM / (2 sqrt(2 ln 2)), in voxels; kernel to 4 sigma.
     const double sigma = s * this->PerfusionFWHM / (2.0 * std::sqrt(2.0 * std::log(2.0))) / spacing;
-    vtkNew<vtkImageGaussianSmooth> blur;
-    blur->SetInputData(raw);
-    blur->SetDimensionality(3);
-    blur->SetStandardDeviations(sigma, sigma, sigma);
-    blur->SetRadiusFactors(4.0, 4.0, 4.0);
-    blur->Update();
-    result = blur->GetOutput();
+    myomesh::GaussianBlur(counts, { n, n, n }, sigma, 4.0);
   }
   image->SetExtent(0, n - 1, 0, n - 1, 0, n - 1);
   image->SetOrigin(origin);
   image->SetSpacing(spacing, spacing, spacing);
   vtkNew<vtkDoubleArray> out;
-  out->DeepCopy(result->GetPointData()->GetScalars());
+  out->SetNumberOfValues(static_cast<vtkIdType>(counts.size()));
+  std::copy(counts.begin(), counts.end(), out->GetPointer(0));
   out->SetName("Counts");
   if (this->PoissonNoise)
   {

@@ -16,13 +16,15 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolygon.h"
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
+#include "vtkTriangleStrip.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVersion.h"
@@ -38,37 +40,66 @@ namespace
 // Polygons and strips become triangles here so the core sees triangles only.
 myomesh::TriangleSurface ToTriangles(vtkPolyData* input)
 {
+  // What vtkTriangleFilter (verts and lines off) gives, in its order: polygons first, each
+  // triangle as it is and any other polygon by vtkPolygon::Triangulate, then the strips by
+  // vtkTriangleStrip::DecomposeStrip. Done here with those two cell classes because linking
+  // VTK::FiltersCore for the filter alone kept 5.9 MB of it resident in every run.
   myomesh::TriangleSurface surface;
   if (!input || input->GetNumberOfPoints() == 0)
   {
     return surface;
   }
-  vtkNew<vtkPolyData> polys;
-  polys->SetPoints(input->GetPoints());
-  polys->SetPolys(input->GetPolys());
-  polys->SetStrips(input->GetStrips());
-  vtkNew<vtkTriangleFilter> triangulate;
-  triangulate->SetInputData(polys);
-  triangulate->PassVertsOff();
-  triangulate->PassLinesOff();
-  triangulate->Update();
-  vtkPolyData* tris = triangulate->GetOutput();
-  vtkPoints* points = tris->GetPoints();
-  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  vtkPoints* points = input->GetPoints();
+  const vtkIdType n = points->GetNumberOfPoints();
   surface.points.resize(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
     points->GetPoint(i, surface.points[i].data());
   }
-  vtkCellArray* cells = tris->GetPolys();
-  surface.triangles.reserve(cells->GetNumberOfCells());
   vtkIdType npts;
   const vtkIdType* ids;
-  for (cells->InitTraversal(); cells->GetNextCell(npts, ids);)
+  vtkCellArray* polys = input->GetPolys();
+  surface.triangles.reserve(polys->GetNumberOfCells());
+  vtkNew<vtkPolygon> polygon;
+  vtkNew<vtkIdList> corners;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
   {
     if (npts == 3)
     {
       surface.triangles.push_back({ ids[0], ids[1], ids[2] });
+    }
+    else if (npts > 0)
+    {
+      polygon->PointIds->SetNumberOfIds(npts);
+      polygon->Points->SetNumberOfPoints(npts);
+      for (vtkIdType i = 0; i < npts; ++i)
+      {
+        polygon->PointIds->SetId(i, ids[i]);
+        polygon->Points->SetPoint(i, points->GetPoint(ids[i]));
+      }
+      polygon->Triangulate(corners);
+      for (vtkIdType t = 0; t + 2 < corners->GetNumberOfIds(); t += 3)
+      {
+        surface.triangles.push_back({ polygon->PointIds->GetId(corners->GetId(t)),
+          polygon->PointIds->GetId(corners->GetId(t + 1)),
+          polygon->PointIds->GetId(corners->GetId(t + 2)) });
+      }
+    }
+  }
+  vtkCellArray* strips = input->GetStrips();
+  if (strips->GetNumberOfCells() > 0)
+  {
+    vtkNew<vtkCellArray> triangles;
+    for (strips->InitTraversal(); strips->GetNextCell(npts, ids);)
+    {
+      vtkTriangleStrip::DecomposeStrip(static_cast<int>(npts), ids, triangles);
+    }
+    for (triangles->InitTraversal(); triangles->GetNextCell(npts, ids);)
+    {
+      if (npts == 3)
+      {
+        surface.triangles.push_back({ ids[0], ids[1], ids[2] });
+      }
     }
   }
   return surface;

@@ -6,6 +6,7 @@ add_library(MyoMeshCore STATIC
   Cavity.cxx
   DelaunayFill.cxx
   EdgeSplitting.cxx
+  GaussianBlur.cxx
   Frontier.cxx
   Improvement.cxx
   Kernel.cxx
