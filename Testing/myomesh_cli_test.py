@@ -396,14 +396,15 @@ def mode_phantom_default(myomesh, workdir):
               "the Delaunay start")
         check(summary.get("UnrecoveredShellEdges") == 0, "the phantom left shell edges unrecovered")
     # A work budget too small for any run that needs the front: a staggered LV with 8 points
-    # per ring and 25 rings, moved at random by up to 3 % of its edges, whose Delaunay cells miss
+    # per ring and 25 rings, moved at random by up to 4 % of its edges, whose Delaunay cells miss
     # shell edges the recovery does not put back, also on the turned coordinates of the last
     # variants (UV spheres served here until the recovery learnt to flip in the plane of their
-    # rings, the unmoved staggered 8 x 31 until it learnt to cone a pinched patch): every variant
+    # rings, the unmoved staggered 8 x 31 until it learnt to cone a pinched patch, the same LV
+    # moved by 3 % until the kernel's point came before the largest search): every variant
     # fails, the tool says why, and no mesh.
     endo, epi = os.path.join(workdir, "budget-endo.vtp"), os.path.join(workdir, "budget-epi.vtp")
-    write_polydata(moved(staggered_lv(7.0, 17.0, 5.0, 8, 25), 0.03, 1), endo)
-    write_polydata(moved(staggered_lv(10.0, 20.0, 5.0, 8, 27), 0.03, 2), epi)
+    write_polydata(moved(staggered_lv(7.0, 17.0, 5.0, 8, 25), 0.04, 1), endo)
+    write_polydata(moved(staggered_lv(10.0, 20.0, 5.0, 8, 27), 0.04, 2), epi)
     output = os.path.join(workdir, "budget.vtu")
     result = run(myomesh, ["--endo", endo, "--epi", epi, "--max-tests-per-face", "1", "-o", output],
                  workdir)

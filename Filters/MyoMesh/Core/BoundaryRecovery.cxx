@@ -1267,10 +1267,33 @@ private:
     {
       partFaces.push_back(this->PartFaces(part, sliver));
     }
+    // Levels [0, kernelsTried) have had the cone from their kernel's centre tried.
+    std::size_t kernelsTried = 0;
+    auto coneFromKernel = [&](std::size_t upTo) {
+      for (; kernelsTried < upTo; ++kernelsTried)
+      {
+        if (this->ConeFromKernel(partFaces[kernelsTried], out))
+        {
+          removed = levels[kernelsTried];
+          return true;
+        }
+      }
+      return false;
+    };
     // A star first: on the shared land-xl 274 of the 9 125 parts are one as they are, 3 612 with
     // a level grown, and there the search took most of the recovery's time.
     for (std::size_t level = 0; level < levels.size(); ++level)
     {
+      // The smaller parts' kernel cones before the search of the part grown twice, the
+      // costliest (30-46 faces): on the shared land-xl it took 1.5 s of the run's 8.5 for 839
+      // parts. With the kernel's point first that run takes 7.0 s of user time instead of 8.4,
+      // and ends with 15 fewer Steiner points (the sliver pass needs fewer) and a mean radius
+      // ratio of 0.1307 instead of 0.1296; the icospheres get a few points the search spared
+      // (the shared ico-xl 26, ico-l 14), for the same quality to 1 %.
+      if (level >= 2 && coneFromKernel(level))
+      {
+        return true;
+      }
       if (FillAsStar(this->All, partFaces[level], FlatCone, out) ||
         PolyhedronFiller(this->All, partFaces[level]).Fill(out))
       {
@@ -1281,13 +1304,9 @@ private:
     // Measured on the shared land-l (before the search took 64 faces): 7 of its 8085 missing
     // edges ended here, every one with a part of 4 to 6 tets that no growth made
     // tetrahedralizable from its own vertices.
-    for (std::size_t level = 0; level < levels.size(); ++level)
+    if (coneFromKernel(levels.size()))
     {
-      if (this->ConeFromKernel(partFaces[level], out))
-      {
-        removed = levels[level];
-        return true;
-      }
+      return true;
     }
     // No kernel (measured on the shared land-xl: all 40 parts left at that point): one new
     // vertex among the part's own for the search, inside the part next to the quad.

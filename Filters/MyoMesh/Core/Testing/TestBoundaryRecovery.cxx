@@ -260,7 +260,9 @@ void CheckPartial()
   const RecoveryStats& stats = recovered.Stats();
   std::cout << "staggered LV 8x25 / 8x27 moved by 1.5 %: " << stats.missingEdges << " missing, "
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
-  MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
+  // Since the eighteenth stop every edge comes back here, and one face stays missing.
+  MYOMESH_CHECK(stats.recoveredEdges > 0 &&
+    (stats.recoveredEdges < stats.missingEdges || stats.missingFaces > 0));
   std::vector<Tet> tets;
   std::vector<TetNeighbours> none;
   MYOMESH_CHECK(!recovered.Inside(tets, none) && tets.empty());
@@ -523,8 +525,10 @@ int main()
   // own vertices (with the tets next to it) or, next to a hole left outside, removed.
   CheckComplete(1.0 / 3.0, 10, 7, 20, 14, 0);
   // Partial until 2026-12-14: one part beyond a sliver that no growth makes tetrahedralizable
-  // from its own vertices; one point inside it does.
-  CheckComplete(0.2, 10, 4, 12, 6, 1);
+  // from its own vertices; one point inside it does. Since the eighteenth stop a part grown
+  // twice gets its kernel's point before the search (the search there is the recovery's
+  // costliest), and one more part here takes it.
+  CheckComplete(0.2, 10, 4, 12, 6, 2);
   CheckPartial();
   CheckStaggered(12, 14);
   CheckStaggered(16, 18);
