@@ -10,6 +10,7 @@
 #include "TetComplex.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace myomesh
 {
@@ -308,36 +309,43 @@ public:
   // the shared land-xl's mesh).
   bool GrowUntilSeen(const Vec3& p, std::vector<Id>& cavity, std::size_t limit) const
   {
+    const std::uint32_t stamp = this->MarkCavity(cavity);
     std::vector<Id> open = cavity;
-    while (!open.empty())
-    {
-      const Id c = open.back();
-      open.pop_back();
-      for (int i = 0; i < 4; ++i)
+    const auto grow = [&]() {
+      while (!open.empty())
       {
-        const Id n = this->Neighbours[c][i];
-        if (n >= 0 && std::binary_search(cavity.begin(), cavity.end(), n))
+        const Id c = open.back();
+        open.pop_back();
+        for (int i = 0; i < 4; ++i)
         {
-          continue;
+          const Id n = this->Neighbours[c][i];
+          if (n >= 0 && this->InCavity[static_cast<std::size_t>(n)] == stamp)
+          {
+            continue;
+          }
+          const Tri f = OutwardFace(this->T[c], i);
+          if (exact::Orient3D(P[f[1]], P[f[0]], P[f[2]], p) > 0)
+          {
+            continue;
+          }
+          if (n < 0)
+          {
+            return false;
+          }
+          cavity.push_back(n);
+          this->InCavity[static_cast<std::size_t>(n)] = stamp;
+          if (cavity.size() > limit)
+          {
+            return false;
+          }
+          open.push_back(n);
         }
-        const Tri f = OutwardFace(this->T[c], i);
-        if (exact::Orient3D(P[f[1]], P[f[0]], P[f[2]], p) > 0)
-        {
-          continue;
-        }
-        if (n < 0)
-        {
-          return false;
-        }
-        cavity.insert(std::lower_bound(cavity.begin(), cavity.end(), n), n);
-        if (cavity.size() > limit)
-        {
-          return false;
-        }
-        open.push_back(n);
       }
-    }
-    return true;
+      return true;
+    };
+    const bool seen = grow();
+    std::sort(cavity.begin(), cavity.end());
+    return seen;
   }
 
   // The cavity's faces, facing in, when the cavity (sorted) is one a cone can replace: every
@@ -348,6 +356,7 @@ public:
     // allocations were a sixteenth of the shared land-xl's run (the sliver pass asks this for
     // every cavity it tries).
     faces.clear();
+    const std::uint32_t stamp = this->MarkCavity(cavity);
     std::vector<Id>& vertices = this->ScratchVertices;
     vertices.clear();
     for (Id c : cavity)
@@ -356,7 +365,7 @@ public:
       for (int i = 0; i < 4; ++i)
       {
         const Id n = this->Neighbours[c][i];
-        if (n < 0 || !std::binary_search(cavity.begin(), cavity.end(), n))
+        if (n < 0 || this->InCavity[static_cast<std::size_t>(n)] != stamp)
         {
           const Tri f = OutwardFace(this->T[c], i);
           faces.push_back(Tri{ f[1], f[0], f[2] });
@@ -402,9 +411,33 @@ public:
   }
 
 private:
-  // CavityFaces' lists, kept between calls: a mesh is edited by one thread at a time.
+  // Marks the cavity's tets with a new stamp (returned): membership in O(1). The binary searches
+  // in the sorted cavity these replace were a twentieth of the shared land-xl's run, nearly all
+  // in the sliver pass's cavities.
+  std::uint32_t MarkCavity(const std::vector<Id>& cavity) const
+  {
+    if (this->InCavity.size() < this->T.size())
+    {
+      this->InCavity.resize(this->T.size(), 0);
+    }
+    if (++this->CavityStamp == 0) // wrapped: forget every stamp
+    {
+      std::fill(this->InCavity.begin(), this->InCavity.end(), 0);
+      this->CavityStamp = 1;
+    }
+    for (Id c : cavity)
+    {
+      this->InCavity[static_cast<std::size_t>(c)] = this->CavityStamp;
+    }
+    return this->CavityStamp;
+  }
+
+  // CavityFaces' lists and the cavity stamps, kept between calls: a mesh is edited by one
+  // thread at a time.
   mutable std::vector<Id> ScratchVertices, ScratchOnFaces;
   mutable std::vector<std::pair<Id, Id>> ScratchEdges;
+  mutable std::vector<std::uint32_t> InCavity; // per tet: the stamp of the last cavity it was in
+  mutable std::uint32_t CavityStamp = 0;
 
 protected:
   const std::vector<Vec3>& P;
