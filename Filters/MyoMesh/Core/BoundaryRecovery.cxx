@@ -18,7 +18,8 @@
 //      cells there are discarded anyway;
 //   3. where no part of the ring can be filled from its own vertices, interior points: the
 //      centre of the part's kernel coned to its faces, else the search with one point (then
-//      two) among the part's vertices;
+//      two) among the part's vertices; the kernels of the part as it is and grown once are
+//      tried before the search of the part grown twice, which costs the most;
 //   4. where b-d's ring does not hold a and c (or none of the above fits), every tet that meets
 //      the two shell faces goes: the part inside the shell is filled as in 2 and 3 (growing by
 //      up to two layers), the part outside stays empty;
@@ -1285,11 +1286,11 @@ private:
     for (std::size_t level = 0; level < levels.size(); ++level)
     {
       // The smaller parts' kernel cones before the search of the part grown twice, the
-      // costliest (30-46 faces): on the shared land-xl it took 1.5 s of the run's 8.5 for 839
-      // parts. With the kernel's point first that run takes 7.0 s of user time instead of 8.4,
-      // and ends with 15 fewer Steiner points (the sliver pass needs fewer) and a mean radius
-      // ratio of 0.1307 instead of 0.1296; the icospheres get a few points the search spared
-      // (the shared ico-xl 26, ico-l 14), for the same quality to 1 %.
+      // costliest: on the shared land-xl it took 1.5 s of the run's 8.5 for 839 parts. With
+      // the kernel's point first that run takes 7.0 s of user time instead of 8.4, and ends with
+      // 15 fewer Steiner points (the sliver pass needs fewer) and a mean radius ratio of 0.1307
+      // instead of 0.1296; the icospheres get a few points the search spared (the shared ico-xl
+      // 26, ico-l 14), for the same quality to 1 %.
       if (level >= 2 && coneFromKernel(level))
       {
         return true;
