@@ -56,7 +56,7 @@ if (myomesh_test_python_has_vtk EQUAL 0)
   # on stdout and write no output.
   foreach (case IN ITEMS
       missing-file empty-file garbage-file no-points empty-surface non-manifold swapped nan-point
-      self-intersecting intersecting-walls)
+      self-intersecting intersecting-walls polygon-id-out-of-range)
     myomesh_cli_test(BadInput-${case} bad-input --case ${case})
   endforeach ()
 else ()

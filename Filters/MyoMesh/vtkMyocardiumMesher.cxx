@@ -68,6 +68,15 @@ myomesh::TriangleSurface ToTriangles(vtkPolyData* input)
     {
       surface.triangles.push_back({ ids[0], ids[1], ids[2] });
     }
+    else if (std::any_of(ids, ids + npts, [n](vtkIdType id) { return id < 0 || id >= n; }))
+    {
+      // A point id out of range: a fan keeps it, and the shell's checks refuse the surface
+      // naming it (vtkPolygon would read past the points).
+      for (vtkIdType i = 1; i + 1 < npts; ++i)
+      {
+        surface.triangles.push_back({ ids[0], ids[i], ids[i + 1] });
+      }
+    }
     else if (npts > 0)
     {
       polygon->PointIds->SetNumberOfIds(npts);
