@@ -32,6 +32,7 @@ set(myomesh_vtk_components
   FiltersCore FiltersGeneral FiltersSources FiltersGeometry FiltersVerdict FiltersExtraction
   FiltersModeling
   IOXML IOLegacy IOGeometry IOPLY IOImage
+  ImagingGeneral # tests only: the phantom's blur against vtkImageGaussianSmooth
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle
   TestingCore TestingRendering)
 if (MYOMESH_WRAP_PYTHON)

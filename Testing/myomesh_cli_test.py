@@ -789,12 +789,15 @@ def make_bad_input(case, workdir):
         write_polydata(outer, epi)
         return endo, epi, r"intersect"
     if case == "polygon-id-out-of-range":
-        # A quadrilateral (the filter triangulates it) naming a point the surface does not have.
+        # A quadrilateral (the filter triangulates it) naming a point the surface does not have,
+        # far enough out that reading its coordinates, as vtkPolygon::Triangulate would, faults
+        # (an id just past the end was read without a crash, and the check still named it).
         quads = box(4.0)
-        quads.GetPolys().InsertNextCell(4, [0, 1, 2, quads.GetNumberOfPoints() + 50])
+        far = 1 << 40
+        quads.GetPolys().InsertNextCell(4, [0, 1, 2, far])
         write_polydata(quads, endo)
         write_polydata(outer, epi)
-        return endo, epi, r"point id %d, which is out of range" % (quads.GetNumberOfPoints() + 50)
+        return endo, epi, r"point id %d, which is out of range" % far
     if case == "intersecting-walls":
         write_polydata(sphere(5.0, center=(7.0, 0.0, 0.0)), endo)
         write_polydata(outer, epi)

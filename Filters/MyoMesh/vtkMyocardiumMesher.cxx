@@ -71,7 +71,8 @@ myomesh::TriangleSurface ToTriangles(vtkPolyData* input)
     else if (std::any_of(ids, ids + npts, [n](vtkIdType id) { return id < 0 || id >= n; }))
     {
       // A point id out of range: a fan keeps it, and the shell's checks refuse the surface
-      // naming it (vtkPolygon would read past the points).
+      // naming it (vtkPolygon would read past the points). A polygon of one or two points gives
+      // no triangle here, as none in vtkTriangleFilter.
       for (vtkIdType i = 1; i + 1 < npts; ++i)
       {
         surface.triangles.push_back({ ids[0], ids[i], ids[i + 1] });

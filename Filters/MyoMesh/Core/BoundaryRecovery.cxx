@@ -1302,9 +1302,10 @@ private:
         return true;
       }
     }
-    // Measured on the shared land-l (before the search took 64 faces): 7 of its 8085 missing
-    // edges ended here, every one with a part of 4 to 6 tets that no growth made
-    // tetrahedralizable from its own vertices.
+    // Measured on the shared land-l (before the search took 64 faces, and before the smaller
+    // parts' kernels came ahead of the last search): 7 of its 8085 missing edges ended here,
+    // every one with a part of 4 to 6 tets that no growth made tetrahedralizable from its own
+    // vertices.
     if (coneFromKernel(levels.size()))
     {
       return true;

@@ -34,6 +34,11 @@ add_library(MyoMeshCore STATIC
   WallPoints.cxx
   WallThickness.cxx)
 set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The phantom's blur equals vtkImageGaussianSmooth bit for bit only if each product and sum is
+# rounded on its own, as in ParaView's generic x86-64 VTK: no fused multiply-add, whatever -march.
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(GaussianBlur.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif ()
 target_include_directories(MyoMeshCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/myomesh/core>")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 
 namespace myomesh
 {
@@ -61,6 +62,16 @@ void BlurAxis(const std::vector<double>& in, std::vector<double>& out,
 void GaussianBlur(std::vector<double>& values, const std::array<int, 3>& dims, double sigma,
   double radiusFactor)
 {
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 ||
+    values.size() != static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
+        static_cast<std::size_t>(dims[2]))
+  {
+    throw std::invalid_argument("GaussianBlur: the image's values do not match its dimensions");
+  }
+  if (!(sigma >= 0.0) || !(radiusFactor >= 0.0) || !(sigma * radiusFactor < 1e9))
+  {
+    throw std::invalid_argument("GaussianBlur: the width must be finite and not negative");
+  }
   const int radius = static_cast<int>(sigma * radiusFactor);
   std::vector<double> other(values.size());
   for (int axis = 2; axis >= 0; --axis)

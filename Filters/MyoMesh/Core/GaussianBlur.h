@@ -12,7 +12,10 @@ namespace myomesh
 // `sigma` voxels on every axis, truncated at int(sigma * radiusFactor) voxels. Near the image's
 // faces the kernel keeps only its samples inside and is normalised again over them. The result
 // equals vtkImageGaussianSmooth's with the same standard deviations and radius factors, bit for
-// bit: the same axis order (z, y, x), kernel, normalisation and order of summation.
+// bit: the same axis order (z, y, x), kernel, normalisation and order of summation (compiled
+// without contracting a product and a sum into one rounding: see the core's CMakeLists.txt).
+// Throws std::invalid_argument when `values` does not hold dims[0] dims[1] dims[2] voxels or
+// the width is negative or not finite.
 void GaussianBlur(std::vector<double>& values, const std::array<int, 3>& dims, double sigma,
   double radiusFactor);
 }

@@ -433,7 +433,8 @@ private:
   }
 
   // CavityFaces' lists and the cavity stamps, kept between calls: a mesh is edited by one
-  // thread at a time.
+  // thread at a time. So even the const queries (GrowUntilSeen, CavityFaces) write these and
+  // must not run on one instance from two threads at once.
   mutable std::vector<Id> ScratchVertices, ScratchOnFaces;
   mutable std::vector<std::pair<Id, Id>> ScratchEdges;
   mutable std::vector<std::uint32_t> InCavity; // per tet: the stamp of the last cavity it was in

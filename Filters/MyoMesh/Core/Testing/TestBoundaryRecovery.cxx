@@ -248,21 +248,20 @@ TriangleSurface Moved(TriangleSurface s, double fraction, std::uint64_t seed)
 
 // A shell where some edges are not recovered: the triangulation stays consistent and the
 // mesher's front fills around them. (Twisted ellipsoids served here until the recovery put back
-// every edge of them, 6x4 / 16x10 at the fourteenth stop and 6x4 / 20x12 at the fifteenth.)
+// every edge of them, 6x4 / 16x10 at the fourteenth stop and 6x4 / 20x12 at the fifteenth; the
+// same LV moved from seeds 2 and 3 until the eighteenth, which put back all its edges.)
 void CheckPartial()
 {
   Shell shell;
   std::string error;
-  MYOMESH_CHECK(PrepareShell(Moved(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, 25), 0.015, 2),
-    Moved(myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, 27), 0.015, 3), shell, error));
+  MYOMESH_CHECK(PrepareShell(Moved(myomesh_test::StaggeredTruncatedEllipsoid(7, 17, 5, 8, 25), 0.015, 5),
+    Moved(myomesh_test::StaggeredTruncatedEllipsoid(10, 20, 5, 8, 27), 0.015, 6), shell, error));
   RecoveredTriangulation recovered(shell.points, shell.faces, {}, 0, false);
   MYOMESH_CHECK(recovered.Valid());
   const RecoveryStats& stats = recovered.Stats();
   std::cout << "staggered LV 8x25 / 8x27 moved by 1.5 %: " << stats.missingEdges << " missing, "
             << stats.recoveredEdges << " recovered, " << stats.missingFaces << " faces missing\n";
-  // Since the eighteenth stop every edge comes back here, and one face stays missing.
-  MYOMESH_CHECK(stats.recoveredEdges > 0 &&
-    (stats.recoveredEdges < stats.missingEdges || stats.missingFaces > 0));
+  MYOMESH_CHECK(stats.recoveredEdges > 0 && stats.recoveredEdges < stats.missingEdges);
   std::vector<Tet> tets;
   std::vector<TetNeighbours> none;
   MYOMESH_CHECK(!recovered.Inside(tets, none) && tets.empty());

@@ -10,7 +10,8 @@ vtk_add_test_cxx(MyoMeshFiltersMyoMeshCxxTests tests
   TestMyocardiumMeshCheck.cxx
   TestMyocardiumMesherPerfusion.cxx
   TestMyocardiumMesherSegmentation.cxx
-  TestMyocardiumMesherFlatCaps.cxx)
+  TestMyocardiumMesherFlatCaps.cxx
+  TestMyocardiumPhantomBlur.cxx)
 
 # Regression image tests (vtkRegressionTestImage): the baseline is
 # ../Data/Baseline/<TestName>.png (alternates <TestName>_1.png, ...). They render, so they need an
