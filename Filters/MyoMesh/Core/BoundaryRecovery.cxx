@@ -1289,8 +1289,9 @@ private:
       // costliest: on the shared land-xl it took 1.5 s of the run's 8.5 for 839 parts. With
       // the kernel's point first that run takes 7.0 s of user time instead of 8.4, and ends with
       // 15 fewer Steiner points (the sliver pass needs fewer) and a mean radius ratio of 0.1307
-      // instead of 0.1296; the icospheres get a few points the search spared (the shared ico-xl
-      // 26, ico-l 14), for the same quality to 1 %.
+      // instead of 0.1296. Icospheres get a few points the search spared: the shared ico-xl 26
+      // and ico-l 14 (mean and 1st percentile within 1 %), the benchmark's ico-4 4 (its worst
+      // radius ratio 0.20 -> 0.11).
       if (level >= 2 && coneFromKernel(level))
       {
         return true;

@@ -121,9 +121,10 @@ double FaceRadiusRatioBound(const Vec3& a, const Vec3& b, const Vec3& c)
   // In units of the longest edge, so that no scale over- or underflows.
   const auto scaled = [longest](const Vec3& v) { return Vec3{ v[0] / longest, v[1] / longest, v[2] / longest }; };
   const Vec3 u = scaled(Sub(b, a)), v = scaled(Sub(c, a)), w = scaled(Sub(c, b));
+  const double lu = Norm(u), lv = Norm(v), lw = Norm(w);
   const double twiceArea = Norm(Cross(u, v));
-  const double perimeter = Norm(u) + Norm(v) + Norm(w);
-  const double product = Norm(u) * Norm(v) * Norm(w);
+  const double perimeter = lu + lv + lw;
+  const double product = lu * lv * lw;
   if (!(product > 0.0))
   {
     return 0.0;

@@ -10,9 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <tuple>
-#include <functional>
 
 namespace myomesh
 {
@@ -373,43 +373,41 @@ bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& t
   // Each triangle's own reach: gap times its size, or RoundingUnits roundings of its
   // coordinates, whichever is larger; a pair is near when it is closer than the larger reach of
   // the two, so growing each box by its own reach makes the boxes of every near pair meet.
-  std::vector<TriangleBox> boxesA, boxesB;
-  std::vector<double> sizeA(trianglesA.size()), sizeB(trianglesB.size());
-  std::vector<double> reachA(trianglesA.size()), reachB(trianglesB.size());
-  const auto reach = [gap](const std::vector<Vec3>& points, const Tri& t, double size) {
-    double largest = 0.0;
-    for (const Id v : t)
+  struct Reaches
+  {
+    std::vector<TriangleBox> boxes;
+    std::vector<double> size, reach;
+  };
+  const auto grownBoxes = [gap](const std::vector<Vec3>& points, const std::vector<Tri>& triangles,
+                            std::size_t firstId, bool inFirstRange) {
+    Reaches r;
+    r.boxes.reserve(triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t)
     {
-      for (const double x : points[v])
+      double largest = 0.0;
+      for (const Id v : triangles[t])
       {
-        largest = std::max(largest, std::abs(x));
+        for (const double x : points[v])
+        {
+          largest = std::max(largest, std::abs(x));
+        }
       }
+      r.size.push_back(LongestEdge(points, triangles[t]));
+      r.reach.push_back(
+        std::max(gap * r.size.back(), RoundingUnits * std::numeric_limits<double>::epsilon() * largest));
+      TriangleBox box = MakeBox(points, triangles[t], static_cast<Id>(t), firstId + t, inFirstRange);
+      for (int d = 0; d < 3; ++d)
+      {
+        box.lo[d] -= r.reach.back();
+        box.hi[d] += r.reach.back();
+      }
+      r.boxes.push_back(box);
     }
-    return std::max(gap * size, RoundingUnits * std::numeric_limits<double>::epsilon() * largest);
+    return r;
   };
-  const auto grown = [](TriangleBox box, double by) {
-    for (int d = 0; d < 3; ++d)
-    {
-      box.lo[d] -= by;
-      box.hi[d] += by;
-    }
-    return box;
-  };
-  boxesA.reserve(trianglesA.size());
-  boxesB.reserve(trianglesB.size());
-  for (std::size_t t = 0; t < trianglesA.size(); ++t)
-  {
-    sizeA[t] = LongestEdge(pointsA, trianglesA[t]);
-    reachA[t] = reach(pointsA, trianglesA[t], sizeA[t]);
-    boxesA.push_back(grown(MakeBox(pointsA, trianglesA[t], static_cast<Id>(t), t), reachA[t]));
-  }
-  for (std::size_t t = 0; t < trianglesB.size(); ++t)
-  {
-    sizeB[t] = LongestEdge(pointsB, trianglesB[t]);
-    reachB[t] = reach(pointsB, trianglesB[t], sizeB[t]);
-    boxesB.push_back(grown(
-      MakeBox(pointsB, trianglesB[t], static_cast<Id>(t), trianglesA.size() + t, false), reachB[t]));
-  }
+  const Reaches a = grownBoxes(pointsA, trianglesA, 0, true);
+  const Reaches b = grownBoxes(pointsB, trianglesB, trianglesA.size(), false);
+  const std::vector<double> &sizeA = a.size, &sizeB = b.size, &reachA = a.reach, &reachB = b.reach;
   bool found = false;
   const auto callback = [&](const TriangleBox* x, const TriangleBox* y) {
     const Id first = x->inFirstRange ? x->index : y->index;
@@ -440,8 +438,8 @@ bool FindNearContact(const std::vector<Vec3>& pointsA, const std::vector<Tri>& t
       found = true;
     }
   };
-  std::vector<const TriangleBox*> pointersA = Pointers(boxesA);
-  std::vector<const TriangleBox*> pointersB = Pointers(boxesB);
+  std::vector<const TriangleBox*> pointersA = Pointers(a.boxes);
+  std::vector<const TriangleBox*> pointersB = Pointers(b.boxes);
   CGAL::box_intersection_d(pointersA.begin(), pointersA.end(), pointersB.begin(), pointersB.end(),
     callback, Cutoff);
   return found;
