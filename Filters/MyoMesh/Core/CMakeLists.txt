@@ -34,10 +34,12 @@ add_library(MyoMeshCore STATIC
   WallPoints.cxx
   WallThickness.cxx)
 set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The phantom's blur equals vtkImageGaussianSmooth bit for bit only if each product and sum is
-# rounded on its own, as in ParaView's generic x86-64 VTK: no fused multiply-add, whatever -march.
+# Each product and sum rounded on its own, whatever -march: no fused multiply-add. The phantom's
+# blur then equals vtkImageGaussianSmooth bit for bit (ParaView's VTK is generic x86-64), the
+# predicates' error bounds and error-free sums hold (Orient3D's filter is inline in
+# Predicates.h, so this is for the whole core), and a -march build makes the same meshes.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(GaussianBlur.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  target_compile_options(MyoMeshCore PRIVATE -ffp-contract=off)
 endif ()
 target_include_directories(MyoMeshCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"

@@ -27,39 +27,172 @@ inline int Sign(CGAL::Orientation o)
 {
   return o == CGAL::POSITIVE ? 1 : (o == CGAL::NEGATIVE ? -1 : 0);
 }
+
+// Error-free transformations of doubles (Knuth's sum, Dekker's product): the result plus the
+// error is the exact value. They hold under IEEE round-to-nearest-even without overflow or
+// underflow, and only without fused multiply-adds, which is why this file is compiled with
+// -ffp-contract=off.
+inline void TwoSum(double a, double b, double& sum, double& error)
+{
+  sum = a + b;
+  const double bPart = sum - a;
+  const double aPart = sum - bPart;
+  error = (a - aPart) + (b - bPart);
 }
 
-int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+inline void Split(double a, double& high, double& low)
 {
-  // Shewchuk's static filter first: the determinant in doubles is exact in sign whenever it
-  // exceeds (7 + 56 eps) eps times its permanent, which is nearly always; only the rest go to
-  // CGAL's filtered (and, failing that, exact) evaluation. The mesher spends a tenth of its time
-  // here, mostly on points far from any plane.
-  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
-  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
-  const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  // Shewchuk's orient3d(a, b, c, d) is det(a-d, b-d, c-d), the negative of ours.
-  const double det =
-    adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
-    (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
-    (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
-  constexpr double epsilon = 0.5 * std::numeric_limits<double>::epsilon();
-  constexpr double bound = (7.0 + 56.0 * epsilon) * epsilon;
-  const double error = bound * permanent;
-  if (det > error)
+  const double c = 134217729.0 * a; // 2^27 + 1: high keeps the upper 26 bits of the significand
+  high = c - (c - a);
+  low = a - high;
+}
+
+inline void TwoProduct(double a, double b, double& product, double& error)
+{
+  product = a * b;
+  double aHigh, aLow, bHigh, bLow;
+  Split(a, aHigh, aLow);
+  Split(b, bHigh, bLow);
+  error = aLow * bLow - (((product - aHigh * bHigh) - aLow * bHigh) - aHigh * bLow);
+}
+
+inline bool DifferenceIsExact(double a, double b, double difference)
+{
+  const double bPart = a - difference;
+  const double aPart = difference + bPart;
+  return (a - aPart) + (bPart - b) == 0.0;
+}
+
+// Differences whose triple products, and the errors of those, neither overflow nor underflow.
+inline bool InSafeRange(double x)
+{
+  constexpr double lo = 0x1p-250, hi = 0x1p250;
+  const double m = std::fabs(x);
+  return m == 0.0 || (m >= lo && m <= hi);
+}
+
+// Expansions (Shewchuk 1997): a value as a sum of doubles by increasing magnitude, no two
+// overlapping in their bits, zeros dropped. Their largest component has the value's sign.
+
+// e plus b in n + 1 components; e may hold zeros, and so may the result.
+void Grow(const double* e, int n, double b, double* h)
+{
+  double q = b;
+  for (int i = 0; i < n; ++i)
   {
-    return -1;
+    TwoSum(q, e[i], q, h[i]);
   }
-  if (-det > error)
+  h[n] = q;
+}
+
+// e times b; e may hold zeros, the result does not (but is {0} for zero).
+int Scale(const double* e, int n, double b, double* h)
+{
+  int k = 0;
+  double q, error;
+  TwoProduct(e[0], b, q, error);
+  if (error != 0.0)
   {
-    return 1;
+    h[k++] = error;
+  }
+  for (int i = 1; i < n; ++i)
+  {
+    double high, low, sum;
+    TwoProduct(e[i], b, high, low);
+    TwoSum(q, low, sum, error);
+    if (error != 0.0)
+    {
+      h[k++] = error;
+    }
+    TwoSum(high, sum, q, error);
+    if (error != 0.0)
+    {
+      h[k++] = error;
+    }
+  }
+  if (q != 0.0 || k == 0)
+  {
+    h[k++] = q;
+  }
+  return k;
+}
+
+// e plus f: their components merged by magnitude, then carried from the smallest up.
+int Add(const double* e, int ne, const double* f, int nf, double* h)
+{
+  int i = 0, j = 0, k = 0;
+  auto next = [&]() {
+    return (j == nf || (i < ne && std::fabs(e[i]) < std::fabs(f[j]))) ? e[i++] : f[j++];
+  };
+  double q = next();
+  while (i < ne || j < nf)
+  {
+    double error;
+    TwoSum(q, next(), q, error);
+    if (error != 0.0)
+    {
+      h[k++] = error;
+    }
+  }
+  if (q != 0.0 || k == 0)
+  {
+    h[k++] = q;
+  }
+  return k;
+}
+
+// The exact sign of det(x) for doubles in the safe range.
+int ExactDeterminantSign(const double (&x)[3][3])
+{
+  // Expanding by the last column, each 2x2 minor is a difference of two exact products.
+  double terms[3][8];
+  int lengths[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* u = x[(i + 1) % 3];
+    const double* v = x[(i + 2) % 3];
+    double p, pError, q, qError;
+    TwoProduct(u[0], v[1], p, pError);
+    TwoProduct(v[0], u[1], q, qError);
+    const double product[2] = { pError, p };
+    double three[3], minor[4];
+    Grow(product, 2, -qError, three);
+    Grow(three, 3, -q, minor);
+    lengths[i] = Scale(minor, 4, x[i][2], terms[i]);
+  }
+  double partial[16], total[24];
+  const int np = Add(terms[0], lengths[0], terms[1], lengths[1], partial);
+  const int nt = Add(partial, np, terms[2], lengths[2], total);
+  const double largest = total[nt - 1];
+  return largest > 0.0 ? 1 : (largest < 0.0 ? -1 : 0);
+}
+}
+
+namespace detail
+{
+int Orient3DBeyondFilter(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+  const double (&x)[3][3])
+{
+  // Nearly coplanar points (neighbours on a smooth, finely tessellated wall) fail the filter by
+  // the million. Their differences are usually exact, and then the determinant of the
+  // differences, summed without rounding, is the answer; only the rest go to CGAL, whose exact
+  // number type costs ten times more.
+  const Vec3* rows[3] = { &a, &b, &c };
+  bool exactDifferences = true;
+  for (int i = 0; i < 3 && exactDifferences; ++i)
+  {
+    for (int k = 0; k < 3 && exactDifferences; ++k)
+    {
+      exactDifferences = DifferenceIsExact((*rows[i])[k], d[k], x[i][k]) && InSafeRange(x[i][k]);
+    }
+  }
+  if (exactDifferences)
+  {
+    return -ExactDeterminantSign(x);
   }
   // CGAL's orientation(p,q,r,s) is the sign of det(q-p, r-p, s-p).
   return Sign(CGAL::orientation(ToCGAL(a), ToCGAL(b), ToCGAL(c), ToCGAL(d)));
+}
 }
 
 bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c)

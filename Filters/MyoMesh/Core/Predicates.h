@@ -5,6 +5,8 @@
 #include "Types.h"
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <vector>
 
@@ -14,7 +16,7 @@ namespace exact
 {
 // Sign of det(b-a, c-a, d-a): +1 when d is on the side of triangle (a,b,c) its right-hand normal points to.
 // A VTK_TETRA (a,b,c,d) is positively oriented when Orient3D(a,b,c,d) > 0.
-int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+inline int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 bool Collinear(const Vec3& a, const Vec3& b, const Vec3& c);
 
@@ -94,5 +96,43 @@ private:
   bool Flat = false;
   Cache* Kept;
 };
+namespace detail
+{
+// Orient3D for the points the filter cannot decide; x holds the rounded differences from d.
+int Orient3DBeyondFilter(
+  const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const double (&x)[3][3]);
+}
+
+inline int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  // Shewchuk's static filter first: the determinant in doubles is exact in sign whenever it
+  // exceeds (7 + 56 eps) eps times its permanent, which is nearly always. The mesher asks this
+  // about 90 million times on a 200 000-tet mesh, so the filter is inline and the rest is not.
+  const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
+  const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
+  const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  // Shewchuk's orient3d(a, b, c, d) is det(a-d, b-d, c-d), the negative of ours.
+  const double det =
+    adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
+    (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
+    (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
+  constexpr double epsilon = 0.5 * std::numeric_limits<double>::epsilon();
+  constexpr double bound = (7.0 + 56.0 * epsilon) * epsilon;
+  const double error = bound * permanent;
+  if (det > error)
+  {
+    return -1;
+  }
+  if (-det > error)
+  {
+    return 1;
+  }
+  const double x[3][3] = { { adx, ady, adz }, { bdx, bdy, bdz }, { cdx, cdy, cdz } };
+  return detail::Orient3DBeyondFilter(a, b, c, d, x);
+}
 }
 }

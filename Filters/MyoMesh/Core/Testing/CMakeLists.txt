@@ -26,5 +26,6 @@ myomesh_core_test(TestWallPoints)
 myomesh_core_test(TestShellRows)
 myomesh_core_test(TestKernel)
 myomesh_core_test(TestOutsidePoints)
-# It compares against CGAL's exact kernel, so it sees CGAL, which the core keeps private.
+# They compare against CGAL's exact kernel, so they see CGAL, which the core keeps private.
 target_link_libraries(Core-TestOrientFilter PRIVATE CGAL::CGAL)
+target_link_libraries(Core-TestPredicates PRIVATE CGAL::CGAL)

@@ -2,6 +2,9 @@
 #include "Predicates.h"
 #include "TetComplex.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 
@@ -19,6 +22,77 @@ int main()
   const Vec3 a{ big, big, big }, b{ big + 1e-5, big, big }, c{ big, big + 1e-5, big };
   MYOMESH_CHECK(exact::Orient3D(a, b, c, Vec3{ big, big, big + 1e-5 }) == 1);
   MYOMESH_CHECK(exact::Orient3D(a, b, c, Vec3{ big + 3e-6, big + 3e-6, big }) == 0);
+
+  // Nearly coplanar points, where the filter gives up and the exact sum of the differences (or
+  // CGAL) decides: the sign must be CGAL's exact one. The fourth point is a dyadic combination of
+  // the first three, so exactly coplanar, then one of its coordinates moved by an ulp, or not; the points have
+  // full 53-bit significands. Near 1 their differences are exact; around the origin, with mixed
+  // signs, mostly not; scaled by 2^200 or 2^-200 the sums stay exact, by 2^300 they go to CGAL.
+  {
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    std::uint64_t state = 987654321;
+    auto unit = [&state]() {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return double(state >> 11) * 0x1p-53;
+    };
+    auto ulp = [](double v, int k) { return k == 0 ? v : std::nextafter(v, k > 0 ? HUGE_VAL : -HUGE_VAL); };
+    const double scales[] = { 1.0, 0x1p200, 0x1p-200, 0x1p300 };
+    int cases = 0, zeros = 0, naiveWrong = 0, wrong = 0;
+    for (int trial = 0; trial < 40000; ++trial)
+    {
+      const bool nearOne = trial % 2 == 0, grid = trial % 3 == 0;
+      Vec3 p[3];
+      for (Vec3& v : p)
+      {
+        for (double& c : v)
+        {
+          const double u = grid ? std::floor(unit() * 0x1p20) * 0x1p-20 : unit();
+          c = nearOne ? 1.0 + 0x1p-8 * u : u - 0.5;
+        }
+      }
+      const double s = std::ldexp(std::floor(unit() * 64), -6), t = std::ldexp(std::floor(unit() * 64), -7);
+      Vec3 q;
+      for (int k = 0; k < 3; ++k)
+      {
+        // Exact on the grid (then q is on the plane unless moved); elsewhere the sum rounds.
+        q[k] = p[0][k] + s * (p[1][k] - p[0][k]) + t * (p[2][k] - p[0][k]);
+      }
+      // One coordinate one ulp up or down, or none.
+      const int move = int(unit() * 3) - 1, axis = int(unit() * 3);
+      q[axis] = ulp(q[axis], move);
+      const double scale = scales[(trial / 2) % 4];
+      for (Vec3* v : { &p[0], &p[1], &p[2], &q })
+      {
+        for (double& c : *v)
+        {
+          c *= scale;
+        }
+      }
+      const CGAL::Orientation expected = CGAL::orientation(K::Point_3(p[0][0], p[0][1], p[0][2]),
+        K::Point_3(p[1][0], p[1][1], p[1][2]), K::Point_3(p[2][0], p[2][1], p[2][2]),
+        K::Point_3(q[0], q[1], q[2]));
+      const int sign = expected == CGAL::POSITIVE ? 1 : (expected == CGAL::NEGATIVE ? -1 : 0);
+      ++cases;
+      zeros += sign == 0;
+      // The determinant in doubles, to show that these cases are beyond its precision.
+      const double ax = p[0][0] - q[0], ay = p[0][1] - q[1], az = p[0][2] - q[2];
+      const double bx = p[1][0] - q[0], by = p[1][1] - q[1], bz = p[1][2] - q[2];
+      const double cx = p[2][0] - q[0], cy = p[2][1] - q[1], cz = p[2][2] - q[2];
+      const double naive = -(az * (bx * cy - cx * by) + bz * (cx * ay - ax * cy) + cz * (ax * by - bx * ay));
+      naiveWrong += (naive > 0 ? 1 : (naive < 0 ? -1 : 0)) != sign;
+      // Every order of the four points: the permutation's parity flips the sign.
+      wrong += exact::Orient3D(p[0], p[1], p[2], q) != sign;
+      wrong += exact::Orient3D(p[1], p[0], p[2], q) != -sign;
+      wrong += exact::Orient3D(q, p[0], p[1], p[2]) != -sign;
+      wrong += exact::Orient3D(p[2], q, p[0], p[1]) != sign;
+    }
+    std::cout << "Nearly coplanar: " << cases << " cases, " << zeros << " exactly coplanar, "
+              << naiveWrong << " with the wrong sign in doubles, " << wrong
+              << " wrong signs here\n";
+    MYOMESH_CHECK(wrong == 0);
+    MYOMESH_CHECK(zeros > cases / 50 && zeros < cases / 2); // both kinds are tested
+    MYOMESH_CHECK(naiveWrong > cases / 10);
+  }
 
   MYOMESH_CHECK(exact::Collinear(o, x, Vec3{ 2, 0, 0 }));
   MYOMESH_CHECK(!exact::Collinear(o, x, y));
