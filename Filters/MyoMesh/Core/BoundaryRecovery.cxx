@@ -654,17 +654,23 @@ private:
     {
       keys.emplace_back(face);
     }
-    // A face without an apex ends the search at its first step (most calls: the part cannot be
-    // filled from its own vertices), so the rows after it are not needed.
-    Table table(this->Faces.size() * this->P.size());
+    const std::size_t V = this->P.size();
+    Sides sides(this->Faces.size() * V);
     for (std::size_t f = 0; f < this->Faces.size(); ++f)
     {
-      if (!this->Row(this->Faces, keys, f, &table[f * this->P.size()]))
+      this->SideRow(this->Faces[f], &sides[f * V]);
+    }
+    // A face without an apex ends the search at its first step (most calls: the part cannot be
+    // filled from its own vertices), so the rows after it are not needed.
+    Table table(this->Faces.size() * V);
+    for (std::size_t f = 0; f < this->Faces.size(); ++f)
+    {
+      if (!this->Row(this->Faces, keys, sides, f, &table[f * V]))
       {
         return false;
       }
     }
-    return this->Search(this->Faces, keys, table, out);
+    return this->Search(this->Faces, keys, sides, table, out);
   }
 
   // What is known of the tet on face f with apex k at one step of the search: it fits, it never
@@ -676,17 +682,55 @@ private:
   static constexpr Id Fits = -2;
   static constexpr Id Never = -1;
   using Table = std::vector<Id>; // a row of P.size() entries (one per vertex) per face
+  // Per face, a row of P.size() signs: the side of the face's plane each vertex is on, 0 for the
+  // face's own. A step's faces keep theirs from the step that made them.
+  using Sides = std::vector<signed char>;
 
-  // `base[k]`: the side of face f (the tet's base) vertex k is on, 0 for the base's own
-  // vertices; the first of the four tests of its being inside the tet, the same for every apex.
-  Id Test(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
-    std::size_t apex, const std::vector<signed char>& base) const
+  void SideRow(const Tri& face, signed char* side) const
   {
-    if (base[apex] <= 0) // behind the face, or a vertex of it
+    for (std::size_t k = 0; k < this->P.size(); ++k)
+    {
+      const Id w = static_cast<Id>(k);
+      side[k] = (w == face[0] || w == face[1] || w == face[2])
+        ? 0
+        : static_cast<signed char>(exact::Orient3D(P[face[0]], P[face[1]], P[face[2]], P[w]));
+    }
+  }
+
+  // Whether the tet's vertices other than g's are all strictly on one side of g's plane (`side`,
+  // g's row of Sides). The tet then meets the plane only in the vertices it shares with g, so no
+  // face of the tet conflicts with g (TrianglesConflict) unless it is g. Only lookups: in most
+  // tests g is a face across the part, with the whole tet on its inner side.
+  static bool SeparatedByPlane(const Tet& tet, const Tri& g, const signed char* side)
+  {
+    int sign = 0;
+    for (Id v : tet)
+    {
+      if (v == g[0] || v == g[1] || v == g[2])
+      {
+        continue;
+      }
+      const int s = side[v];
+      if (s == 0 || (sign != 0 && s != sign))
+      {
+        return false;
+      }
+      sign = s;
+    }
+    return sign != 0;
+  }
+
+  // The tet on face f with apex `apex`. Face f's row of `sides` is the first of the four tests
+  // of a vertex's being inside the tet, the same for every apex.
+  Id Test(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Sides& sides,
+    std::size_t f, std::size_t apex) const
+  {
+    const signed char* base = &sides[f * this->P.size()];
+    if (base[apex] <= 0) // behind the face, or in its plane
     {
       return Never;
     }
-    this->Planes.Start(faces[f], static_cast<Id>(apex), &base);
+    this->Planes.Start(faces[f], static_cast<Id>(apex), base);
     for (std::size_t k = 0; k < this->P.size(); ++k)
     {
       if (k != apex && base[k] > 0 && this->Planes.Sign(1, k) > 0 && this->Planes.Sign(2, k) > 0 &&
@@ -695,73 +739,72 @@ private:
         return Never; // strictly inside the tet
       }
     }
-    return this->Conflict(faces, keys, f, static_cast<Id>(apex), 0, true);
+    return this->Conflict(faces, keys, sides, f, static_cast<Id>(apex), 0, true);
   }
 
-  // Face f's tests against every vertex; false when none fits.
-  bool Row(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f,
-    Id* row) const
+  // Face f's tests against every vertex; false when none fits. Every face's row of `sides` is
+  // needed (the conflict tests use them).
+  bool Row(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Sides& sides,
+    std::size_t f, Id* row) const
   {
-    const Tri& face = faces[f];
-    std::vector<signed char>& base = this->Base; // no Row runs inside another
-    base.resize(this->P.size());
-    for (std::size_t k = 0; k < this->P.size(); ++k)
-    {
-      const Id w = static_cast<Id>(k);
-      base[k] = (w == face[0] || w == face[1] || w == face[2])
-        ? 0
-        : static_cast<signed char>(exact::Orient3D(P[face[0]], P[face[1]], P[face[2]], P[w]));
-    }
     bool any = false;
     for (std::size_t k = 0; k < this->P.size(); ++k)
     {
-      row[k] = this->Test(faces, keys, f, k, base);
+      row[k] = this->Test(faces, keys, sides, f, k);
       any = any || row[k] == Fits;
     }
     return any;
   }
 
-  // The first of faces[first..] the tet on face f with apex v conflicts with, or Fits. With
-  // `planesReady` the tet's planes are already this tet's (`Test` started them): the many faces a
-  // first row tests are mostly strictly beyond one of the tet's planes, which its vertices' signs,
+  // A face of faces[first..] the tet on face f with apex v conflicts with, or Fits. Which face
+  // is named does not matter to the search (a conflict only stands while its face is there), only
+  // whether there is one. With `planesReady` the tet's planes are already this tet's (`Test`
+  // started them): the many faces a first row tests are mostly strictly beyond one of the tet's
+  // planes, or have the tet strictly on one side of theirs, which the vertices' signs, each
   // computed once, show without a triangle test.
-  Id Conflict(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, std::size_t f, Id v,
-    std::size_t first, bool planesReady = false) const
+  Id Conflict(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Sides& sides,
+    std::size_t f, Id v, std::size_t first, bool planesReady = false) const
   {
+    const std::size_t V = this->P.size();
     const Tet tet{ faces[f][0], faces[f][1], faces[f][2], v };
     if (!planesReady)
     {
-      this->Planes.Start(faces[f], v, nullptr);
+      this->Planes.Start(faces[f], v, &sides[f * V]);
     }
-    std::vector<signed char>& apart = this->Apart;
-    apart.assign(faces.size(), -1);
-    for (int i = 0; i < 3; ++i)
+    const Tri side[3] = { OutwardFace(tet, 0), OutwardFace(tet, 1), OutwardFace(tet, 2) };
+    for (std::size_t g = first; g < faces.size(); ++g)
     {
-      const Tri side = OutwardFace(tet, i);
-      const FaceKey sideKey(side);
-      for (std::size_t g = first; g < faces.size(); ++g)
+      const Tri& face = faces[g];
+      if (g == f)
       {
-        if (g == f)
+        continue;
+      }
+      // Only a face with the apex can be one of the tet's sides (all three have it).
+      if (face[0] == v || face[1] == v || face[2] == v)
+      {
+        int same = -1;
+        for (int i = 0; i < 3 && same < 0; ++i)
         {
-          continue;
+          same = keys[g] == FaceKey(side[i]) ? i : -1;
         }
-        if (keys[g] == sideKey)
+        if (same >= 0)
         {
-          if (SameOrientation(faces[g], side))
+          if (SameOrientation(face, side[same]))
           {
             return static_cast<Id>(g); // would cover that face from the wrong side
           }
-          continue; // closes it
-        }
-        if (apart[g] < 0)
-        {
-          apart[g] = this->Planes.Apart(faces[g]) ? 1 : 0;
-        }
-        if (apart[g])
-        {
+          // It closes that face; the tet's fourth vertex is strictly off it (the tet is not
+          // flat), so the other sides meet it only in their shared edges.
           continue;
         }
-        if (exact::TrianglesConflict(P, side, faces[g]))
+      }
+      if (SeparatedByPlane(tet, face, &sides[g * V]) || this->Planes.Apart(face))
+      {
+        continue;
+      }
+      for (const Tri& t : side)
+      {
+        if (exact::TrianglesConflict(P, t, face))
         {
           return static_cast<Id>(g);
         }
@@ -781,7 +824,7 @@ private:
     {
     }
 
-    void Start(const Tri& face, Id apex, const std::vector<signed char>* base)
+    void Start(const Tri& face, Id apex, const signed char* base)
     {
       this->T = { face[0], face[1], face[2], apex };
       this->Base = base;
@@ -792,7 +835,7 @@ private:
     {
       if (plane == 0 && this->Base)
       {
-        return (*this->Base)[k];
+        return this->Base[k];
       }
       signed char& s = this->Signs[4 * k + static_cast<std::size_t>(plane)];
       if (s == Unknown)
@@ -817,12 +860,12 @@ private:
     static constexpr signed char Unknown = 2;
     const std::vector<Vec3>& P;
     Tet T{};
-    const std::vector<signed char>* Base = nullptr;
+    const signed char* Base = nullptr;
     std::vector<signed char> Signs;
   };
 
-  bool Search(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Table& table,
-    std::vector<Tet>& out)
+  bool Search(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Sides& sides,
+    const Table& table, std::vector<Tet>& out)
   {
     if (faces.empty())
     {
@@ -857,8 +900,8 @@ private:
         continue;
       }
       const Tet tet{ faces[best][0], faces[best][1], faces[best][2], static_cast<Id>(a) };
-      const std::array<FaceKey, 3> sides{ FaceKey(OutwardFace(tet, 0)), FaceKey(OutwardFace(tet, 1)),
-        FaceKey(OutwardFace(tet, 2)) };
+      const std::array<FaceKey, 3> sideKeys{ FaceKey(OutwardFace(tet, 0)),
+        FaceKey(OutwardFace(tet, 1)), FaceKey(OutwardFace(tet, 2)) };
       std::vector<Tri> next;
       std::vector<FaceKey> nextKeys;
       std::vector<Id> moved(faces.size(), -1); // a parent face's index in the child, -1 closed
@@ -868,7 +911,7 @@ private:
         bool keep = g != best;
         for (int i = 0; i < 3 && keep; ++i)
         {
-          if (keys[g] == sides[i])
+          if (keys[g] == sideKeys[i])
           {
             keep = false;
             closed[i] = 1;
@@ -887,15 +930,27 @@ private:
         if (!closed[i])
         {
           next.push_back(OutwardFace(tet, i)); // away from the tet: into the part still unfilled
-          nextKeys.push_back(sides[i]);
+          nextKeys.push_back(sideKeys[i]);
         }
+      }
+      Sides nextSides(next.size() * V);
+      for (std::size_t g = 0; g < faces.size(); ++g)
+      {
+        if (moved[g] >= 0)
+        {
+          std::copy_n(&sides[g * V], V, &nextSides[static_cast<std::size_t>(moved[g]) * V]);
+        }
+      }
+      for (std::size_t c = firstNew; c < next.size(); ++c)
+      {
+        this->SideRow(next[c], &nextSides[c * V]);
       }
       // The new faces first: one without an apex fails the child at its first step.
       Table nextTable(next.size() * V);
       bool open = true;
       for (std::size_t c = firstNew; c < next.size() && open; ++c)
       {
-        open = this->Row(next, nextKeys, c, &nextTable[c * V]);
+        open = this->Row(next, nextKeys, nextSides, c, &nextTable[c * V]);
       }
       if (!open)
       {
@@ -918,18 +973,18 @@ private:
         {
           if (row[k] == Fits)
           {
-            row[k] = this->Conflict(next, nextKeys, c, static_cast<Id>(k), firstNew);
+            row[k] = this->Conflict(next, nextKeys, nextSides, c, static_cast<Id>(k), firstNew);
           }
           else if (row[k] >= 0)
           {
             const Id blamed = moved[row[k]];
             row[k] =
-              blamed >= 0 ? blamed : this->Conflict(next, nextKeys, c, static_cast<Id>(k), 0);
+              blamed >= 0 ? blamed : this->Conflict(next, nextKeys, nextSides, c, static_cast<Id>(k), 0);
           }
         }
       }
       out.push_back(tet);
-      if (this->Search(next, nextKeys, nextTable, out))
+      if (this->Search(next, nextKeys, nextSides, nextTable, out))
       {
         return true;
       }
@@ -948,7 +1003,6 @@ private:
   std::vector<Id> Global; // local id -> id in the caller's points
   int Steps = 0;
   mutable TetPlanes Planes{ P };
-  mutable std::vector<signed char> Apart, Base;
 };
 }
 
