@@ -352,16 +352,14 @@ public:
   // vertex on its faces (none would be lost) and every edge of them bounding exactly two.
   bool CavityFaces(const std::vector<Id>& cavity, std::vector<Tri>& faces) const
   {
-    // Sorted lists rather than sets and maps: a cavity has a few dozen faces, and the node
-    // allocations were a sixteenth of the shared land-xl's run (the sliver pass asks this for
-    // every cavity it tries).
+    // Stamps and a small count table rather than sets, maps or sorted lists: a cavity has a few
+    // dozen faces, and the sliver pass asks this for every cavity it tries (the node
+    // allocations of sets were a sixteenth of the shared land-xl's run, the sorts of lists a
+    // twentieth).
     faces.clear();
     const std::uint32_t stamp = this->MarkCavity(cavity);
-    std::vector<Id>& vertices = this->ScratchVertices;
-    vertices.clear();
     for (Id c : cavity)
     {
-      vertices.insert(vertices.end(), this->T[c].begin(), this->T[c].end());
       for (int i = 0; i < 4; ++i)
       {
         const Id n = this->Neighbours[c][i];
@@ -372,42 +370,70 @@ public:
         }
       }
     }
-    std::vector<Id>& onFaces = this->ScratchOnFaces;
-    std::vector<std::pair<Id, Id>>& edges = this->ScratchEdges;
-    onFaces.clear();
-    edges.clear();
+    // The face vertices numbered 0, 1, ... in order of appearance.
+    if (this->PointMark.size() < this->P.size())
+    {
+      this->PointMark.resize(this->P.size(), 0);
+      this->PointLocal.resize(this->P.size(), 0);
+    }
+    if (++this->PointStamp == 0)
+    {
+      std::fill(this->PointMark.begin(), this->PointMark.end(), 0);
+      this->PointStamp = 1;
+    }
+    std::size_t count = 0;
+    for (const Tri& f : faces)
+    {
+      for (Id v : f)
+      {
+        const std::size_t u = static_cast<std::size_t>(v);
+        if (this->PointMark[u] != this->PointStamp)
+        {
+          this->PointMark[u] = this->PointStamp;
+          this->PointLocal[u] = count++;
+        }
+      }
+    }
+    for (Id c : cavity)
+    {
+      for (Id v : this->T[c])
+      {
+        if (this->PointMark[static_cast<std::size_t>(v)] != this->PointStamp)
+        {
+          return false; // inside the cavity: a cone would lose it
+        }
+      }
+    }
+    // How many faces use each edge, in a count per pair of face vertices (zero between calls).
+    std::vector<std::uint8_t>& uses = this->EdgeUses;
+    if (uses.size() < count * count)
+    {
+      uses.assign(count * count, 0);
+    }
+    const auto at = [&](Id x, Id y) -> std::uint8_t& {
+      const std::size_t i = this->PointLocal[static_cast<std::size_t>(x)];
+      const std::size_t j = this->PointLocal[static_cast<std::size_t>(y)];
+      return uses[std::min(i, j) * count + std::max(i, j)];
+    };
     for (const Tri& f : faces)
     {
       for (int k = 0; k < 3; ++k)
       {
-        onFaces.push_back(f[k]);
-        edges.push_back(std::minmax(f[k], f[(k + 1) % 3]));
+        std::uint8_t& n = at(f[k], f[(k + 1) % 3]);
+        n = static_cast<std::uint8_t>(std::min(n + 1, 3));
       }
     }
-    const auto distinct = [](std::vector<Id>& ids) {
-      std::sort(ids.begin(), ids.end());
-      return static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
-    };
-    // The face vertices are cavity vertices: the same count means the same set.
-    if (distinct(onFaces) != distinct(vertices))
+    bool closed = true;
+    for (const Tri& f : faces)
     {
-      return false;
-    }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t k = 0; k < edges.size();)
-    {
-      std::size_t end = k + 1;
-      while (end < edges.size() && edges[end] == edges[k])
+      for (int k = 0; k < 3; ++k)
       {
-        ++end;
+        std::uint8_t& n = at(f[k], f[(k + 1) % 3]);
+        closed = closed && (n == 2 || n == 0); // 0: counted and reset at its other face
+        n = 0;
       }
-      if (end - k != 2)
-      {
-        return false;
-      }
-      k = end;
     }
-    return true;
+    return closed;
   }
 
 private:
@@ -432,11 +458,13 @@ private:
     return this->CavityStamp;
   }
 
-  // CavityFaces' lists and the cavity stamps, kept between calls: a mesh is edited by one
+  // CavityFaces' scratch and the cavity stamps, kept between calls: a mesh is edited by one
   // thread at a time. So even the const queries (GrowUntilSeen, CavityFaces) write these and
   // must not run on one instance from two threads at once.
-  mutable std::vector<Id> ScratchVertices, ScratchOnFaces;
-  mutable std::vector<std::pair<Id, Id>> ScratchEdges;
+  mutable std::vector<std::uint32_t> PointMark; // per point: the stamp of the last CavityFaces
+  mutable std::vector<std::size_t> PointLocal; // its number among that call's face vertices
+  mutable std::uint32_t PointStamp = 0;
+  mutable std::vector<std::uint8_t> EdgeUses;
   mutable std::vector<std::uint32_t> InCavity; // per tet: the stamp of the last cavity it was in
   mutable std::uint32_t CavityStamp = 0;
 
