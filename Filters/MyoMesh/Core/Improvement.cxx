@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace myomesh
@@ -328,6 +330,53 @@ private:
 
 namespace
 {
+// Sorts (quality, id) pairs whose ids increase, as std::sort would: by quality, ties by id. A
+// stable radix sort of the qualities' bits keeps the ids' order among ties. On the shared
+// land-xl std::sort of the pairs was a twentieth of the flips (most tets are below the
+// threshold, and every pass sorts them again).
+void SortByQuality(std::vector<std::pair<double, Id>>& order, std::vector<std::pair<double, Id>>& scratch)
+{
+  constexpr int Bits = 11, Digits = (64 + Bits - 1) / Bits;
+  constexpr std::size_t Buckets = std::size_t(1) << Bits;
+  // Doubles' bits, made to order as unsigned integers do (-0 is 0 here, as in a comparison).
+  const auto key = [](double q) {
+    q = q == 0.0 ? 0.0 : q;
+    std::uint64_t b;
+    std::memcpy(&b, &q, sizeof b);
+    return (b >> 63) ? ~b : (b | (std::uint64_t(1) << 63));
+  };
+  std::vector<std::size_t> counts(Digits * Buckets, 0);
+  for (const auto& entry : order)
+  {
+    const std::uint64_t k = key(entry.first);
+    for (int d = 0; d < Digits; ++d)
+    {
+      ++counts[d * Buckets + ((k >> (d * Bits)) & (Buckets - 1))];
+    }
+  }
+  scratch.resize(order.size());
+  for (int d = 0; d < Digits; ++d)
+  {
+    std::size_t* count = &counts[d * Buckets];
+    if (std::count(count, count + Buckets, order.size()) == 1)
+    {
+      continue; // every key has this digit
+    }
+    std::size_t start = 0;
+    for (std::size_t b = 0; b < Buckets; ++b)
+    {
+      const std::size_t n = count[b];
+      count[b] = start;
+      start += n;
+    }
+    for (const auto& entry : order)
+    {
+      scratch[count[(key(entry.first) >> (d * Bits)) & (Buckets - 1)]++] = entry;
+    }
+    order.swap(scratch);
+  }
+}
+
 ImprovementStats Flip(FlipMesh& mesh, std::size_t pointCount, double threshold, int maximumPasses,
   std::vector<TetNeighbours>* adjacency)
 {
@@ -337,6 +386,7 @@ ImprovementStats Flip(FlipMesh& mesh, std::size_t pointCount, double threshold, 
   // tet a flip of it would involve shares an edge with it), so it is not re-tried before that:
   // the same flips, without repeating the failed searches of earlier passes.
   FlipHistory history(pointCount);
+  std::vector<std::pair<double, Id>> scratch;
   for (int pass = 0; pass < maximumPasses; ++pass)
   {
     std::vector<std::pair<double, Id>> order;
@@ -347,7 +397,7 @@ ImprovementStats Flip(FlipMesh& mesh, std::size_t pointCount, double threshold, 
         order.emplace_back(mesh.Quality[t], t);
       }
     }
-    std::sort(order.begin(), order.end());
+    SortByQuality(order, scratch);
     bool changed = false;
     constexpr std::size_t Ahead = 8;
     for (std::size_t k = 0; k < order.size(); ++k)
