@@ -29,8 +29,12 @@ bool NormalisedEdges(
   u = Sub(b, a);
   v = Sub(c, a);
   w = Sub(d, a);
-  const double longest =
-    std::max({ Norm(u), Norm(v), Norm(w), Norm(Sub(v, u)), Norm(Sub(w, u)), Norm(Sub(w, v)) });
+  // One square root for the six: sqrt is correctly rounded, so monotone, and the root of the
+  // largest square is the largest root, to the bit. The radius ratio is asked for every
+  // candidate of every flip.
+  const Vec3 vu = Sub(v, u), wu = Sub(w, u), wv = Sub(w, v);
+  const double longest = std::sqrt(
+    std::max({ Dot(u, u), Dot(v, v), Dot(w, w), Dot(vu, vu), Dot(wu, wu), Dot(wv, wv) }));
   if (!(longest > 0.0))
   {
     return false;
