@@ -7,18 +7,31 @@ namespace myomesh
 {
 bool ClosedSurface(const std::vector<Tri>& triangles)
 {
-  std::vector<std::pair<Id, Id>> forward, backward;
+  // Every directed edge once and its reverse too. With no edge twice, the reversed edges are as
+  // many as the edges and all distinct, so finding each of them among the edges is enough: one
+  // sort, not two (the sliver pass's kernels ask this for every cavity).
+  std::vector<std::pair<Id, Id>> edges;
+  edges.reserve(3 * triangles.size());
   for (const Tri& f : triangles)
   {
     for (int k = 0; k < 3; ++k)
     {
-      forward.emplace_back(f[k], f[(k + 1) % 3]);
-      backward.emplace_back(f[(k + 1) % 3], f[k]);
+      edges.emplace_back(f[k], f[(k + 1) % 3]);
     }
   }
-  std::sort(forward.begin(), forward.end());
-  std::sort(backward.begin(), backward.end());
-  return std::adjacent_find(forward.begin(), forward.end()) == forward.end() && forward == backward;
+  std::sort(edges.begin(), edges.end());
+  if (std::adjacent_find(edges.begin(), edges.end()) != edges.end())
+  {
+    return false;
+  }
+  for (const auto& e : edges)
+  {
+    if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first)))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 const char* ToString(TetOrigin origin)

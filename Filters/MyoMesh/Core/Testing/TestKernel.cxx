@@ -72,6 +72,40 @@ Vec3 Unit(double x, double y, double z)
 
 int main()
 {
+  // ClosedSurface, which decides whether the kernel's fast bound applies: closed and consistently
+  // oriented, every directed edge once and reversed once.
+  {
+    const std::vector<Tri> tet{ { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
+    MYOMESH_CHECK(ClosedSurface(tet));
+    MYOMESH_CHECK(ClosedSurface({}));
+    std::vector<Tri> turned = tet;
+    std::swap(turned[2][0], turned[2][1]); // one face turned over
+    MYOMESH_CHECK(!ClosedSurface(turned));
+    MYOMESH_CHECK(!ClosedSurface({ tet[0], tet[1], tet[2] })); // a hole
+    std::vector<Tri> twice = tet;
+    twice.push_back(tet[0]); // a face twice
+    MYOMESH_CHECK(!ClosedSurface(twice));
+    // Two tets sharing only the edge 0-1: every edge has its reverse, but 0-1 goes both ways twice.
+    std::vector<Tri> pinched = tet;
+    for (const Tri& f : tet)
+    {
+      Tri g = f;
+      for (Id& v : g)
+      {
+        v = v == 2 ? 4 : (v == 3 ? 5 : v);
+      }
+      pinched.push_back(g);
+    }
+    MYOMESH_CHECK(!ClosedSurface(pinched));
+    // Two separate tets are closed.
+    std::vector<Tri> two = tet;
+    for (const Tri& f : tet)
+    {
+      two.push_back({ f[0] + 10, f[1] + 10, f[2] + 10 });
+    }
+    MYOMESH_CHECK(ClosedSurface(two));
+  }
+
   // n . x - t >= b: the half-space n . x >= b + t; with b = -r around the origin the depth is r.
   // A cube of half side 0.4: the largest ball inside has radius 0.4.
   std::vector<Vec3> cube;
