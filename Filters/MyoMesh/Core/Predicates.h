@@ -6,8 +6,8 @@
 
 #include <array>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace myomesh
@@ -108,6 +108,8 @@ inline int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
   // Shewchuk's static filter first: the determinant in doubles is exact in sign whenever it
   // exceeds (7 + 56 eps) eps times its permanent, which is nearly always. The mesher asks this
   // about 90 million times on a 200 000-tet mesh, so the filter is inline and the rest is not.
+  // The bound assumes each product and sum rounded on its own: whatever includes this is built
+  // with -ffp-contract=off (MyoMeshCore's compile options carry it).
   const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
   const double ady = a[1] - d[1], bdy = b[1] - d[1], cdy = c[1] - d[1];
   const double adz = a[2] - d[2], bdz = b[2] - d[2], cdz = c[2] - d[2];
