@@ -1,5 +1,6 @@
 #include "WallThickness.h"
 
+#include "Concurrency.h"
 #include "VectorMath.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -57,14 +58,21 @@ double WallThicknessInEdges(const Shell& shell)
   {
     endo.emplace_back(shell.points[v][0], shell.points[v][1], shell.points[v][2]);
   }
-  const Search::Tree tree(endo.begin(), endo.end());
-  std::vector<double> distances;
-  for (std::size_t v = endoCount; v < shell.points.size(); ++v)
-  {
-    const Search search(tree, K::Point_3(shell.points[v][0], shell.points[v][1], shell.points[v][2]), 1);
-    // The search reports squared distances; the nearest one's value does not depend on ties.
-    distances.push_back(std::sqrt(search.begin()->second));
-  }
+  Search::Tree tree(endo.begin(), endo.end());
+  // Built here, not at the first query: the queries then only read it, and the epicardium's two
+  // halves are asked on two cores (the search was a thirtieth of the shared ico-xl's run).
+  tree.build();
+  std::vector<double> distances(shell.points.size() - endoCount);
+  const auto nearest = [&](std::size_t low, std::size_t high) {
+    for (std::size_t v = low; v < high; ++v)
+    {
+      const Search search(tree, K::Point_3(shell.points[v][0], shell.points[v][1], shell.points[v][2]), 1);
+      // The search reports squared distances; the nearest one's value does not depend on ties.
+      distances[v - endoCount] = std::sqrt(search.begin()->second);
+    }
+  };
+  const std::size_t half = endoCount + distances.size() / 2;
+  RunBoth([&] { nearest(endoCount, half); }, [&] { nearest(half, shell.points.size()); });
   return Median(distances) / edge;
 }
 }
