@@ -17,6 +17,7 @@ add_library(MyoMeshCore STATIC
   PerfusionQuantification.cxx
   Predicates.cxx
   Quality.cxx
+  QualityOrder.cxx
   QualityRefinement.cxx
   Refinement.cxx
   Relocation.cxx

@@ -7,6 +7,7 @@ endfunction()
 
 myomesh_core_test(TestPredicates)
 myomesh_core_test(TestQuality)
+myomesh_core_test(TestQualityOrder)
 myomesh_core_test(TestGaussianBlur)
 myomesh_core_test(TestMeshValidation)
 myomesh_core_test(TestLeftVentricleGeometry)
