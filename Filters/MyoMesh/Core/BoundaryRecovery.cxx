@@ -661,7 +661,8 @@ private:
       this->SideRow(this->Faces[f], &sides[f * V]);
     }
     // A face without an apex ends the search at its first step (most calls: the part cannot be
-    // filled from its own vertices), so the rows after it are not needed.
+    // filled from its own vertices), so the rows after it are not needed. The side rows above are
+    // all needed first: every conflict test reads those of all faces.
     Table table(this->Faces.size() * V);
     for (std::size_t f = 0; f < this->Faces.size(); ++f)
     {

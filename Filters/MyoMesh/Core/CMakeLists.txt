@@ -36,10 +36,12 @@ add_library(MyoMeshCore STATIC
   WallThickness.cxx)
 set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Each product and sum rounded on its own, whatever -march: no fused multiply-add. The phantom's
-# blur then equals vtkImageGaussianSmooth bit for bit (ParaView's VTK is generic x86-64), the
-# predicates' error bounds and error-free sums hold, and a -march build makes the same meshes.
-# PUBLIC: Orient3D's filter is inline in Predicates.h, so code that includes it needs it too.
-target_compile_options(MyoMeshCore PUBLIC $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# blur then equals vtkImageGaussianSmooth bit for bit (ParaView's VTK is generic x86-64), and the
+# predicates' error bounds and error-free sums hold. Other compilers need their own flag for
+# this; only GCC and Clang are built here. PUBLIC: Orient3D's filter is inline in Predicates.h,
+# so C++ code that includes it needs it too.
+target_compile_options(MyoMeshCore PUBLIC
+  $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
 target_include_directories(MyoMeshCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/myomesh/core>")

@@ -72,7 +72,8 @@ inline bool InSafeRange(double x)
 }
 
 // Expansions (Shewchuk 1997): a value as a sum of doubles by increasing magnitude, no two
-// overlapping in their bits, zeros dropped. Their largest component has the value's sign.
+// overlapping in their bits (zeros dropped by Scale and Add, kept by Grow). The largest nonzero
+// component has the value's sign.
 
 // e plus b in n + 1 components; e may hold zeros, and so may the result.
 void Grow(const double* e, int n, double b, double* h)
@@ -117,7 +118,8 @@ int Scale(const double* e, int n, double b, double* h)
   return k;
 }
 
-// e plus f: their components merged by magnitude, then carried from the smallest up.
+// e plus f: their components merged by magnitude, then carried from the smallest up. Both must
+// be strongly nonoverlapping (Shewchuk's fast expansion sum), as Scale's and Add's results are.
 int Add(const double* e, int ne, const double* f, int nf, double* h)
 {
   int i = 0, j = 0, k = 0;

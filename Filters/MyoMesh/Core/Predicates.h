@@ -124,7 +124,16 @@ inline int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
     (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
   constexpr double epsilon = 0.5 * std::numeric_limits<double>::epsilon();
   constexpr double bound = (7.0 + 56.0 * epsilon) * epsilon;
-  const double error = bound * permanent;
+  // Shewchuk's bound assumes no underflow. A product that underflows is off by up to 2^-1075
+  // absolutely, not relatively (a review found exactly coplanar points near 2^-374 called
+  // negative), and after the multiplication by a z difference by up to 2^-1075 |z|: the nine
+  // such errors are below 2^-1071 (1 + max |z|), which the second term covers (with the sum of
+  // the |z|, which the permanent has computed, for their maximum: std::fmax cost 8 % of the
+  // shared land-xl). It is kept a normal number (a subnormal product costs a microcode assist: a
+  // third more time there) and changes nothing at ordinary scales (2^-1000 against products
+  // near 1); overflow needs no term, since inf and NaN fail both tests below.
+  const double zSum = std::fabs(adz) + std::fabs(bdz) + std::fabs(cdz);
+  const double error = bound * permanent + 0x1p-1000 * (1.0 + zSum);
   if (det > error)
   {
     return -1;

@@ -27,7 +27,8 @@ int main()
   // CGAL) decides: the sign must be CGAL's exact one. The fourth point is a dyadic combination of
   // the first three, so exactly coplanar, then one of its coordinates moved by an ulp, or not; the points have
   // full 53-bit significands. Near 1 their differences are exact; around the origin, with mixed
-  // signs, mostly not; scaled by 2^200 or 2^-200 the sums stay exact, by 2^300 they go to CGAL.
+  // signs, mostly not; scaled by 2^200 or 2^-200 the sums stay exact, by 2^300 they go to CGAL,
+  // and by 2^-340 and 2^-370 the products underflow.
   {
     using K = CGAL::Exact_predicates_inexact_constructions_kernel;
     std::uint64_t state = 987654321;
@@ -36,7 +37,7 @@ int main()
       return double(state >> 11) * 0x1p-53;
     };
     auto ulp = [](double v, int k) { return k == 0 ? v : std::nextafter(v, k > 0 ? HUGE_VAL : -HUGE_VAL); };
-    const double scales[] = { 1.0, 0x1p200, 0x1p-200, 0x1p300 };
+    const double scales[] = { 1.0, 0x1p200, 0x1p-200, 0x1p300, 0x1p-340, 0x1p-370 };
     int cases = 0, zeros = 0, naiveWrong = 0, wrong = 0;
     for (int trial = 0; trial < 40000; ++trial)
     {
@@ -60,7 +61,7 @@ int main()
       // One coordinate one ulp up or down, or none.
       const int move = int(unit() * 3) - 1, axis = int(unit() * 3);
       q[axis] = ulp(q[axis], move);
-      const double scale = scales[(trial / 2) % 4];
+      const double scale = scales[(trial / 2) % 6];
       for (Vec3* v : { &p[0], &p[1], &p[2], &q })
       {
         for (double& c : *v)
@@ -92,6 +93,18 @@ int main()
     MYOMESH_CHECK(wrong == 0);
     MYOMESH_CHECK(zeros > cases / 50 && zeros < cases / 2); // both kinds are tested
     MYOMESH_CHECK(naiveWrong > cases / 10);
+  }
+
+  // Underflow: products of differences near 2^-374 are subnormal, off by absolute amounts the
+  // filter's relative bound does not cover; a review found these exactly coplanar points called
+  // negative (d = b + c, a at the origin).
+  {
+    const double s = 0x1p-374;
+    const Vec3 a0{ 0, 0, 0 }, b0{ 90297 * s, 279114 * s, 220049 * s },
+      c0{ 526713 * s, 768487 * s, 513918 * s };
+    const Vec3 d0{ b0[0] + c0[0], b0[1] + c0[1], b0[2] + c0[2] };
+    MYOMESH_CHECK(exact::Orient3D(a0, b0, c0, d0) == 0);
+    MYOMESH_CHECK(exact::Orient3D(b0, c0, d0, a0) == 0);
   }
 
   MYOMESH_CHECK(exact::Collinear(o, x, Vec3{ 2, 0, 0 }));
