@@ -106,8 +106,9 @@ int Orient3DBeyondFilter(
 inline int Orient3D(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
   // Shewchuk's static filter first: the determinant in doubles is exact in sign whenever it
-  // exceeds (7 + 56 eps) eps times its permanent, which is nearly always. The mesher asks this
-  // about 90 million times on a 200 000-tet mesh, so the filter is inline and the rest is not.
+  // exceeds (7 + 56 eps) eps times its permanent, which is nearly always. The recovery's search
+  // alone asks this 88 million times on the shared land-xl (counted at the eighteenth stop), so
+  // the filter is inline and the rest is not.
   // The bound assumes each product and sum rounded on its own: whatever includes this is built
   // with -ffp-contract=off (MyoMeshCore's compile options carry it).
   const double adx = a[0] - d[0], bdx = b[0] - d[0], cdx = c[0] - d[0];
