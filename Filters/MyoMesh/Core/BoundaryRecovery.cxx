@@ -773,6 +773,7 @@ private:
       this->Planes.Start(faces[f], v, &sides[f * V]);
     }
     const Tri side[3] = { OutwardFace(tet, 0), OutwardFace(tet, 1), OutwardFace(tet, 2) };
+    const FaceKey sideKey[3] = { FaceKey(side[0]), FaceKey(side[1]), FaceKey(side[2]) };
     for (std::size_t g = first; g < faces.size(); ++g)
     {
       const Tri& face = faces[g];
@@ -786,7 +787,7 @@ private:
         int same = -1;
         for (int i = 0; i < 3 && same < 0; ++i)
         {
-          same = keys[g] == FaceKey(side[i]) ? i : -1;
+          same = keys[g] == sideKey[i] ? i : -1;
         }
         if (same >= 0)
         {

@@ -7,6 +7,7 @@
 #include "Frontier.h"
 #include "Predicates.h"
 #include "Quality.h"
+#include "Stamps.h"
 #include "TetComplex.h"
 
 #include <algorithm>
@@ -309,7 +310,7 @@ public:
   // the shared land-xl's mesh).
   bool GrowUntilSeen(const Vec3& p, std::vector<Id>& cavity, std::size_t limit) const
   {
-    const std::uint32_t stamp = this->MarkCavity(cavity);
+    this->MarkCavity(cavity);
     std::vector<Id> open = cavity;
     const auto grow = [&]() {
       while (!open.empty())
@@ -319,7 +320,7 @@ public:
         for (int i = 0; i < 4; ++i)
         {
           const Id n = this->Neighbours[c][i];
-          if (n >= 0 && this->InCavity[static_cast<std::size_t>(n)] == stamp)
+          if (n >= 0 && this->InCavity.Has(static_cast<std::size_t>(n)))
           {
             continue;
           }
@@ -333,7 +334,7 @@ public:
             return false;
           }
           cavity.push_back(n);
-          this->InCavity[static_cast<std::size_t>(n)] = stamp;
+          this->InCavity.Add(static_cast<std::size_t>(n));
           if (cavity.size() > limit)
           {
             return false;
@@ -357,13 +358,13 @@ public:
     // allocations of sets were a sixteenth of the shared land-xl's run, the sorts of lists a
     // twentieth).
     faces.clear();
-    const std::uint32_t stamp = this->MarkCavity(cavity);
+    this->MarkCavity(cavity);
     for (Id c : cavity)
     {
       for (int i = 0; i < 4; ++i)
       {
         const Id n = this->Neighbours[c][i];
-        if (n < 0 || this->InCavity[static_cast<std::size_t>(n)] != stamp)
+        if (n < 0 || !this->InCavity.Has(static_cast<std::size_t>(n)))
         {
           const Tri f = OutwardFace(this->T[c], i);
           faces.push_back(Tri{ f[1], f[0], f[2] });
@@ -371,15 +372,10 @@ public:
       }
     }
     // The face vertices numbered 0, 1, ... in order of appearance.
-    if (this->PointMark.size() < this->P.size())
+    this->OnFaces.Start(this->P.size());
+    if (this->PointLocal.size() < this->P.size())
     {
-      this->PointMark.resize(this->P.size(), 0);
       this->PointLocal.resize(this->P.size(), 0);
-    }
-    if (++this->PointStamp == 0)
-    {
-      std::fill(this->PointMark.begin(), this->PointMark.end(), 0);
-      this->PointStamp = 1;
     }
     std::size_t count = 0;
     for (const Tri& f : faces)
@@ -387,9 +383,9 @@ public:
       for (Id v : f)
       {
         const std::size_t u = static_cast<std::size_t>(v);
-        if (this->PointMark[u] != this->PointStamp)
+        if (!this->OnFaces.Has(u))
         {
-          this->PointMark[u] = this->PointStamp;
+          this->OnFaces.Add(u);
           this->PointLocal[u] = count++;
         }
       }
@@ -398,7 +394,7 @@ public:
     {
       for (Id v : this->T[c])
       {
-        if (this->PointMark[static_cast<std::size_t>(v)] != this->PointStamp)
+        if (!this->OnFaces.Has(static_cast<std::size_t>(v)))
         {
           return false; // inside the cavity: a cone would lose it
         }
@@ -437,36 +433,25 @@ public:
   }
 
 private:
-  // Marks the cavity's tets with a new stamp (returned): membership in O(1). The binary searches
-  // in the sorted cavity these replace were a twentieth of the shared land-xl's run, nearly all
-  // in the sliver pass's cavities.
-  std::uint32_t MarkCavity(const std::vector<Id>& cavity) const
+  // Makes the cavity's tets the stamped set: membership in O(1). The binary searches in the
+  // sorted cavity these replace were a twentieth of the shared land-xl's run, nearly all in the
+  // sliver pass's cavities.
+  void MarkCavity(const std::vector<Id>& cavity) const
   {
-    if (this->InCavity.size() < this->T.size())
-    {
-      this->InCavity.resize(this->T.size(), 0);
-    }
-    if (++this->CavityStamp == 0) // wrapped: forget every stamp
-    {
-      std::fill(this->InCavity.begin(), this->InCavity.end(), 0);
-      this->CavityStamp = 1;
-    }
+    this->InCavity.Start(this->T.size());
     for (Id c : cavity)
     {
-      this->InCavity[static_cast<std::size_t>(c)] = this->CavityStamp;
+      this->InCavity.Add(static_cast<std::size_t>(c));
     }
-    return this->CavityStamp;
   }
 
   // CavityFaces' scratch and the cavity stamps, kept between calls: a mesh is edited by one
   // thread at a time. So even the const queries (GrowUntilSeen, CavityFaces) write these and
   // must not run on one instance from two threads at once.
-  mutable std::vector<std::uint32_t> PointMark; // per point: the stamp of the last CavityFaces
-  mutable std::vector<std::size_t> PointLocal; // its number among that call's face vertices
-  mutable std::uint32_t PointStamp = 0;
+  mutable Stamps OnFaces; // points: the last CavityFaces' face vertices
+  mutable std::vector<std::size_t> PointLocal; // their numbers among that call's face vertices
   mutable std::vector<std::uint8_t> EdgeUses;
-  mutable std::vector<std::uint32_t> InCavity; // per tet: the stamp of the last cavity it was in
-  mutable std::uint32_t CavityStamp = 0;
+  mutable Stamps InCavity; // tets: the last cavity marked
 
 protected:
   const std::vector<Vec3>& P;
