@@ -60,6 +60,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <set>
@@ -622,14 +623,23 @@ public:
   PolyhedronFiller(const PolyhedronFiller&) = delete;
   PolyhedronFiller& operator=(const PolyhedronFiller&) = delete;
 
-  bool Fill(std::vector<Tet>& out)
+  // `dead`, when given, gets a bit per face (in the order given) that no apex fits before the
+  // first tet: the first such face, and those of `probe` after it (the search stops at the
+  // first). A face dead for two vertex sets is dead for their union: a vertex more only adds an
+  // apex of its own, and may lie inside a tet of the others.
+  bool Fill(std::vector<Tet>& out, std::uint64_t* dead = nullptr, std::uint64_t probe = 0)
   {
+    static_assert(MaximumFaces <= 64, "a face's bit in `dead`");
     out.clear();
+    if (dead)
+    {
+      *dead = 0;
+    }
     if (this->Faces.size() > MaximumFaces)
     {
       return false;
     }
-    const bool filled = this->SearchAll(out);
+    const bool filled = this->SearchAll(out, dead, probe);
     for (Tet& t : out)
     {
       for (Id& v : t)
@@ -647,7 +657,7 @@ private:
       std::lower_bound(this->Global.begin(), this->Global.end(), global) - this->Global.begin());
   }
 
-  bool SearchAll(std::vector<Tet>& out)
+  bool SearchAll(std::vector<Tet>& out, std::uint64_t* dead, std::uint64_t probe)
   {
     std::vector<FaceKey> keys;
     for (const Tri& face : this->Faces)
@@ -664,14 +674,33 @@ private:
     // filled from its own vertices), so the rows after it are not needed. The side rows above are
     // all needed first: every conflict test reads those of all faces.
     Table table(this->Faces.size() * V);
-    for (std::size_t f = 0; f < this->Faces.size(); ++f)
+    // The faces of `probe` first: where one is dead the others of it are checked, and no more.
+    bool open = true;
+    for (int round = 0; round < 2 && open; ++round)
     {
-      if (!this->Row(this->Faces, keys, sides, f, &table[f * V]))
+      for (std::size_t f = 0; f < this->Faces.size(); ++f)
       {
-        return false;
+        const std::uint64_t bit = std::uint64_t{ 1 } << f;
+        const bool probed = (probe & bit) != 0;
+        if ((round == 0) != probed || (!open && !probed))
+        {
+          continue;
+        }
+        if (!this->Row(this->Faces, keys, sides, f, &table[f * V]))
+        {
+          open = false;
+          if (dead)
+          {
+            *dead |= bit;
+          }
+          if (!dead || !probed)
+          {
+            return false;
+          }
+        }
       }
     }
-    return this->Search(this->Faces, keys, sides, table, out);
+    return open && this->Search(this->Faces, keys, sides, table, out);
   }
 
   // What is known of the tet on face f with apex k at one step of the search: it fits, it never
@@ -1324,6 +1353,8 @@ private:
     {
       partFaces.push_back(this->PartFaces(part, sliver));
     }
+    // The faces each level's own search left without an apex: where a point is tried, those first.
+    std::vector<std::uint64_t> dead(levels.size(), 0);
     // Levels [0, kernelsTried) have had the cone from their kernel's centre tried.
     std::size_t kernelsTried = 0;
     auto coneFromKernel = [&](std::size_t upTo) {
@@ -1353,7 +1384,7 @@ private:
         return true;
       }
       if (FillAsStar(this->All, partFaces[level], FlatCone, out) ||
-        PolyhedronFiller(this->All, partFaces[level]).Fill(out))
+        PolyhedronFiller(this->All, partFaces[level]).Fill(out, &dead[level]))
       {
         removed = levels[level];
         return true;
@@ -1371,7 +1402,7 @@ private:
     // vertex among the part's own for the search, inside the part next to the quad.
     for (std::size_t level = 0; level < levels.size(); ++level)
     {
-      if (this->FillWithPoint(levels[level], partFaces[level], sliver, out))
+      if (this->FillWithPoint(levels[level], partFaces[level], dead[level], sliver, out))
       {
         removed = levels[level];
         return true;
@@ -1383,7 +1414,8 @@ private:
   // Tries points off the quad (b, d, a, c: the sliver's vertices) into the part (its `faces`), at
   // a fraction of the quad's size, as the extra vertex of the search; a point the found filling
   // does not use is not kept.
-  bool FillWithPoint(const std::vector<Id>& part, const std::vector<Tri>& faces, const Tet& sliver,
+  bool FillWithPoint(const std::vector<Id>& part, const std::vector<Tri>& faces,
+    std::uint64_t deadWithoutPoint, const Tet& sliver,
     std::vector<Tet>& out)
   {
     const Vec3 &b = this->All[sliver[0]], &d = this->All[sliver[1]];
@@ -1429,7 +1461,7 @@ private:
       }
       return beyondSliver && this->InsideOneOf(part, p);
     };
-    return this->FillWithPoints(faces, tries, inPart, out);
+    return this->FillWithPoints(faces, deadWithoutPoint, tries, inPart, out);
   }
 
   Vec3 Centroid(Id r) const
@@ -1467,33 +1499,43 @@ private:
   // The faces (facing in) filled from their own vertices and one of the points tried that lie
   // inside them, else two of them (the first MaximumPairTries, in pairs); points the filling
   // found does not use are not kept.
-  bool FillWithPoints(const std::vector<Tri>& faces, std::vector<Vec3> tries,
+  bool FillWithPoints(const std::vector<Tri>& faces, std::uint64_t deadWithoutPoints, std::vector<Vec3> tries,
     const std::function<bool(const Vec3&)>& inside, std::vector<Tet>& out)
   {
     tries.erase(std::remove_if(tries.begin(), tries.end(), [&](const Vec3& p) { return !inside(p); }),
       tries.end());
-    for (const Vec3& p : tries)
+    // A search fails at its first step where a face has no apex, and the faces that have none
+    // for two vertex sets have none for their union. So a pair of points that both left one face
+    // without an apex is not tried (on the 145 regression pairs 263 000 pairs were tried and 8
+    // filled; on seg/u2 369 of 86 000 pairs are left), and each search checks first the faces
+    // the searches before it (the one without points included) found without one.
+    const std::size_t n = std::min(tries.size(), MaximumPairTries);
+    std::vector<std::uint64_t> dead(tries.size(), 0);
+    std::uint64_t seen = deadWithoutPoints;
+    for (std::size_t i = 0; i < tries.size(); ++i)
     {
-      if (this->FillWith(faces, { p }, out))
+      if (this->FillWith(faces, { tries[i] }, out, &dead[i], seen))
       {
         return true;
       }
+      seen |= dead[i];
     }
-    const std::size_t n = std::min(tries.size(), MaximumPairTries);
     for (std::size_t i = 0; i < n; ++i)
     {
       for (std::size_t j = i + 1; j < n; ++j)
       {
-        if (this->FillWith(faces, { tries[i], tries[j] }, out))
+        if (!(dead[i] & dead[j]) && this->FillWith(faces, { tries[i], tries[j] }, out))
         {
           return true;
         }
       }
     }
+    out.clear();
     return false;
   }
 
-  bool FillWith(const std::vector<Tri>& faces, const std::vector<Vec3>& points, std::vector<Tet>& out)
+  bool FillWith(const std::vector<Tri>& faces, const std::vector<Vec3>& points, std::vector<Tet>& out,
+    std::uint64_t* dead = nullptr, std::uint64_t probe = 0)
   {
     const Id first = static_cast<Id>(this->All.size());
     std::vector<Id> extra;
@@ -1502,7 +1544,7 @@ private:
       extra.push_back(static_cast<Id>(this->All.size()));
       this->All.push_back(p);
     }
-    const bool filled = PolyhedronFiller(this->All, faces, extra).Fill(out);
+    const bool filled = PolyhedronFiller(this->All, faces, extra).Fill(out, dead, probe);
     // Keep the points used, numbered on in order.
     std::vector<Id> number(points.size(), -1);
     std::vector<Vec3> kept;
@@ -2660,7 +2702,8 @@ bool RecoveredTriangulation::Impl::FillInside(
       break;
     }
     std::vector<Tet> added;
-    bool filled = PolyhedronFiller(this->All, inside).Fill(added) ||
+    std::uint64_t dead = 0;
+    bool filled = PolyhedronFiller(this->All, inside).Fill(added, &dead) ||
       this->ConeFromKernel(inside, added);
     if (!filled && inside.size() <= PolyhedronFiller::MaximumFaces) // else no search takes it
     {
@@ -2681,7 +2724,7 @@ bool RecoveredTriangulation::Impl::FillInside(
         }
         return this->InsideOneOf(removed, p);
       };
-      filled = this->FillWithPoints(inside, tries, inPart, added);
+      filled = this->FillWithPoints(inside, dead, tries, inPart, added);
     }
     if (filled)
     {
