@@ -91,6 +91,10 @@ Output:
                          to FILE (.vtp or .vtk); nothing is written for a complete run
   --json                 print a JSON summary on stdout: every single-tuple field-data array of
                          the mesh (name -> value), "output", "seconds" (wall time of meshing)
+  --compression NAME     of the XML files written (.vtu, .vtp, .vti): lz4 (default), zlib or
+                         none. LZ4 writes about 10x and reads about 5x faster than zlib's
+                         fastest level, for files about 40 % larger. VTK's XML readers
+                         (ParaView's too) read all three; for other readers, use zlib
 Mesher options (vtkMyocardiumMesher):
   --method NAME          front (the paper's advancing front, default) or delaunay (the Delaunay
                          cells inside the shell first, then the front); a failed run is
@@ -187,6 +191,7 @@ struct Options
   std::string endocardium, epicardium, perfusion, output, front, surfacesDirectory;
   bool phantom = false;
   bool json = false;
+  int compression = vtkXMLWriterBase::LZ4;
   // Unset mesher options keep the filter's own defaults.
   std::optional<int> objective;
   std::optional<int> method;
@@ -343,6 +348,10 @@ Options ParseCommandLine(int argc, char* argv[])
       o.front = value();
     else if (name == "--json")
       o.json = flag();
+    else if (name == "--compression")
+      o.compression = ParseChoice(name, value(),
+        { { "lz4", vtkXMLWriterBase::LZ4 }, { "zlib", vtkXMLWriterBase::ZLIB },
+          { "none", vtkXMLWriterBase::NONE } });
     else if (name == "--phantom")
       o.phantom = flag();
     else if (name == "--write-surfaces")
@@ -779,7 +788,17 @@ vtkSmartPointer<vtkImageData> ReadPerfusion(const std::string& path)
 }
 
 // Writes with a writer chosen by extension; removes a half-written file on failure.
-void WriteData(vtkDataObject* data, const std::string& path, bool unstructured)
+// The compressor of an XML writer (a vtkXMLWriterBase::CompressorType).
+void SetCompression(vtkXMLWriterBase* writer, int compression)
+{
+  writer->SetCompressorType(compression);
+  // zlib's fastest level: the default (5) spent 6 % of the shared ico-xl's whole run
+  // compressing, for files only a few percent smaller. LZ4's level 9 made the smallest of its
+  // files (q12: 5.1 MB against 5.3 at level 5, written as fast).
+  writer->SetCompressionLevel(compression == vtkXMLWriterBase::LZ4 ? 9 : 1);
+}
+
+void WriteData(vtkDataObject* data, const std::string& path, bool unstructured, int compression)
 {
   // The legacy writers (vtkWriter) and the XML ones (vtkXMLWriter) share only vtkAlgorithm.
   vtkSmartPointer<vtkAlgorithm> writer;
@@ -804,9 +823,7 @@ void WriteData(vtkDataObject* data, const std::string& path, bool unstructured)
     else
       xml = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
     xml->SetFileName(path.c_str());
-    // zlib's fastest level: the default (5) spent 6 % of the shared ico-xl's whole run
-    // compressing, for files only a few percent smaller.
-    xml->SetCompressionLevel(1);
+    SetCompression(xml, compression);
     // Raw appended data, as ParaView writes it: base64 made the shared ico-xl's file a third
     // larger (8.5 MB against 6.4) and its writing a quarter slower.
     xml->EncodeAppendedDataOff();
@@ -828,10 +845,11 @@ void WriteData(vtkDataObject* data, const std::string& path, bool unstructured)
   }
 }
 
-void WriteImage(vtkImageData* image, const std::string& path)
+void WriteImage(vtkImageData* image, const std::string& path, int compression)
 {
   vtkNew<vtkXMLImageDataWriter> writer;
   writer->SetFileName(path.c_str());
+  SetCompression(writer, compression);
   writer->SetInputData(image);
   vtkNew<MessageCollector> messages;
   messages->Observe(writer);
@@ -1062,8 +1080,8 @@ int Run(const Options& o)
       fs::create_directories(o.surfacesDirectory, ec);
       if (ec)
         throw RunError("cannot create the directory '" + o.surfacesDirectory + "': " + ec.message());
-      WriteData(endocardium, (fs::path(o.surfacesDirectory) / "endo.vtp").string(), false);
-      WriteData(epicardium, (fs::path(o.surfacesDirectory) / "epi.vtp").string(), false);
+      WriteData(endocardium, (fs::path(o.surfacesDirectory) / "endo.vtp").string(), false, o.compression);
+      WriteData(epicardium, (fs::path(o.surfacesDirectory) / "epi.vtp").string(), false, o.compression);
     }
   }
   else
@@ -1082,7 +1100,7 @@ int Run(const Options& o)
   {
     mesher->SetPerfusionData(perfusion);
     if (!o.writePerfusion.empty())
-      WriteImage(perfusion, o.writePerfusion);
+      WriteImage(perfusion, o.writePerfusion, o.compression);
   }
   else if (!o.writePerfusion.empty())
     throw RunError("--write-perfusion: there is no perfusion image (give --perfusion or --phantom)");
@@ -1152,7 +1170,7 @@ int Run(const Options& o)
   if (!mesh || mesh->GetNumberOfCells() == 0)
     throw RunError("vtkMyocardiumMesher produced no tetrahedra");
 
-  WriteData(mesh, o.output, true);
+  WriteData(mesh, o.output, true, o.compression);
 
   // Port 1 holds the front only when MaximumNumberOfSteps stopped the run.
   std::string frontWritten;
@@ -1162,7 +1180,7 @@ int Run(const Options& o)
   {
     if (stoppedEarly)
     {
-      WriteData(front, o.front, false);
+      WriteData(front, o.front, false, o.compression);
       frontWritten = o.front;
     }
     else

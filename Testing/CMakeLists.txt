@@ -48,6 +48,8 @@ if (myomesh_test_python_has_vtk EQUAL 0)
   myomesh_cli_test(PerfusionFormats perfusion-formats)
   myomesh_cli_test(PhantomQuantification phantom-quantification)
   myomesh_cli_test(PartialWithFront partial)
+  # --compression: each compressor named in the file, the same mesh read back from all three.
+  myomesh_cli_test(Compression compression)
   foreach (case IN ITEMS stl ply obj vtk quads strips)
     myomesh_cli_test(InputFormat-${case} formats --case ${case})
   endforeach ()

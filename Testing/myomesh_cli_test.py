@@ -219,7 +219,7 @@ def mode_help(myomesh, workdir):
                  "--variance-threshold", "--max-subdivision-level", "--min-edge-length",
                  "--subdivision-criterion", "--interpolation-error-threshold", "--subdivision-edge", "--max-edge-length",
                  "--relocate-points", "--relocation-quality-floor",
-                 "--write-perfusion", "--no-perfusion", "--phantom-fwhm", "--phantom-noise",
+                 "--write-perfusion", "--no-perfusion", "--phantom-fwhm", "--phantom-noise", "--compression",
                  "--phantom-defect-angle", "--phantom-defect-severity", ".nii.gz", ".nrrd", ".mha"]:
         check(word in result.stdout, "--help does not document " + word)
     result = run(myomesh, ["-h"], workdir)
@@ -248,6 +248,7 @@ def mode_usage(myomesh, workdir):
         (["--phantom", "--max-tests-per-face", "0", "-o", out], r"invalid value '0' for --max-tests-per-face"),
         (["--phantom", "--objective", "fastest", "-o", out], r"invalid value 'fastest' for --objective"),
         (["--phantom", "--method", "tetgen", "-o", out], r"invalid value 'tetgen' for --method"),
+        (["--phantom", "--compression", "lzma", "-o", out], r"invalid value 'lzma' for --compression"),
         (["--phantom", "--phantom-shape", "cube", "-o", out], r"--phantom-shape"),
         (["--phantom", "--phantom-scale", "0", "-o", out], r"invalid value '0' for --phantom-scale"),
         (["--phantom", "--phantom-resolution", "2", "-o", out], r"--phantom-resolution"),
@@ -631,6 +632,53 @@ def mode_partial(myomesh, workdir):
     check("no front" in result.stderr, "a complete run with --front should say that there is no front")
 
 
+def mode_compression(myomesh, workdir):
+    """The same phantom written with each --compression: the file names its compressor (LZ4 when
+    none is asked for), and the three read back as the same mesh, every array included."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    import numpy
+    grids = {}
+    for name, compressor in [(None, "vtkLZ4DataCompressor"), ("lz4", "vtkLZ4DataCompressor"),
+                             ("zlib", "vtkZLibDataCompressor"), ("none", None)]:
+        output = os.path.join(workdir, "mesh-%s.vtu" % name)
+        args = ["--phantom", "--phantom-resolution", "12", "-o", output]
+        if name is not None:
+            args += ["--compression", name]
+        result = run(myomesh, args, workdir)
+        if not check(result.returncode == 0, "--compression %s failed: %s" % (name, result.stderr)):
+            continue
+        with open(output, "rb") as f:
+            header = f.read(400).decode("latin-1")
+        found = re.search(r'compressor="(\w+)"', header)
+        check((found.group(1) if found else None) == compressor,
+              "--compression %s wrote compressor %r, expected %r"
+              % (name, found.group(1) if found else None, compressor))
+        grids[name] = read_tetra_mesh(output)
+
+    def arrays(grid):
+        out = {"points": vtk_to_numpy(grid.GetPoints().GetData()),
+               "cells": vtk_to_numpy(grid.GetCells().GetConnectivityArray())}
+        for kind, data in (("point", grid.GetPointData()), ("cell", grid.GetCellData()),
+                           ("field", grid.GetFieldData())):
+            for i in range(data.GetNumberOfArrays()):
+                a = data.GetArray(i)
+                if a is not None:
+                    out[kind + ":" + a.GetName()] = vtk_to_numpy(a)
+        return out
+
+    if not check(len(grids) == 4, "not every compression wrote a mesh"):
+        return
+    reference = arrays(grids["zlib"])
+    check(grids["zlib"].GetNumberOfCells() > 0 and len(reference) > 4, "the zlib mesh has no arrays")
+    for name in (None, "lz4", "none"):
+        other = arrays(grids[name])
+        check(sorted(other) == sorted(reference), "--compression %s: arrays %s, zlib's %s"
+              % (name, sorted(other), sorted(reference)))
+        for key in reference:
+            check(key in other and numpy.array_equal(other[key], reference[key]),
+                  "--compression %s: %s differs from zlib's" % (name, key))
+
+
 def mode_formats(myomesh, workdir, case):
     """One reader per case: the phantom's surfaces converted to .STL (upper case: extensions are
     recognised case-insensitively), .ply, .obj or legacy .vtk; or ("quads") nested boxes made of
@@ -817,7 +865,8 @@ def main():
     parser.add_argument("mode", choices=["help", "usage", "phantom", "phantom-default",
                                          "phantom-ellipsoid", "scale",
                                          "perfusion", "partial", "formats", "bad-input",
-                                         "perfusion-formats", "phantom-quantification"])
+                                         "perfusion-formats", "phantom-quantification",
+                                         "compression"])
     parser.add_argument("--myomesh", required=True)
     parser.add_argument("--workdir", required=True)
     parser.add_argument("--case")
@@ -847,6 +896,8 @@ def main():
             mode_perfusion(args.myomesh, args.workdir)
         elif args.mode == "partial":
             mode_partial(args.myomesh, args.workdir)
+        elif args.mode == "compression":
+            mode_compression(args.myomesh, args.workdir)
         elif args.mode == "formats":
             mode_formats(args.myomesh, args.workdir, args.case)
         elif args.mode == "bad-input":
