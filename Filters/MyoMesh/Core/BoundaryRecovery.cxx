@@ -2419,13 +2419,39 @@ Id Apex(const Tri& f, const Tri& g)
 bool RecoveredTriangulation::Impl::Meeting(
   const std::vector<Tri>& faces, std::size_t limit, std::vector<Id>& found)
 {
+  // A tet whose vertices off q are all strictly on one side of q's plane has no face that
+  // meets q (but q itself): that costs four orientations instead of up to twelve in the face
+  // tests, and most tets reached are such.
   auto meets = [&](Id t) {
-    for (int i = 0; i < 4; ++i)
+    const Tet& tet = this->Mesh.T[t];
+    for (const Tri& q : faces)
     {
-      const Tri f = OutwardFace(this->Mesh.T[t], i);
-      for (const Tri& q : faces)
+      int onQ = 0, side = 0;
+      bool apart = true;
+      for (Id v : tet)
       {
-        if (FaceKey(f) == FaceKey(q) || exact::TrianglesConflict(this->All, f, q))
+        if (v == q[0] || v == q[1] || v == q[2])
+        {
+          ++onQ;
+          continue;
+        }
+        const int o = apart
+          ? exact::Orient3D(this->All[q[0]], this->All[q[1]], this->All[q[2]], this->All[v])
+          : 0;
+        apart = apart && o != 0 && (side == 0 || o == side);
+        side = o;
+      }
+      if (onQ == 3)
+      {
+        return true; // q is a face of the tet
+      }
+      if (apart)
+      {
+        continue;
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        if (exact::TrianglesConflict(this->All, OutwardFace(tet, i), q))
         {
           return true;
         }
