@@ -617,6 +617,10 @@ public:
         v = this->Local(v);
       }
     }
+    for (Id e : extra)
+    {
+      this->Extra.push_back(static_cast<std::size_t>(this->Local(e)));
+    }
   }
 
   // Its planes refer to its own points and vertices.
@@ -626,8 +630,11 @@ public:
   // `dead`, when given, gets a bit per face (in the order given) that no apex fits before the
   // first tet: the first such face, and those of `probe` after it (the search stops at the
   // first). A face dead for two vertex sets is dead for their union: a vertex more only adds an
-  // apex of its own, and may lie inside a tet of the others.
-  bool Fill(std::vector<Tet>& out, std::uint64_t* dead = nullptr, std::uint64_t probe = 0)
+  // apex of its own, and may lie inside a tet of the others. So on a face of `ownDead` (dead
+  // for the faces' own vertices) only the extra points are tried as apexes before it counts as
+  // dead.
+  bool Fill(std::vector<Tet>& out, std::uint64_t* dead = nullptr, std::uint64_t probe = 0,
+    std::uint64_t ownDead = 0)
   {
     static_assert(MaximumFaces <= 64, "a face's bit in `dead`");
     out.clear();
@@ -639,7 +646,7 @@ public:
     {
       return false;
     }
-    const bool filled = this->SearchAll(out, dead, probe);
+    const bool filled = this->SearchAll(out, dead, probe, ownDead);
     for (Tet& t : out)
     {
       for (Id& v : t)
@@ -657,7 +664,7 @@ private:
       std::lower_bound(this->Global.begin(), this->Global.end(), global) - this->Global.begin());
   }
 
-  bool SearchAll(std::vector<Tet>& out, std::uint64_t* dead, std::uint64_t probe)
+  bool SearchAll(std::vector<Tet>& out, std::uint64_t* dead, std::uint64_t probe, std::uint64_t ownDead)
   {
     std::vector<FaceKey> keys;
     for (const Tri& face : this->Faces)
@@ -686,7 +693,12 @@ private:
         {
           continue;
         }
-        if (!this->Row(this->Faces, keys, sides, f, &table[f * V]))
+        bool extraFits = !(ownDead & bit);
+        for (std::size_t i = 0; i < this->Extra.size() && !extraFits; ++i)
+        {
+          extraFits = this->Test(this->Faces, keys, sides, f, this->Extra[i]) == Fits;
+        }
+        if (!extraFits || !this->Row(this->Faces, keys, sides, f, &table[f * V]))
         {
           open = false;
           if (dead)
@@ -1032,6 +1044,7 @@ private:
   std::vector<Vec3> P; // by local id
   std::vector<Tri> Faces;
   std::vector<Id> Global; // local id -> id in the caller's points
+  std::vector<std::size_t> Extra; // the local ids of the extra points
   int Steps = 0;
   mutable TetPlanes Planes{ P };
 };
@@ -1514,7 +1527,7 @@ private:
     std::uint64_t seen = deadWithoutPoints;
     for (std::size_t i = 0; i < tries.size(); ++i)
     {
-      if (this->FillWith(faces, { tries[i] }, out, &dead[i], seen))
+      if (this->FillWith(faces, { tries[i] }, out, &dead[i], seen, deadWithoutPoints))
       {
         return true;
       }
@@ -1524,7 +1537,8 @@ private:
     {
       for (std::size_t j = i + 1; j < n; ++j)
       {
-        if (!(dead[i] & dead[j]) && this->FillWith(faces, { tries[i], tries[j] }, out))
+        if (!(dead[i] & dead[j]) &&
+          this->FillWith(faces, { tries[i], tries[j] }, out, nullptr, deadWithoutPoints, deadWithoutPoints))
         {
           return true;
         }
@@ -1535,7 +1549,7 @@ private:
   }
 
   bool FillWith(const std::vector<Tri>& faces, const std::vector<Vec3>& points, std::vector<Tet>& out,
-    std::uint64_t* dead = nullptr, std::uint64_t probe = 0)
+    std::uint64_t* dead = nullptr, std::uint64_t probe = 0, std::uint64_t ownDead = 0)
   {
     const Id first = static_cast<Id>(this->All.size());
     std::vector<Id> extra;
@@ -1544,7 +1558,7 @@ private:
       extra.push_back(static_cast<Id>(this->All.size()));
       this->All.push_back(p);
     }
-    const bool filled = PolyhedronFiller(this->All, faces, extra).Fill(out, dead, probe);
+    const bool filled = PolyhedronFiller(this->All, faces, extra).Fill(out, dead, probe, ownDead);
     // Keep the points used, numbered on in order.
     std::vector<Id> number(points.size(), -1);
     std::vector<Vec3> kept;
