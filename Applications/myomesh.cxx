@@ -91,10 +91,11 @@ Output:
                          to FILE (.vtp or .vtk); nothing is written for a complete run
   --json                 print a JSON summary on stdout: every single-tuple field-data array of
                          the mesh (name -> value), "output", "seconds" (wall time of meshing)
-  --compression NAME     of the XML files written (.vtu, .vtp, .vti): lz4 (default), zlib or
-                         none. LZ4 writes about 10x and reads about 5x faster than zlib's
-                         fastest level, for files about 40 % larger. VTK's XML readers
-                         (ParaView's too) read all three; for other readers, use zlib
+  --compression NAME     the compressor of the XML files written (.vtu, .vtp, .vti): lz4
+                         (default), zlib or none. LZ4 writes about 10x and reads about 5x
+                         faster than zlib's fastest level, for files about 40 % larger.
+                         VTK's XML readers (ParaView's too) read all three; for other
+                         readers, use zlib
 Mesher options (vtkMyocardiumMesher):
   --method NAME          front (the paper's advancing front, default) or delaunay (the Delaunay
                          cells inside the shell first, then the front); a failed run is
@@ -794,7 +795,7 @@ void SetCompression(vtkXMLWriterBase* writer, int compression)
   writer->SetCompressorType(compression);
   // zlib's fastest level: the default (5) spent 6 % of the shared ico-xl's whole run
   // compressing, for files only a few percent smaller. LZ4's level 9 made the smallest of its
-  // files (q12: 5.1 MB against 5.3 at level 5, written as fast).
+  // files (q12: 5.2 MB against 5.4 at level 5, written as fast).
   writer->SetCompressionLevel(compression == vtkXMLWriterBase::LZ4 ? 9 : 1);
 }
 

@@ -633,31 +633,39 @@ def mode_partial(myomesh, workdir):
 
 
 def mode_compression(myomesh, workdir):
-    """The same phantom written with each --compression: the file names its compressor (LZ4 when
-    none is asked for), and the three read back as the same mesh, every array included."""
+    """The same phantom written with each --compression: the mesh and the surfaces
+    (--write-surfaces, .vtp) name their compressor (LZ4 when none is asked for), and the meshes
+    read back the same, every array included."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     import numpy
+
+    def compressor_of(path):
+        with open(path, "rb") as f:
+            header = f.read(400).decode("latin-1")
+        found = re.search(r'compressor="(\w+)"', header)
+        return found.group(1) if found else None
+
     grids = {}
     for name, compressor in [(None, "vtkLZ4DataCompressor"), ("lz4", "vtkLZ4DataCompressor"),
                              ("zlib", "vtkZLibDataCompressor"), ("none", None)]:
         output = os.path.join(workdir, "mesh-%s.vtu" % name)
-        args = ["--phantom", "--phantom-resolution", "12", "-o", output]
+        surfaces = os.path.join(workdir, "surfaces-%s" % name)
+        args = ["--phantom", "--phantom-resolution", "12", "--write-surfaces", surfaces, "-o", output]
         if name is not None:
             args += ["--compression", name]
         result = run(myomesh, args, workdir)
         if not check(result.returncode == 0, "--compression %s failed: %s" % (name, result.stderr)):
             continue
-        with open(output, "rb") as f:
-            header = f.read(400).decode("latin-1")
-        found = re.search(r'compressor="(\w+)"', header)
-        check((found.group(1) if found else None) == compressor,
-              "--compression %s wrote compressor %r, expected %r"
-              % (name, found.group(1) if found else None, compressor))
+        for path in (output, os.path.join(surfaces, "endo.vtp")):
+            check(compressor_of(path) == compressor, "--compression %s wrote %s with compressor %r, expected %r"
+                  % (name, os.path.basename(path), compressor_of(path), compressor))
         grids[name] = read_tetra_mesh(output)
 
     def arrays(grid):
         out = {"points": vtk_to_numpy(grid.GetPoints().GetData()),
-               "cells": vtk_to_numpy(grid.GetCells().GetConnectivityArray())}
+               "cells": vtk_to_numpy(grid.GetCells().GetConnectivityArray()),
+               "offsets": vtk_to_numpy(grid.GetCells().GetOffsetsArray()),
+               "types": vtk_to_numpy(grid.GetCellTypesArray())}
         for kind, data in (("point", grid.GetPointData()), ("cell", grid.GetCellData()),
                            ("field", grid.GetFieldData())):
             for i in range(data.GetNumberOfArrays()):

@@ -628,11 +628,12 @@ public:
   PolyhedronFiller& operator=(const PolyhedronFiller&) = delete;
 
   // `dead`, when given, gets a bit per face (in the order given) that no apex fits before the
-  // first tet: the first such face, and those of `probe` after it (the search stops at the
-  // first). A face dead for two vertex sets is dead for their union: a vertex more only adds an
-  // apex of its own, and may lie inside a tet of the others. So on a face of `ownDead` (dead
-  // for the faces' own vertices) only the extra points are tried as apexes before it counts as
-  // dead.
+  // first tet. The faces of `probe` are looked at first: where one of them is dead, `dead` has
+  // every dead one of them; else the first dead face after them, if any (the search stops
+  // there). A face dead for two vertex sets is dead for their union: of an apex's tests only
+  // "no vertex inside" reads the vertex set, and a vertex more can only fail it; the conflicts
+  // are with faces. So on a face of `ownDead` (dead for the faces' own vertices) only the extra
+  // points are tried as apexes before it counts as dead.
   bool Fill(std::vector<Tet>& out, std::uint64_t* dead = nullptr, std::uint64_t probe = 0,
     std::uint64_t ownDead = 0)
   {
