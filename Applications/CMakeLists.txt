@@ -1,4 +1,4 @@
-add_executable(myomesh myomesh.cxx)
+add_executable(myomesh myomesh.cxx huge_pages.cxx)
 target_link_libraries(myomesh PRIVATE
   MyoMesh::FiltersMyoMesh
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel

@@ -5,6 +5,7 @@
 //
 // Exit status: 0 success, 1 the run failed (unreadable or bad input, mesher error, write error),
 // 2 bad command line. Diagnostics go to stderr; stdout carries only the summary (JSON with --json).
+#include "huge_pages.h"
 #include "vtkLeftVentricleSource.h"
 #include "vtkMyocardiumMesher.h"
 
@@ -90,12 +91,18 @@ Output:
   --front FILE           when --max-steps stops the run early, write the front (output port 1)
                          to FILE (.vtp or .vtk); nothing is written for a complete run
   --json                 print a JSON summary on stdout: every single-tuple field-data array of
-                         the mesh (name -> value), "output", "seconds" (wall time of meshing)
+                         the mesh (name -> value), "output", "seconds" (wall time of meshing),
+                         "hugePages" (whether the run asked for huge pages, --huge-pages)
   --compression NAME     the compressor of the XML files written (.vtu, .vtp, .vti): lz4
                          (default), zlib or none. LZ4 writes about 10x and reads about 5x
                          faster than zlib's fastest level, for files about 40 % larger.
                          VTK's XML readers (ParaView's too) read all three; for other
                          readers, use zlib
+  --huge-pages WHEN      auto (default), on or off: run with transparent huge pages where the
+                         kernel gives them only on request ("madvise"), by restarting under
+                         GLIBC_TUNABLES=glibc.malloc.hugetlb=1 once the surfaces are read; auto
+                         does so from 25 000 input triangles, where it took 5-18 % off the
+                         wall time for a peak 2-25 MB higher. The same mesh either way
 Mesher options (vtkMyocardiumMesher):
   --method NAME          front (the paper's advancing front, default) or delaunay (the Delaunay
                          cells inside the shell first, then the front); a failed run is
@@ -193,6 +200,12 @@ struct Options
   bool phantom = false;
   bool json = false;
   int compression = vtkXMLWriterBase::LZ4;
+  enum class HugePages
+  {
+    Auto,
+    On,
+    Off
+  } hugePages = HugePages::Auto;
   // Unset mesher options keep the filter's own defaults.
   std::optional<int> objective;
   std::optional<int> method;
@@ -353,6 +366,11 @@ Options ParseCommandLine(int argc, char* argv[])
       o.compression = ParseChoice(name, value(),
         { { "lz4", vtkXMLWriterBase::LZ4 }, { "zlib", vtkXMLWriterBase::ZLIB },
           { "none", vtkXMLWriterBase::NONE } });
+    else if (name == "--huge-pages")
+      o.hugePages = static_cast<Options::HugePages>(ParseChoice(name, value(),
+        { { "auto", static_cast<int>(Options::HugePages::Auto) },
+          { "on", static_cast<int>(Options::HugePages::On) },
+          { "off", static_cast<int>(Options::HugePages::Off) } }));
     else if (name == "--phantom")
       o.phantom = flag();
     else if (name == "--write-surfaces")
@@ -973,6 +991,7 @@ Summary Summarize(vtkUnstructuredGrid* mesh, const std::string& output, const st
   if (!front.empty())
     summary.Set("front", JsonString(front));
   summary.Set("seconds", JsonNumber(seconds));
+  summary.Set("hugePages", myomesh_cli::HugePagesRequested() ? "true" : "false");
   summary.Set("outputPoints", std::to_string(mesh->GetNumberOfPoints()));
   summary.Set("outputCells", std::to_string(mesh->GetNumberOfCells()));
   return summary;
@@ -1030,7 +1049,34 @@ void SetPhantomResolution(vtkLeftVentricleSource* source, int n)
   source->SetEpicardialLongitudinalResolution(epiLong);
 }
 
-int Run(const Options& o)
+// From this many input triangles --huge-pages auto restarts with huge pages. Below it the gain
+// is small and the larger peak can pass TetGen's (the shared land-l, 18 800 triangles: 47.5 ->
+// 49.4 MB against TetGen's 47; the benchmark's land-l, 32 000: 53 -> 55 against 67).
+constexpr vtkIdType HugePageTriangles = 25000;
+
+// Holds what is written to std::cerr while it lives, and writes it out when it goes, unless the
+// process image is replaced first (the new one writes it again).
+class HeldErrorStream
+{
+public:
+  HeldErrorStream()
+    : Saved(std::cerr.rdbuf(this->Held.rdbuf()))
+  {
+  }
+  HeldErrorStream(const HeldErrorStream&) = delete;
+  HeldErrorStream& operator=(const HeldErrorStream&) = delete;
+  ~HeldErrorStream()
+  {
+    std::cerr.rdbuf(this->Saved);
+    std::cerr << this->Held.str();
+  }
+
+private:
+  std::ostringstream Held;
+  std::streambuf* Saved;
+};
+
+int Run(const Options& o, char* argv[])
 {
   vtkSmartPointer<vtkPolyData> endocardium, epicardium;
   vtkSmartPointer<vtkImageData> phantomPerfusion;
@@ -1087,8 +1133,18 @@ int Run(const Options& o)
   }
   else
   {
-    endocardium = ReadSurface(o.endocardium, "endocardium");
-    epicardium = ReadSurface(o.epicardium, "epicardium");
+    {
+      HeldErrorStream held;
+      endocardium = ReadSurface(o.endocardium, "endocardium");
+      epicardium = ReadSurface(o.epicardium, "epicardium");
+      const vtkIdType triangles = endocardium->GetNumberOfCells() + epicardium->GetNumberOfCells();
+      if ((o.hugePages == Options::HugePages::On ||
+            (o.hugePages == Options::HugePages::Auto && triangles >= HugePageTriangles)) &&
+        myomesh_cli::HugePagesWouldHelp())
+      {
+        myomesh_cli::RunAgainWithHugePages(argv);
+      }
+    }
   }
 
   vtkNew<vtkMyocardiumMesher> mesher;
@@ -1241,7 +1297,7 @@ int main(int argc, char* argv[])
 
   try
   {
-    return Run(options);
+    return Run(options, argv);
   }
   catch (const RunError& e)
   {

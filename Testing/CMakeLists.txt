@@ -50,6 +50,8 @@ if (myomesh_test_python_has_vtk EQUAL 0)
   myomesh_cli_test(PartialWithFront partial)
   # --compression: each compressor named in the file, the same mesh read back from all three.
   myomesh_cli_test(Compression compression)
+  # --huge-pages: on, off and auto give the same bytes; the JSON says which asked for them.
+  myomesh_cli_test(HugePages huge-pages)
   foreach (case IN ITEMS stl ply obj vtk quads strips)
     myomesh_cli_test(InputFormat-${case} formats --case ${case})
   endforeach ()

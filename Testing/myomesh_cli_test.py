@@ -219,7 +219,7 @@ def mode_help(myomesh, workdir):
                  "--variance-threshold", "--max-subdivision-level", "--min-edge-length",
                  "--subdivision-criterion", "--interpolation-error-threshold", "--subdivision-edge", "--max-edge-length",
                  "--relocate-points", "--relocation-quality-floor",
-                 "--write-perfusion", "--no-perfusion", "--phantom-fwhm", "--phantom-noise", "--compression",
+                 "--write-perfusion", "--no-perfusion", "--phantom-fwhm", "--phantom-noise", "--compression", "--huge-pages",
                  "--phantom-defect-angle", "--phantom-defect-severity", ".nii.gz", ".nrrd", ".mha"]:
         check(word in result.stdout, "--help does not document " + word)
     result = run(myomesh, ["-h"], workdir)
@@ -249,6 +249,7 @@ def mode_usage(myomesh, workdir):
         (["--phantom", "--objective", "fastest", "-o", out], r"invalid value 'fastest' for --objective"),
         (["--phantom", "--method", "tetgen", "-o", out], r"invalid value 'tetgen' for --method"),
         (["--phantom", "--compression", "lzma", "-o", out], r"invalid value 'lzma' for --compression"),
+        (["--phantom", "--huge-pages", "sometimes", "-o", out], r"invalid value 'sometimes' for --huge-pages"),
         (["--phantom", "--phantom-shape", "cube", "-o", out], r"--phantom-shape"),
         (["--phantom", "--phantom-scale", "0", "-o", out], r"invalid value '0' for --phantom-scale"),
         (["--phantom", "--phantom-resolution", "2", "-o", out], r"--phantom-resolution"),
@@ -687,6 +688,50 @@ def mode_compression(myomesh, workdir):
                   "--compression %s: %s differs from zlib's" % (name, key))
 
 
+def write_phantom_surfaces(myomesh, workdir):
+    """The phantom's surfaces at resolution 12 (a few hundred triangles) as workdir/surfaces/
+    endo.vtp and epi.vtp; the directory, or None (a failed check) when they were not written."""
+    surfaces = os.path.join(workdir, "surfaces")
+    result = run(myomesh, ["--phantom", "--phantom-resolution", "12", "--write-surfaces", surfaces,
+                           "--max-steps", "1", "-o", os.path.join(workdir, "unused.vtu")], workdir)
+    if not check(result.returncode == 0, "could not write the phantom's surfaces"):
+        return None
+    return surfaces
+
+
+def mode_huge_pages(myomesh, workdir):
+    """--huge-pages: the phantom's surfaces (a few hundred triangles, under auto's threshold)
+    meshed with on, off and auto. The JSON says whether the run asked for huge pages (with on,
+    where the kernel gives them only on request, the tool has started itself again to ask), the
+    three meshes are the same bytes, and the restarted run prints its lines once."""
+    os.environ.pop("GLIBC_TUNABLES", None)
+    try:
+        with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
+            on_request = "[madvise]" in f.read()
+    except OSError:
+        on_request = False
+    surfaces = write_phantom_surfaces(myomesh, workdir)
+    if surfaces is None:
+        return
+    meshes = {}
+    for when, expected in (("on", on_request), ("off", False), ("auto", False)):
+        output = os.path.join(workdir, "mesh-%s.vtu" % when)
+        result = run(myomesh, ["--endo", os.path.join(surfaces, "endo.vtp"), "--epi",
+                               os.path.join(surfaces, "epi.vtp"), "--huge-pages", when, "--json",
+                               "-o", output], workdir)
+        summary = parse_json(result)
+        if not check(result.returncode == 0, "--huge-pages %s failed" % when):
+            continue
+        check(summary.get("hugePages") is expected, "--huge-pages %s: hugePages %r, expected %r"
+              % (when, summary.get("hugePages"), expected))
+        check(result.stdout.count('"hugePages"') == 1, "--huge-pages %s printed the summary %d times"
+              % (when, result.stdout.count('"hugePages"')))
+        with open(output, "rb") as f:
+            meshes[when] = f.read()
+    if check(len(meshes) == 3, "not every --huge-pages run wrote a mesh"):
+        check(meshes["on"] == meshes["off"] == meshes["auto"], "--huge-pages changed the mesh's bytes")
+
+
 def mode_formats(myomesh, workdir, case):
     """One reader per case: the phantom's surfaces converted to .STL (upper case: extensions are
     recognised case-insensitively), .ply, .obj or legacy .vtk; or ("quads") nested boxes made of
@@ -703,10 +748,8 @@ def mode_formats(myomesh, workdir, case):
         write_polydata(box(10.0), epi)
     elif case == "strips":
         from vtkmodules.vtkFiltersCore import vtkStripper
-        surfaces = os.path.join(workdir, "surfaces")
-        result = run(myomesh, ["--phantom", "--phantom-resolution", "12", "--write-surfaces", surfaces,
-                               "--max-steps", "1", "-o", os.path.join(workdir, "unused.vtu")], workdir)
-        if not check(result.returncode == 0, "could not write the phantom's surfaces"):
+        surfaces = write_phantom_surfaces(myomesh, workdir)
+        if surfaces is None:
             return
         triangles = 0
         paths = {}
@@ -732,10 +775,8 @@ def mode_formats(myomesh, workdir, case):
     else:
         writer_class, extension = {"stl": (vtkSTLWriter, ".STL"), "ply": (vtkPLYWriter, ".ply"),
                                    "obj": (vtkOBJWriter, ".obj"), "vtk": (vtkPolyDataWriter, ".vtk")}[case]
-        surfaces = os.path.join(workdir, "surfaces")
-        result = run(myomesh, ["--phantom", "--phantom-resolution", "12", "--write-surfaces", surfaces,
-                               "--max-steps", "1", "-o", os.path.join(workdir, "unused.vtu")], workdir)
-        if not check(result.returncode == 0, "could not write the phantom's surfaces"):
+        surfaces = write_phantom_surfaces(myomesh, workdir)
+        if surfaces is None:
             return
         paths = {}
         for name in ("endo", "epi"):
@@ -874,7 +915,7 @@ def main():
                                          "phantom-ellipsoid", "scale",
                                          "perfusion", "partial", "formats", "bad-input",
                                          "perfusion-formats", "phantom-quantification",
-                                         "compression"])
+                                         "compression", "huge-pages"])
     parser.add_argument("--myomesh", required=True)
     parser.add_argument("--workdir", required=True)
     parser.add_argument("--case")
@@ -904,6 +945,8 @@ def main():
             mode_perfusion(args.myomesh, args.workdir)
         elif args.mode == "partial":
             mode_partial(args.myomesh, args.workdir)
+        elif args.mode == "huge-pages":
+            mode_huge_pages(args.myomesh, args.workdir)
         elif args.mode == "compression":
             mode_compression(args.myomesh, args.workdir)
         elif args.mode == "formats":
