@@ -1,11 +1,14 @@
 #include "huge_pages.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #if defined(__linux__)
+#include <sys/auxv.h>
 #include <unistd.h>
 #endif
 
@@ -14,27 +17,55 @@ namespace myomesh_cli
 namespace
 {
 constexpr const char* Tunable = "glibc.malloc.hugetlb";
+// Set in the environment of the restarted run: one restart at most, whatever glibc does with
+// the tunable (in secure mode it drops it, and the run would otherwise restart forever).
+constexpr const char* Restarted = "MYOMESH_HUGE_PAGES_RESTARTED";
+
+std::optional<std::string> Environment(const char* name)
+{
+  const char* value = std::getenv(name);
+  return value ? std::optional<std::string>(value) : std::nullopt;
+}
+
+// The value GLIBC_TUNABLES gives the tunable, as glibc reads it (the last setting counts,
+// numbers in C's notation), or nullopt where it is not named.
+std::optional<long> TunableValue()
+{
+  const std::optional<std::string> all = Environment("GLIBC_TUNABLES");
+  if (!all)
+  {
+    return std::nullopt;
+  }
+  std::optional<long> found;
+  std::size_t start = 0;
+  while (start <= all->size())
+  {
+    const std::size_t end = std::min(all->find(':', start), all->size());
+    const std::string item = all->substr(start, end - start);
+    const std::size_t equals = item.find('=');
+    if (equals != std::string::npos && item.compare(0, equals, Tunable) == 0)
+    {
+      const std::string text = item.substr(equals + 1);
+      char* rest = nullptr;
+      const long value = std::strtol(text.c_str(), &rest, 0);
+      found = rest && *rest == '\0' && !text.empty() ? value : -1;
+    }
+    start = end + 1;
+  }
+  return found;
+}
 }
 
 bool HugePagesRequested()
 {
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if (!tunables)
-  {
-    return false;
-  }
-  const std::string all(tunables);
-  const std::string key = std::string(Tunable) + "=";
-  const std::size_t at = all.rfind(key); // the last setting counts
-  return at != std::string::npos && at + key.size() < all.size() &&
-    (all[at + key.size()] == '1' || all[at + key.size()] == '2');
+  const std::optional<long> value = TunableValue();
+  return value && (*value == 1 || *value == 2);
 }
 
 bool HugePagesWouldHelp()
 {
 #if defined(__linux__)
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if (tunables && std::string(tunables).find(Tunable) != std::string::npos)
+  if (TunableValue() || Environment(Restarted) || getauxval(AT_SECURE) != 0)
   {
     return false;
   }
@@ -51,29 +82,29 @@ bool HugePagesWouldHelp()
 void RunAgainWithHugePages(char* argv[])
 {
 #if defined(__linux__)
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const std::optional<std::string> tunables = Environment("GLIBC_TUNABLES");
   std::string value = std::string(Tunable) + "=1";
-  if (tunables && *tunables)
+  if (tunables && !tunables->empty())
   {
-    value = std::string(tunables) + ":" + value;
+    value = *tunables + ":" + value;
   }
-  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0 || setenv(Restarted, "1", 1) != 0)
   {
     return;
   }
-  // What was written so far must not be written twice, nor lost.
+  // Nothing written so far may be lost or written twice.
   std::cout.flush();
-  std::cerr.flush();
   execv("/proc/self/exe", argv);
-  // Still here: the run goes on without huge pages, as it would have.
+  // Still here (no /proc, or the exec refused): the run goes on without huge pages.
   if (tunables)
   {
-    setenv("GLIBC_TUNABLES", tunables, 1);
+    setenv("GLIBC_TUNABLES", tunables->c_str(), 1);
   }
   else
   {
     unsetenv("GLIBC_TUNABLES");
   }
+  unsetenv(Restarted);
 #else
   (void)argv;
 #endif

@@ -10,11 +10,13 @@
 
 namespace myomesh_cli
 {
-// Whether asking would change anything: the kernel's mode is "madvise", and GLIBC_TUNABLES does
-// not name the tunable yet (set by the user, or by the run before this one).
+// Whether asking would change anything: the kernel's mode is "madvise", GLIBC_TUNABLES does not
+// name the tunable (a user's setting, 0 included, stands), this run is not a restarted one, and
+// the process is not in secure mode (setuid, where glibc ignores the tunables).
 bool HugePagesWouldHelp();
 
-// Whether this process's malloc asks for huge pages (GLIBC_TUNABLES sets the tunable to 1 or 2).
+// Whether GLIBC_TUNABLES sets the tunable to 1 or 2, as glibc reads it (the last setting
+// counts). That is what the environment asks; a glibc before 2.35 does not know the tunable.
 bool HugePagesRequested();
 
 // Replaces the process image by `argv` (main's, unchanged) started with the tunable added to

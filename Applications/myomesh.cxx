@@ -11,6 +11,7 @@
 
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataWriter.h"
@@ -92,17 +93,19 @@ Output:
                          to FILE (.vtp or .vtk); nothing is written for a complete run
   --json                 print a JSON summary on stdout: every single-tuple field-data array of
                          the mesh (name -> value), "output", "seconds" (wall time of meshing),
-                         "hugePages" (whether the run asked for huge pages, --huge-pages)
+                         "hugePages" (whether the run's GLIBC_TUNABLES asks for huge pages)
   --compression NAME     the compressor of the XML files written (.vtu, .vtp, .vti): lz4
                          (default), zlib or none. LZ4 writes about 10x and reads about 5x
                          faster than zlib's fastest level, for files about 40 % larger.
                          VTK's XML readers (ParaView's too) read all three; for other
                          readers, use zlib
-  --huge-pages WHEN      auto (default), on or off: run with transparent huge pages where the
-                         kernel gives them only on request ("madvise"), by restarting under
-                         GLIBC_TUNABLES=glibc.malloc.hugetlb=1 once the surfaces are read; auto
-                         does so from 25 000 input triangles, where it took 5-18 % off the
-                         wall time for a peak 2-25 MB higher. The same mesh either way
+  --huge-pages WHEN      auto (default), on or off, for --endo/--epi runs: where the kernel
+                         gives transparent huge pages only on request (mode "madvise"), restart
+                         once the surfaces are read under GLIBC_TUNABLES=glibc.malloc.hugetlb=1
+                         (glibc 2.35 or later), so that malloc asks; auto does so from 25 000
+                         input triangles, where it took 5-18 % off the wall time for a peak
+                         2-25 MB higher. A GLIBC_TUNABLES that already names the tunable is
+                         left as it is. The same mesh either way
 Mesher options (vtkMyocardiumMesher):
   --method NAME          front (the paper's advancing front, default) or delaunay (the Delaunay
                          cells inside the shell first, then the front); a failed run is
@@ -1054,6 +1057,20 @@ void SetPhantomResolution(vtkLeftVentricleSource* source, int n)
 // 49.4 MB against TetGen's 47; the benchmark's land-l, 32 000: 53 -> 55 against 67).
 constexpr vtkIdType HugePageTriangles = 25000;
 
+// The triangles the mesher will make of a surface's polygons and strips (n - 2 of each).
+vtkIdType Triangles(vtkPolyData* surface)
+{
+  vtkIdType triangles = 0;
+  for (vtkCellArray* cells : { surface->GetPolys(), surface->GetStrips() })
+  {
+    if (cells)
+    {
+      triangles += cells->GetNumberOfConnectivityIds() - 2 * cells->GetNumberOfCells();
+    }
+  }
+  return triangles;
+}
+
 // Holds what is written to std::cerr while it lives, and writes it out when it goes, unless the
 // process image is replaced first (the new one writes it again).
 class HeldErrorStream
@@ -1137,7 +1154,7 @@ int Run(const Options& o, char* argv[])
       HeldErrorStream held;
       endocardium = ReadSurface(o.endocardium, "endocardium");
       epicardium = ReadSurface(o.epicardium, "epicardium");
-      const vtkIdType triangles = endocardium->GetNumberOfCells() + epicardium->GetNumberOfCells();
+      const vtkIdType triangles = Triangles(endocardium) + Triangles(epicardium);
       if ((o.hugePages == Options::HugePages::On ||
             (o.hugePages == Options::HugePages::Auto && triangles >= HugePageTriangles)) &&
         myomesh_cli::HugePagesWouldHelp())

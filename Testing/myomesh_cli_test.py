@@ -701,35 +701,45 @@ def write_phantom_surfaces(myomesh, workdir):
 
 def mode_huge_pages(myomesh, workdir):
     """--huge-pages: the phantom's surfaces (a few hundred triangles, under auto's threshold)
-    meshed with on, off and auto. The JSON says whether the run asked for huge pages (with on,
-    where the kernel gives them only on request, the tool has started itself again to ask), the
-    three meshes are the same bytes, and the restarted run prints its lines once."""
+    meshed with on, off and auto, and with on where the user's GLIBC_TUNABLES already says
+    hugetlb=0. The JSON says whether the run asked for huge pages (with on, where the kernel gives
+    them only on request, the tool has started itself again to ask; the user's 0 stands), the
+    meshes are the same bytes, and the restarted run prints what the others print, once."""
     os.environ.pop("GLIBC_TUNABLES", None)
     try:
         with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
-            on_request = "[madvise]" in f.read()
+            on_request = "[madvise]" in f.read() and os.path.exists("/proc/self/exe")
     except OSError:
         on_request = False
     surfaces = write_phantom_surfaces(myomesh, workdir)
     if surfaces is None:
         return
-    meshes = {}
-    for when, expected in (("on", on_request), ("off", False), ("auto", False)):
-        output = os.path.join(workdir, "mesh-%s.vtu" % when)
-        result = run(myomesh, ["--endo", os.path.join(surfaces, "endo.vtp"), "--epi",
-                               os.path.join(surfaces, "epi.vtp"), "--huge-pages", when, "--json",
-                               "-o", output], workdir)
+    meshes, errors = {}, {}
+    for label, when, tunables, expected in (("on", "on", None, on_request), ("off", "off", None, False),
+                                            ("auto", "auto", None, False),
+                                            ("user-0", "on", "glibc.malloc.hugetlb=0", False)):
+        output = os.path.join(workdir, "mesh-%s.vtu" % label)
+        if tunables:
+            os.environ["GLIBC_TUNABLES"] = tunables
+        try:
+            result = run(myomesh, ["--endo", os.path.join(surfaces, "endo.vtp"), "--epi",
+                                   os.path.join(surfaces, "epi.vtp"), "--huge-pages", when, "--json",
+                                   "-o", output], workdir)
+        finally:
+            os.environ.pop("GLIBC_TUNABLES", None)
         summary = parse_json(result)
-        if not check(result.returncode == 0, "--huge-pages %s failed" % when):
+        if not check(result.returncode == 0, "--huge-pages %s failed" % label):
             continue
         check(summary.get("hugePages") is expected, "--huge-pages %s: hugePages %r, expected %r"
-              % (when, summary.get("hugePages"), expected))
+              % (label, summary.get("hugePages"), expected))
         check(result.stdout.count('"hugePages"') == 1, "--huge-pages %s printed the summary %d times"
-              % (when, result.stdout.count('"hugePages"')))
+              % (label, result.stdout.count('"hugePages"')))
+        errors[label] = result.stderr
         with open(output, "rb") as f:
-            meshes[when] = f.read()
-    if check(len(meshes) == 3, "not every --huge-pages run wrote a mesh"):
-        check(meshes["on"] == meshes["off"] == meshes["auto"], "--huge-pages changed the mesh's bytes")
+            meshes[label] = f.read()
+    if check(len(meshes) == 4, "not every --huge-pages run wrote a mesh"):
+        check(len(set(meshes.values())) == 1, "--huge-pages changed the mesh's bytes")
+        check(len(set(errors.values())) == 1, "--huge-pages changed what is printed on stderr: %r" % errors)
 
 
 def mode_formats(myomesh, workdir, case):
