@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <system_error>
 
 #if defined(__linux__)
 #include <sys/auxv.h>
@@ -66,6 +68,14 @@ bool HugePagesWouldHelp()
 {
 #if defined(__linux__)
   if (TunableValue() || Environment(Restarted) || getauxval(AT_SECURE) != 0)
+  {
+    return false;
+  }
+  // Started through the dynamic loader (ld-linux.so myomesh ...), /proc/self/exe is the loader,
+  // which would take the first argument for the program.
+  std::error_code ec;
+  const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).filename().string();
+  if (ec || exe.rfind("ld-", 0) == 0)
   {
     return false;
   }
