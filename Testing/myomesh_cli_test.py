@@ -634,9 +634,10 @@ def mode_partial(myomesh, workdir):
 
 
 def mode_compression(myomesh, workdir):
-    """The same phantom written with each --compression: the mesh and the surfaces
-    (--write-surfaces, .vtp) name their compressor (LZ4 when none is asked for), and the meshes
-    read back the same, every array included."""
+    """The same phantom written with each --compression: the mesh, the surfaces
+    (--write-surfaces, .vtp) and the perfusion image (--write-perfusion, .vti) name their
+    compressor (LZ4 when none is asked for), and the meshes read back the same, every array
+    included."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     import numpy
 
@@ -651,13 +652,15 @@ def mode_compression(myomesh, workdir):
                              ("zlib", "vtkZLibDataCompressor"), ("none", None)]:
         output = os.path.join(workdir, "mesh-%s.vtu" % name)
         surfaces = os.path.join(workdir, "surfaces-%s" % name)
-        args = ["--phantom", "--phantom-resolution", "12", "--write-surfaces", surfaces, "-o", output]
+        image = os.path.join(workdir, "perfusion-%s.vti" % name)
+        args = ["--phantom", "--phantom-resolution", "12", "--write-surfaces", surfaces,
+                "--write-perfusion", image, "-o", output]
         if name is not None:
             args += ["--compression", name]
         result = run(myomesh, args, workdir)
         if not check(result.returncode == 0, "--compression %s failed: %s" % (name, result.stderr)):
             continue
-        for path in (output, os.path.join(surfaces, "endo.vtp")):
+        for path in (output, os.path.join(surfaces, "endo.vtp"), image):
             check(compressor_of(path) == compressor, "--compression %s wrote %s with compressor %r, expected %r"
                   % (name, os.path.basename(path), compressor_of(path), compressor))
         grids[name] = read_tetra_mesh(output)
