@@ -705,9 +705,11 @@ def write_phantom_surfaces(myomesh, workdir):
 def mode_huge_pages(myomesh, workdir):
     """--huge-pages: the phantom's surfaces (a few hundred triangles, under auto's threshold)
     meshed with on, off and auto, and with on where the user's GLIBC_TUNABLES already says
-    hugetlb=0. The JSON says whether the run asked for huge pages (with on, where the kernel gives
-    them only on request, the tool has started itself again to ask; the user's 0 stands), the
-    meshes are the same bytes, and the restarted run prints what the others print, once."""
+    hugetlb=0. The endocardium's file claims a newer format version, so reading it warns: the
+    warning must appear once in every run, the restarted one too (what the first image wrote
+    while reading is dropped). The JSON says whether the run asked for huge pages (with on, where
+    the kernel gives them only on request, the tool has started itself again to ask; the user's 0
+    stands), and the meshes are the same bytes."""
     os.environ.pop("GLIBC_TUNABLES", None)
     try:
         with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
@@ -717,6 +719,11 @@ def mode_huge_pages(myomesh, workdir):
     surfaces = write_phantom_surfaces(myomesh, workdir)
     if surfaces is None:
         return
+    with open(os.path.join(surfaces, "endo.vtp"), "rb") as f:
+        text = f.read()
+    warning_endo = os.path.join(surfaces, "endo-newer.vtp")
+    with open(warning_endo, "wb") as f:
+        f.write(re.sub(rb'version="[^"]*"', b'version="9.9"', text, count=1))
     meshes, errors = {}, {}
     for label, when, tunables, expected in (("on", "on", None, on_request), ("off", "off", None, False),
                                             ("auto", "auto", None, False),
@@ -725,9 +732,8 @@ def mode_huge_pages(myomesh, workdir):
         if tunables:
             os.environ["GLIBC_TUNABLES"] = tunables
         try:
-            result = run(myomesh, ["--endo", os.path.join(surfaces, "endo.vtp"), "--epi",
-                                   os.path.join(surfaces, "epi.vtp"), "--huge-pages", when, "--json",
-                                   "-o", output], workdir)
+            result = run(myomesh, ["--endo", warning_endo, "--epi", os.path.join(surfaces, "epi.vtp"),
+                                   "--huge-pages", when, "--json", "-o", output], workdir)
         finally:
             os.environ.pop("GLIBC_TUNABLES", None)
         summary = parse_json(result)
@@ -737,6 +743,9 @@ def mode_huge_pages(myomesh, workdir):
               % (label, summary.get("hugePages"), expected))
         check(result.stdout.count('"hugePages"') == 1, "--huge-pages %s printed the summary %d times"
               % (label, result.stdout.count('"hugePages"')))
+        check(result.stderr.count("higher than this reader supports") == 1,
+              "--huge-pages %s: the reader's warning %d times on stderr"
+              % (label, result.stderr.count("higher than this reader supports")))
         errors[label] = result.stderr
         with open(output, "rb") as f:
             meshes[label] = f.read()
