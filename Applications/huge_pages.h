@@ -4,8 +4,9 @@
 // (/sys/kernel/mm/transparent_hugepage/enabled is "madvise", as on Debian), glibc's malloc asks
 // when the process starts with GLIBC_TUNABLES=glibc.malloc.hugetlb=1, and only then: the tunable
 // is read once, at start-up. So the tool, once it knows its input is large, runs itself again
-// under it. Measured: a third fewer page faults and 5-18 % less wall time from 30 000 input
-// triangles up, for a peak 2-25 MB higher; the meshes are the same bytes.
+// under it. Measured: a quarter as many minor page faults (the shared ico-xl 75 000 -> 19 000)
+// and 5-18 % less wall time from 30 000 input triangles up, for a peak 2-18 MB higher; the
+// meshes are the same bytes.
 #pragma once
 
 namespace myomesh_cli

@@ -104,7 +104,7 @@ Output:
                          once the surfaces are read under GLIBC_TUNABLES=glibc.malloc.hugetlb=1
                          (glibc 2.35 or later), so that malloc asks; auto does so from 25 000
                          input triangles, where it took 5-18 % off the wall time for a peak
-                         2-25 MB higher. A GLIBC_TUNABLES that already names the tunable is
+                         2-18 MB higher. A GLIBC_TUNABLES that already names the tunable is
                          left as it is. The same mesh either way
 Mesher options (vtkMyocardiumMesher):
   --method NAME          front (the paper's advancing front, default) or delaunay (the Delaunay
@@ -809,7 +809,6 @@ vtkSmartPointer<vtkImageData> ReadPerfusion(const std::string& path)
   return image;
 }
 
-// Writes with a writer chosen by extension; removes a half-written file on failure.
 // The compressor of an XML writer (a vtkXMLWriterBase::CompressorType).
 void SetCompression(vtkXMLWriterBase* writer, int compression)
 {
@@ -820,6 +819,7 @@ void SetCompression(vtkXMLWriterBase* writer, int compression)
   writer->SetCompressionLevel(compression == vtkXMLWriterBase::LZ4 ? 9 : 1);
 }
 
+// Writes with a writer chosen by extension; removes a half-written file on failure.
 void WriteData(vtkDataObject* data, const std::string& path, bool unstructured, int compression)
 {
   // The legacy writers (vtkWriter) and the XML ones (vtkXMLWriter) share only vtkAlgorithm.

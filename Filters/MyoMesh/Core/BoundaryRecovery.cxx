@@ -690,9 +690,9 @@ private:
       {
         const std::uint64_t bit = std::uint64_t{ 1 } << f;
         const bool probed = (probe & bit) != 0;
-        if ((round == 0) != probed || (!open && !probed))
+        if ((round == 0) != probed)
         {
-          continue;
+          continue; // a face not probed is looked at only once every probed one is open
         }
         bool extraFits = !(ownDead & bit);
         for (std::size_t i = 0; i < this->Extra.size() && !extraFits; ++i)
@@ -738,29 +738,6 @@ private:
         ? 0
         : static_cast<signed char>(exact::Orient3D(P[face[0]], P[face[1]], P[face[2]], P[w]));
     }
-  }
-
-  // Whether the tet's vertices other than g's are all strictly on one side of g's plane (`side`,
-  // g's row of Sides). The tet then meets the plane only in the vertices it shares with g, so no
-  // face of the tet conflicts with g (TrianglesConflict) unless it is g. Only lookups: in most
-  // tests g is a face across the part, with the whole tet on its inner side.
-  static bool SeparatedByPlane(const Tet& tet, const Tri& g, const signed char* side)
-  {
-    int sign = 0;
-    for (Id v : tet)
-    {
-      if (v == g[0] || v == g[1] || v == g[2])
-      {
-        continue;
-      }
-      const int s = side[v];
-      if (s == 0 || (sign != 0 && s != sign))
-      {
-        return false;
-      }
-      sign = s;
-    }
-    return sign != 0;
   }
 
   // The tet on face f with apex `apex`. Face f's row of `sides` is the first of the four tests
@@ -842,7 +819,11 @@ private:
           continue;
         }
       }
-      if (SeparatedByPlane(tet, face, &sides[g * V]) || this->Planes.Apart(face))
+      // The tet strictly on one side of the face's plane: lookups in its row of sides (in most
+      // tests the face is across the part, with the whole tet on its inner side).
+      const signed char* faceSides = &sides[g * V];
+      if (exact::TetBesideTriangle(tet, face, [faceSides](Id w) { return int(faceSides[w]); }) ||
+        this->Planes.Apart(face))
       {
         continue;
       }
@@ -2434,33 +2415,22 @@ Id Apex(const Tri& f, const Tri& g)
 bool RecoveredTriangulation::Impl::Meeting(
   const std::vector<Tri>& faces, std::size_t limit, std::vector<Id>& found)
 {
-  // A tet whose vertices off q are all strictly on one side of q's plane has no face that
-  // meets q (but q itself): that costs four orientations instead of up to twelve in the face
-  // tests, and most tets reached are such.
+  // A tet strictly on one side of q's plane has no face that meets q, unless q is one of them:
+  // up to four orientations instead of up to twelve in the face tests. On seg/u2 that settles
+  // half of the tet-face pairs asked (314 000 of 600 000).
   auto meets = [&](Id t) {
     const Tet& tet = this->Mesh.T[t];
     for (const Tri& q : faces)
     {
-      int onQ = 0, side = 0;
-      bool apart = true;
-      for (Id v : tet)
-      {
-        if (v == q[0] || v == q[1] || v == q[2])
-        {
-          ++onQ;
-          continue;
-        }
-        const int o = apart
-          ? exact::Orient3D(this->All[q[0]], this->All[q[1]], this->All[q[2]], this->All[v])
-          : 0;
-        apart = apart && o != 0 && (side == 0 || o == side);
-        side = o;
-      }
+      const auto onQ = std::count_if(tet.begin(), tet.end(),
+        [&q](Id v) { return v == q[0] || v == q[1] || v == q[2]; });
       if (onQ == 3)
       {
         return true; // q is a face of the tet
       }
-      if (apart)
+      const Vec3 &a = this->All[q[0]], &b = this->All[q[1]], &c = this->All[q[2]];
+      if (exact::TetBesideTriangle(
+            tet, q, [&](Id w) { return exact::Orient3D(a, b, c, this->All[w]); }))
       {
         continue;
       }

@@ -71,6 +71,30 @@ bool TriangleApartFromTet(
   return false;
 }
 
+// The other way round: the tet's vertices that are not g's all strictly on one side of g's plane
+// (`side(w)`, the exact sign of vertex w against it). The tet then meets that plane only in the
+// vertices it shares with g, so none of its faces conflicts with g (TrianglesConflict) unless g
+// is one of them. False says nothing.
+template <class Side>
+bool TetBesideTriangle(const Tet& tet, const Tri& g, Side&& side)
+{
+  int sign = 0;
+  for (Id w : tet)
+  {
+    if (w == g[0] || w == g[1] || w == g[2])
+    {
+      continue;
+    }
+    const int s = side(w);
+    if (s == 0 || (sign != 0 && s != sign))
+    {
+      return false;
+    }
+    sign = s;
+  }
+  return sign != 0;
+}
+
 // TriangleApartFromTet over one tet's planes, each vertex's sign computed when first asked.
 class TetSeparation
 {

@@ -132,7 +132,8 @@ int main()
 
   // TetSeparation: where it says apart, the triangle conflicts with no face of the tet and has no
   // vertex strictly inside it, on a 4 x 4 x 4 lattice where coplanar and shared vertices are
-  // common; and it says so often enough to be worth asking.
+  // common; and it says so often enough to be worth asking. TetBesideTriangle (the tet on one
+  // side of the triangle's plane) the same way, for triangles that are not a face of the tet.
   {
     std::vector<Vec3> L;
     for (int i = 0; i < 64; ++i)
@@ -145,7 +146,7 @@ int main()
       return static_cast<Id>((state >> 33) % 64);
     };
     exact::TetSeparation::Cache cache;
-    int tets = 0, apart = 0, asked = 0;
+    int tets = 0, apart = 0, asked = 0, beside = 0;
     while (tets < 300)
     {
       Tet t{ next(), next(), next(), next() };
@@ -172,6 +173,18 @@ int main()
           continue;
         }
         ++asked;
+        const auto shared = std::count_if(t.begin(), t.end(),
+          [&g](Id v) { return v == g[0] || v == g[1] || v == g[2]; });
+        if (shared < 3 && exact::TetBesideTriangle(t, g, [&](Id w) {
+              return exact::Orient3D(L[g[0]], L[g[1]], L[g[2]], L[w]);
+            }))
+        {
+          ++beside;
+          for (int i = 0; i < 4; ++i)
+          {
+            MYOMESH_CHECK(!exact::TrianglesConflict(L, OutwardFace(t, i), g));
+          }
+        }
         const bool says = plain.Apart(g);
         MYOMESH_CHECK(says == cached.Apart(g));
         if (!says)
@@ -189,8 +202,10 @@ int main()
         }
       }
     }
-    std::cout << "TetSeparation: " << apart << " of " << asked << " triangles apart\n";
+    std::cout << "TetSeparation: " << apart << " of " << asked << " triangles apart; "
+              << beside << " with the tet beside their plane\n";
     MYOMESH_CHECK(apart > asked / 4);
+    MYOMESH_CHECK(beside > asked / 4);
   }
   return MYOMESH_TEST_RESULT();
 }
