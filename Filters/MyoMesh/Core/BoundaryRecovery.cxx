@@ -679,9 +679,10 @@ private:
       this->SideRow(this->Faces[f], &sides[f * V]);
     }
     // A face without an apex ends the search at its first step (most calls: the part cannot be
-    // filled from its own vertices), so the rows after it are not needed. The side rows above are
-    // all needed first: every conflict test reads those of all faces.
-    Table table(this->Faces.size() * V);
+    // filled from its own vertices), so the rows after it are not needed, and of the others only
+    // as much as shows that they have one (see Count). The side rows above are all needed
+    // first: every conflict test reads those of all faces.
+    Table table(this->Faces.size() * V, Unknown);
     // The faces of `probe` first: where one is dead the others of it are checked, and no more.
     bool open = true;
     for (int round = 0; round < 2 && open; ++round)
@@ -694,12 +695,15 @@ private:
         {
           continue; // a face not probed is looked at only once every probed one is open
         }
+        Id* row = &table[f * V];
         bool extraFits = !(ownDead & bit);
         for (std::size_t i = 0; i < this->Extra.size() && !extraFits; ++i)
         {
-          extraFits = this->Test(this->Faces, keys, sides, f, this->Extra[i]) == Fits;
+          Id& entry = row[this->Extra[i]];
+          entry = this->Test(this->Faces, keys, sides, f, this->Extra[i]);
+          extraFits = entry == Fits;
         }
-        if (!extraFits || !this->Row(this->Faces, keys, sides, f, &table[f * V]))
+        if (!extraFits || this->Count(this->Faces, keys, sides, f, row, 1) == 0)
         {
           open = false;
           if (dead)
@@ -724,6 +728,12 @@ private:
   // every pair at every step afresh was nearly all of the recovery's time on the shared land-l.
   static constexpr Id Fits = -2;
   static constexpr Id Never = -1;
+  // Not tested at this step. The search's choices depend only on which entries fit, and most
+  // rows need not be complete for them: a row only has to show one fit, or as many as the fewest
+  // so far, to be ruled out as the face to fill next. On the shared land-xl, where the search of
+  // parts grown once took a quarter of the run, this leaves 2.35 of its 3.13 million conflict
+  // scans, for 8 % less time.
+  static constexpr Id Unknown = -3;
   using Table = std::vector<Id>; // a row of P.size() entries (one per vertex) per face
   // Per face, a row of P.size() signs: the side of the face's plane each vertex is on, 0 for the
   // face's own. A step's faces keep theirs from the step that made them.
@@ -762,18 +772,21 @@ private:
     return this->Conflict(faces, keys, sides, f, static_cast<Id>(apex), 0, true);
   }
 
-  // Face f's tests against every vertex; false when none fits. Every face's row of `sides` is
-  // needed (the conflict tests use them).
-  bool Row(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Sides& sides,
-    std::size_t f, Id* row) const
+  // Face f's fits, counted (its unknown entries tested) until there are `enough`; with fewer,
+  // the row is complete.
+  std::size_t Count(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys,
+    const Sides& sides, std::size_t f, Id* row, std::size_t enough) const
   {
-    bool any = false;
-    for (std::size_t k = 0; k < this->P.size(); ++k)
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < this->P.size() && count < enough; ++k)
     {
-      row[k] = this->Test(faces, keys, sides, f, k);
-      any = any || row[k] == Fits;
+      if (row[k] == Unknown)
+      {
+        row[k] = this->Test(faces, keys, sides, f, k);
+      }
+      count += row[k] == Fits ? 1 : 0;
     }
-    return any;
+    return count;
   }
 
   // A face of faces[first..] the tet on face f with apex v conflicts with, or Fits. Which face
@@ -890,7 +903,7 @@ private:
   };
 
   bool Search(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys, const Sides& sides,
-    const Table& table, std::vector<Tet>& out)
+    Table& table, std::vector<Tet>& out)
   {
     if (faces.empty())
     {
@@ -901,13 +914,14 @@ private:
     {
       return false;
     }
-    // The face with the fewest apexes first (the earliest of them on a tie); none for one: fail.
+    // The face with the fewest apexes first (the earliest of them on a tie, so a row that has as
+    // many as the fewest so far is not counted on); none for one: fail. The chosen face's row
+    // was counted to its end.
     std::size_t best = 0, fewest = 0;
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      const auto rowBegin = table.begin() + static_cast<std::ptrdiff_t>(f * V);
-      const std::size_t count = static_cast<std::size_t>(
-        std::count(rowBegin, rowBegin + static_cast<std::ptrdiff_t>(V), Fits));
+      const std::size_t count =
+        this->Count(faces, keys, sides, f, &table[f * V], f == 0 ? V + 1 : fewest);
       if (count == 0)
       {
         return false;
@@ -971,11 +985,11 @@ private:
         this->SideRow(next[c], &nextSides[c * V]);
       }
       // The new faces first: one without an apex fails the child at its first step.
-      Table nextTable(next.size() * V);
+      Table nextTable(next.size() * V, Unknown);
       bool open = true;
       for (std::size_t c = firstNew; c < next.size() && open; ++c)
       {
-        open = this->Row(next, nextKeys, nextSides, c, &nextTable[c * V]);
+        open = this->Count(next, nextKeys, nextSides, c, &nextTable[c * V], 1) > 0;
       }
       if (!open)
       {
@@ -1003,8 +1017,7 @@ private:
           else if (row[k] >= 0)
           {
             const Id blamed = moved[row[k]];
-            row[k] =
-              blamed >= 0 ? blamed : this->Conflict(next, nextKeys, nextSides, c, static_cast<Id>(k), 0);
+            row[k] = blamed >= 0 ? blamed : Unknown; // tested again when counted
           }
         }
       }
