@@ -26,13 +26,18 @@ set(expected
   "include/myomesh/vtkMyocardiumMesher.h"
   "include/myomesh/vtkLeftVentricleSource.h"
   "include/myomesh/MyoMeshFiltersModule.h"
-  "${LIBDIR}/libMyoMeshFilters.so"
   "${LIBDIR}/libMyoMeshReaders.so"
   "${LIBDIR}/cmake/MyoMesh/MyoMeshConfig.cmake"
   "${LIBDIR}/cmake/MyoMesh/MyoMeshConfigVersion.cmake"
   "${LIBDIR}/cmake/MyoMesh/MyoMesh-targets.cmake"
   "${LIBDIR}/cmake/MyoMesh/MyoMesh-vtk-module-properties.cmake"
   "bin/myomesh")
+if (SHARED)
+  list(APPEND expected "${LIBDIR}/libMyoMeshFilters.so")
+else ()
+  # A consumer of the static module links the core's archive too (and CGAL, found again).
+  list(APPEND expected "${LIBDIR}/libMyoMeshFilters.a" "${LIBDIR}/libMyoMeshCore.a")
+endif ()
 if (WRAP_PYTHON)
   list(APPEND expected "${PYTHON_DESTINATION}/myomesh/__init__.py")
 endif ()
@@ -46,6 +51,11 @@ foreach (file IN LISTS expected)
     message(FATAL_ERROR "not installed: ${file}")
   endif ()
 endforeach ()
+
+# The exported targets name only include directories and libraries the prefix and the system have.
+step("the package's targets"
+  COMMAND "${CMAKE_COMMAND}" -S "${MYOMESH_SOURCE_DIR}/Testing/ExportedTargets"
+    -B "${WORK_DIR}/exported_targets" "-DCMAKE_PREFIX_PATH=${prefix}")
 
 # C++: the README's downstream project, finding MyoMesh through CMAKE_PREFIX_PATH alone (the
 # package brings the VTK it was built with).

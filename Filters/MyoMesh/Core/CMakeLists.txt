@@ -42,14 +42,19 @@ set_target_properties(MyoMeshCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # so C++ code that includes it needs it too.
 target_compile_options(MyoMeshCore PUBLIC
   $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
-target_include_directories(MyoMeshCore PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
-  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/myomesh/core>")
-# Threads: independent steps run on two cores (Concurrency.h).
+# The core's headers are not installed: it is not an API of its own (the module's classes are),
+# so the include directory is the build tree's only.
+target_include_directories(MyoMeshCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+# Threads: independent steps run on two cores (Concurrency.h). CGAL::CGAL is an alias of CGAL's
+# imported target CGAL, the name an export writes; the package's config file finds CGAL again for
+# a static build, where consumers link the core.
 find_package(Threads REQUIRED)
 target_link_libraries(MyoMeshCore PRIVATE CGAL::CGAL Threads::Threads)
 target_compile_features(MyoMeshCore PUBLIC cxx_std_17)
-install(TARGETS MyoMeshCore EXPORT MyoMesh ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+# A shared module holds the core whole; only a static one needs its archive at a consumer's link.
+if (NOT BUILD_SHARED_LIBS)
+  install(TARGETS MyoMeshCore EXPORT MyoMesh ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+endif ()
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)
