@@ -22,6 +22,13 @@ vtk_module_export_find_packages(
 set(MYOMESH_CONFIG_VTK_DIR "${VTK_DIR}")
 set(MYOMESH_CONFIG_WRAP_PYTHON "${MYOMESH_WRAP_PYTHON}")
 set(MYOMESH_CONFIG_PARAVIEW_PLUGIN "${MYOMESH_BUILD_PARAVIEW_PLUGIN}")
+# 1 or 0, whatever spelling BUILD_SHARED_LIBS was given (empty builds static libraries).
+if (BUILD_SHARED_LIBS)
+  set(MYOMESH_CONFIG_STATIC 0)
+else ()
+  set(MYOMESH_CONFIG_STATIC 1)
+endif ()
+set(MYOMESH_CONFIG_CGAL_DIR "${CGAL_DIR}")
 set(MYOMESH_CONFIG_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/MyoMesh")
 configure_package_config_file(
   "${CMAKE_CURRENT_LIST_DIR}/MyoMeshConfig.cmake.in"

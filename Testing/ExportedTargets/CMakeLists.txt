@@ -2,12 +2,22 @@
 # package imports must name only what a consumer can use. CMake checks an imported target's
 # include directories only once something compiles against it, and takes a bare link item for a
 # library file, so a wrong one passes find_package and fails a consumer later.
-cmake_minimum_required(VERSION 3.21) # IMPORTED_TARGETS
+cmake_minimum_required(VERSION 3.16)
 project(ExportedTargets LANGUAGES CXX)
 
 find_package(MyoMesh REQUIRED)
 
-get_directory_property(imported IMPORTED_TARGETS)
+# Every imported target from CMake 3.21 (IMPORTED_TARGETS); before it, the two the package has.
+if (CMAKE_VERSION VERSION_GREATER_EQUAL 3.21)
+  get_directory_property(imported IMPORTED_TARGETS)
+else ()
+  set(imported "")
+  foreach (target IN ITEMS MyoMesh::FiltersMyoMesh MyoMesh::MyoMeshCore)
+    if (TARGET "${target}")
+      list(APPEND imported "${target}")
+    endif ()
+  endforeach ()
+endif ()
 set(checked "")
 foreach (target IN LISTS imported)
   if (NOT target MATCHES "^MyoMesh::")
