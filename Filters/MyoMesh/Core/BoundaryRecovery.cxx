@@ -682,7 +682,7 @@ private:
     // filled from its own vertices), so the rows after it are not needed, and of the others only
     // as much as shows that they have one (see Count). The side rows above are all needed
     // first: every conflict test reads those of all faces.
-    Table table(this->Faces.size() * V, Unknown);
+    Table table(this->Faces.size() * V, Untested);
     // The faces of `probe` first: where one is dead the others of it are checked, and no more.
     bool open = true;
     for (int round = 0; round < 2 && open; ++round)
@@ -732,8 +732,8 @@ private:
   // rows need not be complete for them: a row only has to show one fit, or as many as the fewest
   // so far, to be ruled out as the face to fill next. On the shared land-xl, where the search of
   // parts grown once took a quarter of the run, this leaves 2.35 of its 3.13 million conflict
-  // scans, for 8 % less time.
-  static constexpr Id Unknown = -3;
+  // scans, and a tenth of the user time (4.64 -> 4.15 s).
+  static constexpr Id Untested = -3;
   using Table = std::vector<Id>; // a row of P.size() entries (one per vertex) per face
   // Per face, a row of P.size() signs: the side of the face's plane each vertex is on, 0 for the
   // face's own. A step's faces keep theirs from the step that made them.
@@ -772,7 +772,7 @@ private:
     return this->Conflict(faces, keys, sides, f, static_cast<Id>(apex), 0, true);
   }
 
-  // Face f's fits, counted (its unknown entries tested) until there are `enough`; with fewer,
+  // Face f's fits, counted (its untested entries tested) until there are `enough`; with fewer,
   // the row is complete.
   std::size_t Count(const std::vector<Tri>& faces, const std::vector<FaceKey>& keys,
     const Sides& sides, std::size_t f, Id* row, std::size_t enough) const
@@ -780,7 +780,7 @@ private:
     std::size_t count = 0;
     for (std::size_t k = 0; k < this->P.size() && count < enough; ++k)
     {
-      if (row[k] == Unknown)
+      if (row[k] == Untested)
       {
         row[k] = this->Test(faces, keys, sides, f, k);
       }
@@ -985,7 +985,7 @@ private:
         this->SideRow(next[c], &nextSides[c * V]);
       }
       // The new faces first: one without an apex fails the child at its first step.
-      Table nextTable(next.size() * V, Unknown);
+      Table nextTable(next.size() * V, Untested);
       bool open = true;
       for (std::size_t c = firstNew; c < next.size() && open; ++c)
       {
@@ -1017,7 +1017,7 @@ private:
           else if (row[k] >= 0)
           {
             const Id blamed = moved[row[k]];
-            row[k] = blamed >= 0 ? blamed : Unknown; // tested again when counted
+            row[k] = blamed >= 0 ? blamed : Untested; // tested again when counted
           }
         }
       }
