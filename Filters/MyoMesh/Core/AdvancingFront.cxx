@@ -192,7 +192,7 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
     near.clear();
     const double wanted2 = 0.25 * height * height;
     bool crowded = false;
-    const std::uint32_t mark = this->NextPointMark();
+    this->PointMarks.Start(this->Points.size());
     const Frontier::CellBox cells = this->Front->Cells(lo, hi);
     this->Front->Query(lo, hi, [&](Id other) {
       if (!this->Front->SharesCells(other, cells))
@@ -202,7 +202,7 @@ Id FrontMesher::IdealApex(Id slot, double minimumRadiusRatio)
       const Tri& g = this->Front->Face(other).tri;
       for (Id v : g)
       {
-        this->CollectOnce(v, mark, near);
+        this->CollectOnce(v, near);
       }
       if (other != slot && !crowded)
       {
@@ -364,26 +364,15 @@ double FrontMesher::ObjectiveValue(const Tri& face, Id d, Objective objective) c
   }
 }
 
-std::uint32_t FrontMesher::NextPointMark()
-{
-  this->PointMarks.resize(this->Points.size(), 0);
-  if (++this->CurrentPointMark == 0)
-  {
-    std::fill(this->PointMarks.begin(), this->PointMarks.end(), 0);
-    this->CurrentPointMark = 1;
-  }
-  return this->CurrentPointMark;
-}
-
 void FrontMesher::SkirtCandidates(const Tri& face, std::vector<Id>& out)
 {
   out.clear();
-  const std::uint32_t mark = this->NextPointMark();
+  this->PointMarks.Start(this->Points.size());
   for (Id v : face)
   {
     for (Id w : this->Skirt[v])
     {
-      this->CollectOnce(w, mark, out);
+      this->CollectOnce(w, out);
     }
   }
 }
@@ -405,7 +394,7 @@ void FrontMesher::NearbyCandidates(const Tri& face, double reach, std::vector<Id
     lo[k] -= reach;
     hi[k] += reach;
   }
-  const std::uint32_t mark = this->NextPointMark();
+  this->PointMarks.Start(this->Points.size());
   const Frontier::CellBox cells = this->Front->Cells(lo, hi);
   this->Front->Query(lo, hi, [&](Id slot) {
     if (!this->Front->SharesCells(slot, cells))
@@ -414,7 +403,7 @@ void FrontMesher::NearbyCandidates(const Tri& face, double reach, std::vector<Id
     }
     for (Id v : this->Front->Face(slot).tri)
     {
-      this->CollectOnce(v, mark, out);
+      this->CollectOnce(v, out);
     }
   });
 }
@@ -592,17 +581,17 @@ bool FrontMesher::TooClose(const Tet& tet, const std::array<bool, 4>& newFace, d
     }
   }
   const double d2 = distance * distance;
-  const std::uint32_t mark = this->NextPointMark();
+  this->PointMarks.Start(this->Points.size());
   bool close = false;
   this->Front->Query(lo, hi, [&](Id slot) {
     for (Id v : this->Front->Face(slot).tri)
     {
-      if (close || this->PointMarks[v] == mark || v == tet[0] || v == tet[1] || v == tet[2] ||
+      if (close || this->PointMarks.Has(static_cast<std::size_t>(v)) || v == tet[0] || v == tet[1] || v == tet[2] ||
         v == tet[3])
       {
         continue;
       }
-      this->PointMarks[v] = mark;
+      this->PointMarks.Add(static_cast<std::size_t>(v));
       const Vec3& p = this->Points[v];
       for (int i = 0; i < count && !close; ++i)
       {

@@ -6,6 +6,7 @@
 #include "Frontier.h"
 #include "Mesher.h"
 #include "Predicates.h"
+#include "Stamps.h"
 #include "TetComplex.h"
 
 #include <cmath>
@@ -181,17 +182,16 @@ private:
   std::vector<Blocker> RecentBlockers; // frontier faces that refused recent candidates
   exact::TetSeparation::Cache SeparationSigns; // the frontier vertices' signs, per candidate
   std::size_t NextBlocker = 0;
-  std::uint32_t NextPointMark();
-  void CollectOnce(Id v, std::uint32_t mark, std::vector<Id>& out)
+  // The points one query has collected (Start before each).
+  void CollectOnce(Id v, std::vector<Id>& out)
   {
-    if (this->PointMarks[v] != mark)
+    if (!this->PointMarks.Has(static_cast<std::size_t>(v)))
     {
-      this->PointMarks[v] = mark;
+      this->PointMarks.Add(static_cast<std::size_t>(v));
       out.push_back(v);
     }
   }
-  std::vector<std::uint32_t> PointMarks;
-  std::uint32_t CurrentPointMark = 0;
+  Stamps PointMarks;
   // IdealApex: the vertices that failed an earlier look of the current call carry its number,
   // and their objective value where they were ranked (+infinity where not).
   std::vector<std::uint32_t> ApexFailed;

@@ -407,13 +407,8 @@ TetSeparation::TetSeparation(const std::vector<Vec3>& points, const Tet& tet, Ca
   }
   if (cache)
   {
-    cache->Stamp.resize(points.size(), 0);
+    cache->Stamp.Start(points.size());
     cache->Signs.resize(points.size());
-    if (++cache->Current == 0) // wrapped: forget every stamp
-    {
-      std::fill(cache->Stamp.begin(), cache->Stamp.end(), 0);
-      cache->Current = 1;
-    }
   }
 }
 
@@ -426,9 +421,9 @@ int TetSeparation::Side(int plane, Id w) const
   }
   const std::size_t k = static_cast<std::size_t>(w);
   std::array<signed char, 4>& signs = this->Kept->Signs[k];
-  if (this->Kept->Stamp[k] != this->Kept->Current)
+  if (!this->Kept->Stamp.Has(k))
   {
-    this->Kept->Stamp[k] = this->Kept->Current;
+    this->Kept->Stamp.Add(k);
     signs = { 2, 2, 2, 2 };
   }
   if (signs[plane] == 2)

@@ -2,6 +2,7 @@
 // Every topological decision of the mesher goes through these; nothing here rounds.
 #pragma once
 
+#include "Stamps.h"
 #include "Types.h"
 
 #include <array>
@@ -103,9 +104,8 @@ public:
   // kept: one Cache outlives many TetSeparations, each of which starts it afresh.
   struct Cache
   {
-    std::vector<std::uint32_t> Stamp; // per point: the TetSeparation its signs are for
+    Stamps Stamp; // the points whose signs are this TetSeparation's
     std::vector<std::array<signed char, 4>> Signs;
-    std::uint32_t Current = 0;
   };
 
   TetSeparation(const std::vector<Vec3>& points, const Tet& tet, Cache* cache = nullptr);
