@@ -110,7 +110,7 @@ Id Frontier::Add(const FrontFace& face)
     slot = static_cast<Id>(this->Faces.size());
     this->Faces.push_back(face);
     this->Boxes.emplace_back();
-    this->Stamp.push_back(0);
+    this->Seen.Grow(this->Faces.size());
   }
   Box& box = this->Boxes[slot];
   BoundingBox(this->Points, face.tri, box.lo, box.hi);

@@ -2,6 +2,7 @@
 // tets and the input faces not yet reached), with a uniform-grid index that follows it as it moves.
 #pragma once
 
+#include "Stamps.h"
 #include "Types.h"
 
 #include <algorithm>
@@ -136,8 +137,7 @@ private:
   std::vector<std::vector<Id>> Coarse;
   std::array<std::int64_t, 3> CoarseDims{ 1, 1, 1 };
   bool Large(Id slot) const;
-  std::vector<std::uint32_t> Stamp;
-  std::uint32_t CurrentStamp = 0;
+  Stamps Seen; // the faces one query has reported
   Vec3 Origin;
   double InverseCell;
   Id Live = 0;
@@ -164,18 +164,14 @@ void Frontier::ForEachCell(std::vector<std::vector<Id>>& grid,
 template <typename F>
 void Frontier::Query(const Vec3& lo, const Vec3& hi, F&& f)
 {
-  if (++this->CurrentStamp == 0)
-  {
-    std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
-    this->CurrentStamp = 1;
-  }
+  this->Seen.Start(this->Faces.size());
   const CellBox range = this->Cells(lo, hi);
   auto visit = [&](const std::vector<Id>& cell) {
     for (Id slot : cell)
     {
-      if (this->Stamp[slot] != this->CurrentStamp)
+      if (!this->Seen.Has(static_cast<std::size_t>(slot)))
       {
-        this->Stamp[slot] = this->CurrentStamp;
+        this->Seen.Add(static_cast<std::size_t>(slot));
         f(slot);
       }
     }

@@ -25,6 +25,14 @@ public:
       this->Current = 1;
     }
   }
+  // Makes room for indices up to `size` within the current set; they are not in it.
+  void Grow(std::size_t size)
+  {
+    if (this->Mark.size() < size)
+    {
+      this->Mark.resize(size, 0);
+    }
+  }
   void Add(std::size_t i) { this->Mark[i] = this->Current; }
   bool Has(std::size_t i) const { return this->Mark[i] == this->Current; }
 
