@@ -72,18 +72,19 @@ bool TriangleApartFromTet(
   return false;
 }
 
-// The other way round: the tet's vertices that are not g's all strictly on one side of g's plane
-// (`side(w)`, the exact sign of vertex w against it). The tet then meets that plane only in the
-// vertices it shares with g, so none of its faces conflicts with g (TrianglesConflict) unless g
-// is one of them. False says nothing.
+// The other way round: g is not a face of the tet, and the tet's vertices that are not g's are
+// all strictly on one side of g's plane (`side(w)`, the exact sign of vertex w against it). The
+// tet then meets that plane only in the vertices it shares with g, so none of its faces conflicts
+// with g (TrianglesConflict). False says nothing.
 template <class Side>
 bool TetBesideTriangle(const Tet& tet, const Tri& g, Side&& side)
 {
-  int sign = 0;
+  int sign = 0, shared = 0;
   for (Id w : tet)
   {
     if (w == g[0] || w == g[1] || w == g[2])
     {
+      ++shared;
       continue;
     }
     const int s = side(w);
@@ -93,7 +94,7 @@ bool TetBesideTriangle(const Tet& tet, const Tri& g, Side&& side)
     }
     sign = s;
   }
-  return sign != 0;
+  return sign != 0 && shared < 3;
 }
 
 // TriangleApartFromTet over one tet's planes, each vertex's sign computed when first asked.

@@ -133,7 +133,7 @@ int main()
   // TetSeparation: where it says apart, the triangle conflicts with no face of the tet and has no
   // vertex strictly inside it, on a 4 x 4 x 4 lattice where coplanar and shared vertices are
   // common; and it says so often enough to be worth asking. TetBesideTriangle (the tet on one
-  // side of the triangle's plane) the same way, for triangles that are not a face of the tet.
+  // side of the triangle's plane) the same way; it never says so of a face of the tet.
   {
     std::vector<Vec3> L;
     for (int i = 0; i < 64; ++i)
@@ -146,7 +146,7 @@ int main()
       return static_cast<Id>((state >> 33) % 64);
     };
     exact::TetSeparation::Cache cache;
-    int tets = 0, apart = 0, asked = 0, beside = 0;
+    int tets = 0, apart = 0, asked = 0, beside = 0, faces = 0;
     while (tets < 300)
     {
       Tet t{ next(), next(), next(), next() };
@@ -175,9 +175,11 @@ int main()
         ++asked;
         const auto shared = std::count_if(t.begin(), t.end(),
           [&g](Id v) { return v == g[0] || v == g[1] || v == g[2]; });
-        if (shared < 3 && exact::TetBesideTriangle(t, g, [&](Id w) {
-              return exact::Orient3D(L[g[0]], L[g[1]], L[g[2]], L[w]);
-            }))
+        const bool besideIt = exact::TetBesideTriangle(
+          t, g, [&](Id w) { return exact::Orient3D(L[g[0]], L[g[1]], L[g[2]], L[w]); });
+        faces += shared == 3 ? 1 : 0;
+        MYOMESH_CHECK(!(besideIt && shared == 3));
+        if (besideIt)
         {
           ++beside;
           for (int i = 0; i < 4; ++i)
@@ -203,9 +205,10 @@ int main()
       }
     }
     std::cout << "TetSeparation: " << apart << " of " << asked << " triangles apart; "
-              << beside << " with the tet beside their plane\n";
+              << beside << " with the tet beside their plane; " << faces << " faces of the tet\n";
     MYOMESH_CHECK(apart > asked / 4);
     MYOMESH_CHECK(beside > asked / 4);
+    MYOMESH_CHECK(faces > 0); // the face case is asked about
   }
   return MYOMESH_TEST_RESULT();
 }
