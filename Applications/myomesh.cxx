@@ -1144,8 +1144,9 @@ int Run(const Options& o, char* argv[])
       fs::create_directories(o.surfacesDirectory, ec);
       if (ec)
         throw RunError("cannot create the directory '" + o.surfacesDirectory + "': " + ec.message());
-      WriteData(endocardium, (fs::path(o.surfacesDirectory) / "endo.vtp").string(), false, o.compression);
-      WriteData(epicardium, (fs::path(o.surfacesDirectory) / "epi.vtp").string(), false, o.compression);
+      const fs::path directory(o.surfacesDirectory);
+      WriteData(endocardium, (directory / "endo.vtp").string(), false, o.compression);
+      WriteData(epicardium, (directory / "epi.vtp").string(), false, o.compression);
     }
   }
   else

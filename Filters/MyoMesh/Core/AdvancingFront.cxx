@@ -586,8 +586,8 @@ bool FrontMesher::TooClose(const Tet& tet, const std::array<bool, 4>& newFace, d
   this->Front->Query(lo, hi, [&](Id slot) {
     for (Id v : this->Front->Face(slot).tri)
     {
-      if (close || this->PointMarks.Has(static_cast<std::size_t>(v)) || v == tet[0] || v == tet[1] || v == tet[2] ||
-        v == tet[3])
+      if (close || this->PointMarks.Has(static_cast<std::size_t>(v)) || v == tet[0] ||
+        v == tet[1] || v == tet[2] || v == tet[3])
       {
         continue;
       }

@@ -665,7 +665,8 @@ private:
       std::lower_bound(this->Global.begin(), this->Global.end(), global) - this->Global.begin());
   }
 
-  bool SearchAll(std::vector<Tet>& out, std::uint64_t* dead, std::uint64_t probe, std::uint64_t ownDead)
+  bool SearchAll(
+    std::vector<Tet>& out, std::uint64_t* dead, std::uint64_t probe, std::uint64_t ownDead)
   {
     std::vector<FaceKey> keys;
     for (const Tri& face : this->Faces)
@@ -1507,8 +1508,9 @@ private:
   // The faces (facing in) filled from their own vertices and one of the points tried that lie
   // inside them, else two of them (the first MaximumPairTries, in pairs); points the filling
   // found does not use are not kept.
-  bool FillWithPoints(const std::vector<Tri>& faces, std::uint64_t deadWithoutPoints, std::vector<Vec3> tries,
-    const std::function<bool(const Vec3&)>& inside, std::vector<Tet>& out)
+  bool FillWithPoints(const std::vector<Tri>& faces, std::uint64_t deadWithoutPoints,
+    std::vector<Vec3> tries, const std::function<bool(const Vec3&)>& inside,
+    std::vector<Tet>& out)
   {
     tries.erase(std::remove_if(tries.begin(), tries.end(), [&](const Vec3& p) { return !inside(p); }),
       tries.end());
@@ -1532,8 +1534,8 @@ private:
     {
       for (std::size_t j = i + 1; j < n; ++j)
       {
-        if (!(dead[i] & dead[j]) &&
-          this->FillWith(faces, { tries[i], tries[j] }, out, nullptr, deadWithoutPoints, deadWithoutPoints))
+        if (!(dead[i] & dead[j]) && this->FillWith(faces, { tries[i], tries[j] }, out, nullptr,
+                                       deadWithoutPoints, deadWithoutPoints))
         {
           return true;
         }
@@ -1543,8 +1545,9 @@ private:
     return false;
   }
 
-  bool FillWith(const std::vector<Tri>& faces, const std::vector<Vec3>& points, std::vector<Tet>& out,
-    std::uint64_t* dead = nullptr, std::uint64_t probe = 0, std::uint64_t ownDead = 0)
+  bool FillWith(const std::vector<Tri>& faces, const std::vector<Vec3>& points,
+    std::vector<Tet>& out, std::uint64_t* dead = nullptr, std::uint64_t probe = 0,
+    std::uint64_t ownDead = 0)
   {
     const Id first = static_cast<Id>(this->All.size());
     std::vector<Id> extra;
